@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(momentum VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MOMENTUM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MOMENTUM_BUILD_TESTS "Build the tests" ON)
+option(MOMENTUM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# Warnings as errors for our code only (generated protobuf code is compiled without -Werror).
+set(MOMENTUM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
+if(MOMENTUM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Protobuf REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+set(MOMENTUM_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/config")
+
+function(momentum_target_defaults target)
+  target_compile_options(${target} PRIVATE ${MOMENTUM_WARNINGS})
+  target_compile_definitions(${target} PRIVATE MOMENTUM_CONFIG_DIR="${MOMENTUM_CONFIG_DIR}")
+endfunction()
+
+add_subdirectory(proto)
+add_subdirectory(solver)
+add_subdirectory(client)
+
+if(MOMENTUM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,4 @@
+# The command-line tool `momentum`.
+add_executable(momentum cli/main.cpp cli/model_inspect.cpp)
+target_link_libraries(momentum PRIVATE momentum_solver)
+momentum_target_defaults(momentum)

@@ -1,0 +1,10 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace momentum::cli {
+
+// Each command takes the arguments after its name and returns the process exit code.
+int modelInspect(const std::vector<std::string>& args);
+
+}  // namespace momentum::cli

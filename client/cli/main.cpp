@@ -1,0 +1,38 @@
+// `momentum`: the command-line tool of the Momentum planner.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: momentum <command> [options]\n"
+    "commands:\n"
+    "  model inspect [--model CONFIG] [--q 19 numbers] [--qd 19 numbers] [--json]\n"
+    "      the model at a state: joints, mass, COM, centroidal momentum, end-effector poses, limits\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  try {
+    if (args.size() >= 2 && args[0] == "model" && args[1] == "inspect") {
+      return momentum::cli::modelInspect({args.begin() + 2, args.end()});
+    }
+    std::cerr << "momentum: unknown command '" << args[0] << "'\n" << kUsage;
+    return 2;
+  } catch (const momentum::cli::UsageError& e) {
+    std::cerr << "momentum: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "momentum: " << e.what() << "\n";
+    return 1;
+  }
+}

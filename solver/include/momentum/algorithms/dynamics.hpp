@@ -1,0 +1,26 @@
+#pragma once
+// Full rigid-body dynamics of the 19-DOF model, M(q) q̈ + C(q, q̇) q̇ + G(q) = S(q) u + contact,
+// with the rolling ball's spin inertia included. Used to check plans (actuator torques) and by
+// the controller; the planner itself uses the centroidal model.
+#include "momentum/model/data.hpp"
+
+namespace momentum {
+
+// Inverse dynamics (recursive Newton-Euler): data.tau = M q̈ + C q̇ + G. The ground contact is the
+// rolling constraint on (p_x, p_y) itself, so no separate contact force appears here.
+void rnea(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
+          const Eigen::Ref<const VectorX>& qdd);
+
+// Joint-space mass matrix (composite rigid body algorithm) into data.mass_matrix.
+void crba(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q);
+
+// Gravity vector G(q) into data.tau.
+void gravityVector(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q);
+
+// Generalized forces of the nu = nq - 2 actuator inputs u = [f_x, f_y, τ_yaw, arm torques...]:
+// Q = S(q) u. The ball drive applies torque τ_b to the ball and -τ_b to the body; f = (τ_b,y, -τ_b,x) / r_b
+// is the equivalent force at the contact, so f acts on (p_x, p_y) and its reaction on the lean and
+// yaw angles through the body's angular-velocity Jacobian. The yaw motor acts on the yaw angle.
+void actuationMatrix(const Model& model, const Eigen::Ref<const VectorX>& q, Eigen::Ref<MatrixX> s);
+
+}  // namespace momentum

@@ -1,0 +1,88 @@
+#pragma once
+// The immutable planning model of a single-ball balancing robot: a tree of one-degree-of-freedom
+// joints in depth-first order, so that the subtree of joint k is the index range
+// [k, subtree_end[k]). Joint k moves body k. Per-evaluation state lives in Data (data.hpp).
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "momentum/spatial/spatial.hpp"
+
+namespace momentum {
+
+enum class JointType { kPrismatic, kRevolute };
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::kRevolute;
+  int parent = -1;              // parent body, -1 for the inertial frame
+  Eigen::Isometry3d placement;  // joint frame in the parent body's frame at q = 0
+  Vector3 axis;                 // unit axis in the joint (= child body) frame
+};
+
+struct Body {
+  std::string name;  // URDF link it came from ("" for the massless links of the base chain)
+  double mass = 0.0;
+  Vector3 com = Vector3::Zero();          // in the body frame
+  Matrix3 inertia = Matrix3::Zero();      // about the COM, body-frame axes
+};
+
+// A named frame rigidly attached to a body (every URDF link becomes one).
+struct Frame {
+  std::string name;
+  int body = 0;
+  Eigen::Isometry3d placement;  // frame pose in its body's frame
+};
+
+struct EndEffector {
+  std::string name;
+  int frame = 0;
+};
+
+struct Limits {
+  VectorX q_lower, q_upper;      // rad or m
+  VectorX qd_max;                // symmetric, rad/s or m/s
+  VectorX qdd_max;               // symmetric, rad/s^2 or m/s^2
+  VectorX effort_max;            // generalized-force limits of the actuated coordinates (N or N m)
+};
+
+// The five base coordinates come first: ball x, y (m); body Euler angles x, y, z (rad).
+inline constexpr int kBallX = 0;
+inline constexpr int kBallY = 1;
+inline constexpr int kLeanX = 2;
+inline constexpr int kLeanY = 3;
+inline constexpr int kYaw = 4;
+inline constexpr int kBaseDofs = 5;
+// Number of actuator inputs besides the arm joints: ball drive force x, y and the yaw torque.
+inline constexpr int kBaseInputs = 3;
+
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct Model {
+  std::vector<Joint> joints;  // joint k moves body k
+  std::vector<Body> bodies;
+  std::vector<int> subtree_end;
+  std::vector<Frame> frames;
+  std::vector<EndEffector> end_effectors;
+  Limits limits;
+
+  double ball_radius = 0.0;
+  double ball_mass = 0.0;
+  double ball_inertia = 0.0;  // isotropic rotational inertia of the ball about its centre
+  double gravity = 9.81;      // along -z
+  double total_mass = 0.0;
+  int body_index = kYaw;      // the body whose pose the Euler angles describe
+
+  int nq() const { return static_cast<int>(joints.size()); }
+  int nu() const { return nq() - 2; }  // the two lean angles are unactuated
+  bool isAncestorOrSelf(int ancestor, int body) const {
+    return ancestor <= body && body < subtree_end[static_cast<size_t>(ancestor)];
+  }
+  // Index of the named joint, frame or end effector, or -1.
+  int jointIndex(const std::string& name) const;
+  int frameIndex(const std::string& name) const;
+  int endEffectorIndex(const std::string& name) const;
+  std::vector<std::string> jointNames() const;
+};
+
+}  // namespace momentum

@@ -1,0 +1,92 @@
+#include "momentum/common/text_proto.hpp"
+
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+#include <google/protobuf/util/json_util.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace momentum {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+class CollectingErrors : public google::protobuf::io::ErrorCollector {
+ public:
+  void AddError(int line, google::protobuf::io::ColumnNumber column,
+                const std::string& message) override {
+    if (first.empty()) {
+      first = std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " + message;
+    }
+  }
+  std::string first;
+};
+
+}  // namespace
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileFormatError("cannot open '" + path + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeFile(const std::string& path, const std::string& contents) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw FileFormatError("cannot write '" + path + "'");
+  out << contents;
+  if (!out) throw FileFormatError("error writing '" + path + "'");
+}
+
+void parseTextMessage(const std::string& text, const std::string& source_name,
+                      google::protobuf::Message* message) {
+  google::protobuf::TextFormat::Parser parser;
+  CollectingErrors errors;
+  parser.RecordErrorsTo(&errors);
+  if (!parser.ParseFromString(text, message)) {
+    throw FileFormatError(source_name + ":" + errors.first);
+  }
+}
+
+std::string toJson(const google::protobuf::Message& message) {
+  google::protobuf::util::JsonPrintOptions options;
+  options.preserve_proto_field_names = true;
+  options.add_whitespace = true;
+  std::string out;
+  const auto status = google::protobuf::util::MessageToJsonString(message, &out, options);
+  if (!status.ok()) throw FileFormatError("cannot convert to JSON: " + status.ToString());
+  return out;
+}
+
+void readMessage(const std::string& path, google::protobuf::Message* message) {
+  const std::string contents = readFile(path);
+  if (endsWith(path, ".json")) {
+    google::protobuf::util::JsonParseOptions options;
+    const auto status = google::protobuf::util::JsonStringToMessage(contents, message, options);
+    if (!status.ok()) throw FileFormatError(path + ": " + status.ToString());
+  } else if (endsWith(path, ".pb") || endsWith(path, ".bin")) {
+    if (!message->ParseFromString(contents)) {
+      throw FileFormatError(path + ": not a valid binary " + message->GetTypeName());
+    }
+  } else {
+    parseTextMessage(contents, path, message);
+  }
+}
+
+void writeMessage(const std::string& path, const google::protobuf::Message& message) {
+  if (endsWith(path, ".json")) {
+    writeFile(path, toJson(message));
+  } else if (endsWith(path, ".pb") || endsWith(path, ".bin")) {
+    writeFile(path, message.SerializeAsString());
+  } else {
+    std::string text;
+    google::protobuf::TextFormat::PrintToString(message, &text);
+    writeFile(path, text);
+  }
+}
+
+}  // namespace momentum
