@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Runs the whole test suite: a Release build and an ASan/UBSan build of the tests.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+jobs="$(nproc)"
+
+echo "== Release build and tests"
+"$root/deploy/build.sh" "$root/build" -DCMAKE_BUILD_TYPE=Release
+ctest --test-dir "$root/build" --output-on-failure --parallel "$jobs" --timeout 900
+
+echo "== ASan/UBSan build and tests"
+"$root/deploy/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOMENTUM_SANITIZE=ON \
+  -DMOMENTUM_BUILD_BENCHMARKS=OFF
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir "$root/build-sanitize" --output-on-failure --parallel "$jobs" --timeout 1800 -LE slow

@@ -1,0 +1,126 @@
+// Analytic first derivatives of the model against central finite differences.
+#include <gtest/gtest.h>
+
+#include "momentum/algorithms/centroidal.hpp"
+#include "momentum/algorithms/kinematics.hpp"
+#include "support/random_state.hpp"
+
+namespace momentum {
+namespace {
+
+constexpr int kStates = 100;
+constexpr double kStep = 1e-6;
+constexpr double kTolerance = 1e-6;
+
+// Central difference of f(q) (returning a fixed-size vector) with respect to each coordinate.
+template <class F>
+MatrixX numericJacobian(const VectorX& q, F f) {
+  const auto f0 = f(q);
+  MatrixX j(f0.size(), q.size());
+  for (int k = 0; k < q.size(); ++k) {
+    VectorX qp = q, qm = q;
+    qp[k] += kStep;
+    qm[k] -= kStep;
+    j.col(k) = (f(qp) - f(qm)) / (2.0 * kStep);
+  }
+  return j;
+}
+
+class Derivatives : public ::testing::Test {
+ protected:
+  const Model& model = test::ballbot();
+  Data data{model};
+  std::mt19937 rng{42};
+};
+
+TEST_F(Derivatives, ComJacobian) {
+  for (int i = 0; i < kStates; ++i) {
+    const auto s = test::randomState(model, rng);
+    computeCentroidal(model, data, s.q, s.qd);
+    const Matrix3X analytic = data.com_jacobian;
+    Data d(model);
+    const MatrixX numeric = numericJacobian(s.q, [&](const VectorX& q) {
+      computeCentroidal(model, d, q, s.qd);
+      return Vector3(d.com);
+    });
+    ASSERT_LE(test::relativeError(analytic, numeric), kTolerance) << "state " << i;
+  }
+}
+
+TEST_F(Derivatives, MomentumWithRespectToConfigurationAndVelocity) {
+  for (int i = 0; i < kStates; ++i) {
+    const auto s = test::randomState(model, rng);
+    computeCentroidalDerivatives(model, data, s.q, s.qd);
+    const Matrix6X dq = data.momentum_dq;
+    const Matrix6X dqd = data.centroidal_matrix;
+    Data d(model);
+    const MatrixX numeric_q = numericJacobian(s.q, [&](const VectorX& q) {
+      computeCentroidal(model, d, q, s.qd);
+      return Vector6(d.momentum);
+    });
+    const MatrixX numeric_qd = numericJacobian(s.qd, [&](const VectorX& qd) {
+      computeCentroidal(model, d, s.q, qd);
+      return Vector6(d.momentum);
+    });
+    ASSERT_LE(test::relativeError(dq, numeric_q), kTolerance) << "state " << i;
+    ASSERT_LE(test::relativeError(dqd, numeric_qd), kTolerance) << "state " << i;
+  }
+}
+
+TEST_F(Derivatives, CentroidalBiasIsTheMomentumRateAtZeroAcceleration) {
+  for (int i = 0; i < kStates; ++i) {
+    const auto s = test::randomState(model, rng);
+    computeCentroidalDerivatives(model, data, s.q, s.qd);
+    const Vector6 bias = data.centroidal_bias;
+    Data d(model);
+    // Along q(t) = q + t q̇ with q̇ constant, dh/dt = Ȧ q̇.
+    computeCentroidal(model, d, s.q + kStep * s.qd, s.qd);
+    const Vector6 hp = d.momentum;
+    computeCentroidal(model, d, s.q - kStep * s.qd, s.qd);
+    const Vector6 numeric = (hp - d.momentum) / (2.0 * kStep);
+    ASSERT_LE(test::relativeError(bias, numeric), kTolerance) << "state " << i;
+  }
+}
+
+TEST_F(Derivatives, FrameJacobians) {
+  for (int i = 0; i < kStates; ++i) {
+    const auto s = test::randomState(model, rng);
+    forwardKinematics(model, data, s.q);
+    for (const auto& ee : model.end_effectors) {
+      Matrix6X analytic(6, model.nq());
+      frameJacobian(model, data, ee.frame, analytic);
+      Matrix4X analytic_quat(4, model.nq());
+      frameQuaternionJacobian(model, data, ee.frame, analytic_quat);
+      const Eigen::Quaterniond q0 = frameQuaternion(data, ee.frame);
+      Data d(model);
+      const MatrixX numeric_position = numericJacobian(s.q, [&](const VectorX& q) {
+        forwardKinematics(model, d, q);
+        return Vector3(d.frame_pose[static_cast<size_t>(ee.frame)].translation());
+      });
+      const MatrixX numeric_quat = numericJacobian(s.q, [&](const VectorX& q) {
+        forwardKinematics(model, d, q);
+        Eigen::Quaterniond qt = frameQuaternion(d, ee.frame);
+        if (qt.dot(q0) < 0.0) qt.coeffs() *= -1.0;  // same hemisphere as the analytic one
+        return Eigen::Vector4d(qt.coeffs());
+      });
+      // Angular velocity from the rotation's change: ω dt = log(R(q + dq) R(q)^T).
+      MatrixX numeric_angular(3, model.nq());
+      for (int k = 0; k < model.nq(); ++k) {
+        VectorX qp = s.q, qm = s.q;
+        qp[k] += kStep;
+        qm[k] -= kStep;
+        forwardKinematics(model, d, qp);
+        const Matrix3 rp = d.frame_pose[static_cast<size_t>(ee.frame)].linear();
+        forwardKinematics(model, d, qm);
+        const Eigen::AngleAxisd delta(rp * d.frame_pose[static_cast<size_t>(ee.frame)].linear().transpose());
+        numeric_angular.col(k) = delta.axis() * delta.angle() / (2.0 * kStep);
+      }
+      ASSERT_LE(test::relativeError(analytic.topRows<3>(), numeric_position), kTolerance) << ee.name << " " << i;
+      ASSERT_LE(test::relativeError(analytic.bottomRows<3>(), numeric_angular), kTolerance) << ee.name << " " << i;
+      ASSERT_LE(test::relativeError(analytic_quat, numeric_quat), kTolerance) << ee.name << " " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace momentum
