@@ -2,13 +2,13 @@
 // DART's tree for the check: world -> TranslationalJoint2D (ball x, y at height r_b, carrying the
 // ball's mass) -> EulerJoint XYZ -> Link_Body and the arms as in the URDF. DART's tree has no
 // rolling spin, so its analytic terms are added to DART's side.
+#include <gtest/gtest.h>
+#include <urdf_parser/urdf_parser.h>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/EulerJoint.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 #include <dart/dynamics/TranslationalJoint2D.hpp>
 #include <dart/utils/urdf/DartLoader.hpp>
-#include <gtest/gtest.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/dynamics.hpp"
@@ -60,8 +60,10 @@ class DartCrossCheck : public ::testing::Test {
     index_.resize(static_cast<size_t>(model_.nq()));
     auto* xy = skel_->getJoint("ball_xy");
     auto* euler = skel_->getJoint("lean");
-    for (int i = 0; i < 2; ++i) index_[static_cast<size_t>(i)] = static_cast<int>(xy->getIndexInSkeleton(static_cast<size_t>(i)));
-    for (int i = 0; i < 3; ++i) index_[static_cast<size_t>(2 + i)] = static_cast<int>(euler->getIndexInSkeleton(static_cast<size_t>(i)));
+    for (int i = 0; i < 2; ++i)
+      index_[static_cast<size_t>(i)] = static_cast<int>(xy->getIndexInSkeleton(static_cast<size_t>(i)));
+    for (int i = 0; i < 3; ++i)
+      index_[static_cast<size_t>(2 + i)] = static_cast<int>(euler->getIndexInSkeleton(static_cast<size_t>(i)));
     for (int k = kBaseDofs; k < model_.nq(); ++k) {
       auto* joint = skel_->getJoint(model_.joints[static_cast<size_t>(k)].name);
       ASSERT_NE(joint, nullptr) << model_.joints[static_cast<size_t>(k)].name;
@@ -112,7 +114,8 @@ TEST_F(DartCrossCheck, MassAndCenterOfMass) {
     ASSERT_LE((data_.com - skel_->getCOM()).norm(), kTolerance) << i;
     const Eigen::MatrixXd dart_jcom = skel_->getCOMLinearJacobian();
     Matrix3X ours_in_dart_order(3, model_.nq());
-    for (int k = 0; k < model_.nq(); ++k) ours_in_dart_order.col(index_[static_cast<size_t>(k)]) = data_.com_jacobian.col(k);
+    for (int k = 0; k < model_.nq(); ++k)
+      ours_in_dart_order.col(index_[static_cast<size_t>(k)]) = data_.com_jacobian.col(k);
     ASSERT_LE(test::relativeError(ours_in_dart_order, dart_jcom), kTolerance) << i;
   }
 }
@@ -145,7 +148,8 @@ TEST_F(DartCrossCheck, MassMatrix) {
     MatrixX theirs(model_.nq(), model_.nq());
     const Eigen::MatrixXd m = skel_->getMassMatrix();
     for (int a = 0; a < model_.nq(); ++a) {
-      for (int b = 0; b < model_.nq(); ++b) theirs(a, b) = m(index_[static_cast<size_t>(a)], index_[static_cast<size_t>(b)]);
+      for (int b = 0; b < model_.nq(); ++b)
+        theirs(a, b) = m(index_[static_cast<size_t>(a)], index_[static_cast<size_t>(b)]);
     }
     theirs(kBallX, kBallX) += spin();
     theirs(kBallY, kBallY) += spin();

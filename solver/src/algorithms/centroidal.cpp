@@ -11,8 +11,7 @@ void accumulateSubtrees(const Model& model, Data& data) {
     const Body& b = model.bodies[static_cast<size_t>(k)];
     const Eigen::Isometry3d& pose = data.body_pose[static_cast<size_t>(k)];
     const Matrix3& rot = pose.linear();
-    data.body_inertia[static_cast<size_t>(k)] =
-        spatialInertia(b.mass, pose * b.com, rot * b.inertia * rot.transpose());
+    data.body_inertia[static_cast<size_t>(k)] = spatialInertia(b.mass, pose * b.com, rot * b.inertia * rot.transpose());
   }
   for (int k = model.nq() - 1; k >= 0; --k) {
     const auto ku = static_cast<size_t>(k);
@@ -67,8 +66,8 @@ void computeCentroidalDerivatives(const Model& model, Data& data, const Eigen::R
   for (int k = 0; k < model.nq(); ++k) {
     const auto ku = static_cast<size_t>(k);
     const Vector6& s = data.joint_motion[ku];
-    data.momentum_dq.col(k) = crossForce(s, data.subtree_momentum[ku]) -
-                              data.subtree_inertia[ku] * crossMotion(s, data.body_velocity[ku]);
+    data.momentum_dq.col(k) =
+        crossForce(s, data.subtree_momentum[ku]) - data.subtree_inertia[ku] * crossMotion(s, data.body_velocity[ku]);
   }
   // k_G = k_O - r x l  ⇒  d k_G = d k_O - r x d l + l x d r.
   const Vector3 l = data.momentum.head<3>();

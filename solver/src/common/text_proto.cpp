@@ -16,8 +16,7 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 class CollectingErrors : public google::protobuf::io::ErrorCollector {
  public:
-  void AddError(int line, google::protobuf::io::ColumnNumber column,
-                const std::string& message) override {
+  void AddError(int line, google::protobuf::io::ColumnNumber column, const std::string& message) override {
     if (first.empty()) {
       first = std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " + message;
     }
@@ -42,8 +41,7 @@ void writeFile(const std::string& path, const std::string& contents) {
   if (!out) throw FileFormatError("error writing '" + path + "'");
 }
 
-void parseTextMessage(const std::string& text, const std::string& source_name,
-                      google::protobuf::Message* message) {
+void parseTextMessage(const std::string& text, const std::string& source_name, google::protobuf::Message* message) {
   google::protobuf::TextFormat::Parser parser;
   CollectingErrors errors;
   parser.RecordErrorsTo(&errors);

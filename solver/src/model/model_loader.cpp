@@ -72,8 +72,8 @@ class TreeBuilder {
     const auto ball_link = urdf_.getLink(config_.ball_link());
     if (!ball_link) throw ModelError("ball_link '" + config_.ball_link() + "' is not a link of the URDF");
     if (!ball_link->parent_joint || ball_link->parent_joint->parent_link_name != body_link->name) {
-      throw ModelError("ball_link '" + config_.ball_link() + "' must be a child of body_link '" +
-                       config_.body_link() + "'");
+      throw ModelError("ball_link '" + config_.ball_link() + "' must be a child of body_link '" + config_.body_link() +
+                       "'");
     }
     if (!ball_link->child_links.empty()) {
       throw ModelError("ball_link '" + config_.ball_link() + "' must have no child links");
@@ -91,7 +91,8 @@ class TreeBuilder {
     for (int k = model_.nq() - 1; k >= 0; --k) {
       int end = k + 1;
       for (int c = k + 1; c < model_.nq(); ++c) {
-        if (model_.joints[static_cast<size_t>(c)].parent == k) end = std::max(end, model_.subtree_end[static_cast<size_t>(c)]);
+        if (model_.joints[static_cast<size_t>(c)].parent == k)
+          end = std::max(end, model_.subtree_end[static_cast<size_t>(c)]);
       }
       model_.subtree_end[static_cast<size_t>(k)] = end;
     }
@@ -181,7 +182,8 @@ class TreeBuilder {
         case urdf::Joint::CONTINUOUS:
         case urdf::Joint::PRISMATIC: {
           Vector3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
-          if (!axis.allFinite() || axis.norm() < 1e-9) throw ModelError("joint '" + joint.name + "': zero or invalid axis");
+          if (!axis.allFinite() || axis.norm() < 1e-9)
+            throw ModelError("joint '" + joint.name + "': zero or invalid axis");
           axis.normalize();
           const JointType type = joint.type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
           const int k = addJoint(joint.name, type, body, placement, axis, child->name);
@@ -190,7 +192,8 @@ class TreeBuilder {
           break;
         }
         default:
-          throw ModelError("joint '" + joint.name + "': only fixed, revolute, continuous and prismatic joints are "
+          throw ModelError("joint '" + joint.name +
+                           "': only fixed, revolute, continuous and prismatic joints are "
                            "supported below the body (floating/planar joints only for the ball)");
       }
     }

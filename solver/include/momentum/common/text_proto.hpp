@@ -21,8 +21,7 @@ void writeFile(const std::string& path, const std::string& contents);
 void readMessage(const std::string& path, google::protobuf::Message* message);
 void writeMessage(const std::string& path, const google::protobuf::Message& message);
 
-void parseTextMessage(const std::string& text, const std::string& source_name,
-                      google::protobuf::Message* message);
+void parseTextMessage(const std::string& text, const std::string& source_name, google::protobuf::Message* message);
 std::string toJson(const google::protobuf::Message& message);
 
 }  // namespace momentum

@@ -24,16 +24,16 @@ struct Data {
   // Centroidal quantities: momentum about the COM as [linear; angular].
   double mass = 0.0;
   Vector3 com = Vector3::Zero();
-  Matrix3X com_jacobian;        // d com / d q
+  Matrix3X com_jacobian;  // d com / d q
   Vector6 momentum = Vector6::Zero();
-  Matrix6X centroidal_matrix;   // A(q), momentum = A q̇
-  Matrix6X momentum_dq;         // d(A(q) q̇)/dq
+  Matrix6X centroidal_matrix;                 // A(q), momentum = A q̇
+  Matrix6X momentum_dq;                       // d(A(q) q̇)/dq
   Vector6 centroidal_bias = Vector6::Zero();  // Ȧ(q, q̇) q̇
 
   // Dynamics.
   std::vector<Vector6> body_acceleration;
   std::vector<Vector6> body_force;
-  VectorX tau;      // generalized forces from rnea
+  VectorX tau;  // generalized forces from rnea
   MatrixX mass_matrix;
 };
 

@@ -23,8 +23,8 @@ struct Joint {
 struct Body {
   std::string name;  // URDF link it came from ("" for the massless links of the base chain)
   double mass = 0.0;
-  Vector3 com = Vector3::Zero();          // in the body frame
-  Matrix3 inertia = Matrix3::Zero();      // about the COM, body-frame axes
+  Vector3 com = Vector3::Zero();      // in the body frame
+  Matrix3 inertia = Matrix3::Zero();  // about the COM, body-frame axes
 };
 
 // A named frame rigidly attached to a body (every URDF link becomes one).
@@ -40,10 +40,10 @@ struct EndEffector {
 };
 
 struct Limits {
-  VectorX q_lower, q_upper;      // rad or m
-  VectorX qd_max;                // symmetric, rad/s or m/s
-  VectorX qdd_max;               // symmetric, rad/s^2 or m/s^2
-  VectorX effort_max;            // generalized-force limits of the actuated coordinates (N or N m)
+  VectorX q_lower, q_upper;  // rad or m
+  VectorX qd_max;            // symmetric, rad/s or m/s
+  VectorX qdd_max;           // symmetric, rad/s^2 or m/s^2
+  VectorX effort_max;        // generalized-force limits of the actuated coordinates (N or N m)
 };
 
 // The five base coordinates come first: ball x, y (m); body Euler angles x, y, z (rad).
@@ -71,7 +71,7 @@ struct Model {
   double ball_inertia = 0.0;  // isotropic rotational inertia of the ball about its centre
   double gravity = 9.81;      // along -z
   double total_mass = 0.0;
-  int body_index = kYaw;      // the body whose pose the Euler angles describe
+  int body_index = kYaw;  // the body whose pose the Euler angles describe
 
   int nq() const { return static_cast<int>(joints.size()); }
   int nu() const { return nq() - 2; }  // the two lean angles are unactuated

@@ -60,8 +60,6 @@ inline Vector6 revoluteMotion(const Vector3& a, const Vector3& o) {
 }
 
 // Velocity of the point p of a body moving with the motion vector v.
-inline Vector3 pointVelocity(const Vector6& v, const Vector3& p) {
-  return v.head<3>() + v.tail<3>().cross(p);
-}
+inline Vector3 pointVelocity(const Vector6& v, const Vector3& p) { return v.head<3>() + v.tail<3>().cross(p); }
 
 }  // namespace momentum
