@@ -2,6 +2,9 @@
 set(MOMENTUM_PROTOS
   momentum/model_config.proto
   momentum/model_inspection.proto
+  momentum/geometry.proto
+  momentum/task.proto
+  momentum/plan.proto
 )
 add_library(momentum_proto STATIC ${MOMENTUM_PROTOS})
 protobuf_generate(TARGET momentum_proto LANGUAGE cpp

@@ -12,7 +12,9 @@ constexpr const char* kUsage =
     "usage: momentum <command> [options]\n"
     "commands:\n"
     "  model inspect [--model CONFIG] [--q 19 numbers] [--qd 19 numbers] [--json]\n"
-    "      the model at a state: joints, mass, COM, centroidal momentum, end-effector poses, limits\n";
+    "      the model at a state: joints, mass, COM, centroidal momentum, end-effector poses, limits\n"
+    "  plan TASK_FILE [-o PLAN(.json|.pbtxt|.pb)] [--model CONFIG] [--hessian exact|gauss-newton|limited-memory]\n"
+    "      solve a task in-process and print a one-line summary\n";
 
 }  // namespace
 
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
     if (args.size() >= 2 && args[0] == "model" && args[1] == "inspect") {
       return momentum::cli::modelInspect({args.begin() + 2, args.end()});
     }
+    if (args[0] == "plan") return momentum::cli::plan({args.begin() + 1, args.end()});
     std::cerr << "momentum: unknown command '" << args[0] << "'\n" << kUsage;
     return 2;
   } catch (const momentum::cli::UsageError& e) {

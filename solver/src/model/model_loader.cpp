@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <map>
 
+#include "momentum/algorithms/centroidal.hpp"
 #include "momentum/common/text_proto.hpp"
+
+#include <Eigen/LU>
 
 namespace momentum {
 namespace {
@@ -224,6 +227,22 @@ class TreeBuilder {
   std::string ball_name_;
 };
 
+// Solves the two lean angles so that the COM is above the contact point (a balanced rest pose).
+void balanceLean(const Model& model, VectorX& q) {
+  Data data(model);
+  const VectorX rest = VectorX::Zero(model.nq());
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    computeCentroidal(model, data, q, rest);
+    const Eigen::Vector2d offset = data.com.head<2>() - q.head<2>();
+    if (offset.norm() < 1e-12) return;
+    const Eigen::Matrix2d j = data.com_jacobian.block<2, 2>(0, kLeanX);
+    q.segment<2>(kLeanX) -= j.partialPivLu().solve(offset);
+  }
+  if (!(q.segment<2>(kLeanX).cwiseAbs().maxCoeff() < model.limits.q_upper[kLeanX])) {
+    throw ModelError("model config: the neutral pose cannot be balanced within the lean limits");
+  }
+}
+
 void positive(double v, const std::string& field) {
   if (!(v > 0.0) || !std::isfinite(v)) throw ModelError("model config: " + field + " must be a finite number > 0");
 }
@@ -298,6 +317,16 @@ Model buildModel(const config::ModelConfig& config, const std::string& urdf_xml)
     lim.qdd_max[k] = std::isfinite(r.velocity) ? 10.0 * r.velocity : kInfinity;
   }
   for (const auto& b : model.bodies) model.total_mass += b.mass;
+  model.neutral_pose = VectorX::Zero(n);
+  for (const auto& jv : config.neutral_pose()) {
+    const int k = model.jointIndex(jv.joint());
+    if (k < 0) throw ModelError("model config: neutral_pose names unknown joint '" + jv.joint() + "'");
+    if (!(jv.value() >= lim.q_lower[k] && jv.value() <= lim.q_upper[k])) {
+      throw ModelError("model config: neutral_pose of '" + jv.joint() + "' is outside its limits");
+    }
+    model.neutral_pose[k] = jv.value();
+  }
+  balanceLean(model, model.neutral_pose);
   return model;
 }
 

@@ -72,6 +72,7 @@ struct Model {
   double gravity = 9.81;      // along -z
   double total_mass = 0.0;
   int body_index = kYaw;  // the body whose pose the Euler angles describe
+  VectorX neutral_pose;   // upright at rest, arms in a comfortable pose
 
   int nq() const { return static_cast<int>(joints.size()); }
   int nu() const { return nq() - 2; }  // the two lean angles are unactuated

@@ -1,0 +1,33 @@
+#include "plan_summary.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace momentum::cli {
+
+std::string planSummary(const plan::Plan& plan) {
+  const auto& s = plan.statistics();
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(3);
+  out << plan.task_name() << ": " << plan::Status_Name(s.status());
+  if (s.status() == plan::INVALID_REQUEST) {
+    out << " (" << s.message() << ")";
+    return out.str();
+  }
+  out << " (" << s.ipopt_status() << "), " << s.iterations() << " iterations, " << s.wall_time() * 1e3 << " ms";
+  if (s.warm_started()) out << " warm";
+  for (const auto& e : plan.goal_errors().end_effectors()) {
+    out << ", " << e.name() << " error " << e.position_error() * 100 << " cm";
+    if (e.orientation_error() > 0) out << " / " << e.orientation_error() * 180 / M_PI << " deg";
+  }
+  const auto& g = plan.goal_errors();
+  if (g.base_position_error() > 0) out << ", base error " << g.base_position_error() * 100 << " cm";
+  out << ", ball travel " << g.ball_travel() << " m";
+  out.precision(2);
+  out << std::scientific << ", violation " << s.constraint_violation() << ", |h_N| " << g.final_momentum_norm()
+      << ", consistency " << s.dynamic_consistency() << " N m";
+  return out.str();
+}
+
+}  // namespace momentum::cli

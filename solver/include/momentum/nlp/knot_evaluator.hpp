@@ -1,0 +1,51 @@
+#pragma once
+// The model quantities of every knot for one iterate x, computed once per new x and shared by
+// the cost, constraint and derivative callbacks. Knots are independent, so they are split across
+// a persistent worker thread when there is more than one core.
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "momentum/model/data.hpp"
+#include "momentum/nlp/variable_layout.hpp"
+
+namespace momentum {
+
+struct KnotKinematics {
+  explicit KnotKinematics(const Model& model);
+  Data data;  // COM, Jcom, momentum, A(q), d(A q̇)/dq
+  std::vector<Matrix6X> end_effector_jacobian;
+  std::vector<Matrix4X> end_effector_quaternion_jacobian;
+  std::vector<Eigen::Quaterniond> end_effector_quaternion;
+};
+
+class KnotEvaluator {
+ public:
+  KnotEvaluator(const Model& model, int knots, int threads);
+  ~KnotEvaluator();
+  KnotEvaluator(const KnotEvaluator&) = delete;
+  KnotEvaluator& operator=(const KnotEvaluator&) = delete;
+
+  void evaluate(const VariableLayout& layout, const double* x);
+  const KnotKinematics& knot(int k) const { return knots_[static_cast<size_t>(k)]; }
+
+ private:
+  void evaluateRange(int begin, int end);
+  void workerLoop();
+
+  const Model& model_;
+  std::vector<KnotKinematics> knots_;
+  const VariableLayout* layout_ = nullptr;
+  const double* x_ = nullptr;
+
+  std::thread worker_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  int generation_ = 0;
+  bool worker_busy_ = false;
+  bool stop_ = false;
+  int split_ = 0;
+};
+
+}  // namespace momentum

@@ -1,0 +1,105 @@
+#pragma once
+// The trajectory optimization as an Ipopt TNLP: variables (variable_layout.hpp), cost (costs.hpp)
+// and constraints (constraints.hpp), with the structure of every derivative fixed per horizon so
+// that one instance is re-solved warm for task after task.
+#include <IpTNLP.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <vector>
+
+#include "momentum/nlp/constraints.hpp"
+#include "momentum/nlp/costs.hpp"
+#include "momentum/nlp/knot_evaluator.hpp"
+
+namespace momentum {
+
+struct NlpSolution {
+  std::vector<double> x, z_lower, z_upper, lambda;
+  double objective = 0.0;
+  Ipopt::SolverReturn status = Ipopt::INTERNAL_ERROR;
+  bool valid = false;
+};
+
+class TrajectoryNlp : public Ipopt::TNLP {
+ public:
+  TrajectoryNlp(const Model& model, int intervals, int threads);
+
+  // Sets goals, weights, dt and the initial state; the horizon must match.
+  void setProblem(const PlanningProblem& problem);
+  // The starting point of the next solve: cold (the initial state held still), or a previous
+  // solution shifted by `shift` knots with its multipliers.
+  void setColdStart();
+  void setWarmStart(const NlpSolution& previous, int shift);
+  void setCancelFlag(const std::atomic<bool>* cancel) { cancel_ = cancel; }
+
+  const NlpSolution& solution() const { return solution_; }
+  const VariableLayout& layout() const { return layout_; }
+  const PlanningProblem& problem() const { return problem_; }
+  double evaluationSeconds() const { return evaluation_seconds_; }
+  int iterations() const { return iterations_; }
+  double constraintViolation() const { return violation_; }
+  void resetCounters() {
+    evaluation_seconds_ = 0.0;
+    iterations_ = 0;
+  }
+
+  // Ipopt::TNLP
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override;
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
+                       Ipopt::Number* g_u) override;
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number* z_L,
+                          Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) override;
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) override;
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number* grad_f) override;
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) override;
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Index nele_jac,
+                  Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor, Ipopt::Index m,
+              const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess, Ipopt::Index* iRow,
+              Ipopt::Index* jCol, Ipopt::Number* values) override;
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
+                             Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
+                             Ipopt::Index ls_trials, const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_L,
+                         const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g, const Ipopt::Number* lambda,
+                         Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
+                         Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+
+ private:
+  void update(const double* x, bool new_x);
+  void buildHessianPattern();
+  // Second derivatives of the kinematic terms of knot k's Lagrangian, added to its Hessian block.
+  void addKinematicHessian(const double* x, const double* lambda, double obj_factor, int k, double* block);
+  void kinematicGradient(const double* lambda, double obj_factor, int k, const KnotKinematics& kk, double* grad);
+  int hessianSlot(int local_i, int local_j) const {
+    return hessian_slot_[static_cast<size_t>(local_i * layout_.perKnot() + local_j)];
+  }
+
+  const Model& model_;
+  VariableLayout layout_;
+  PlanningProblem problem_;
+  KnotEvaluator evaluator_;
+  TrajectoryCost cost_;
+  TrajectoryConstraints constraints_;
+
+  std::vector<int> hessian_slot_;                 // local (i, j), i >= j → slot within a knot's block, or −1
+  std::vector<int> hessian_rows_, hessian_cols_;  // local
+  int hessian_per_knot_ = 0;
+
+  KnotKinematics scratch_;
+  std::vector<double> fd_q_, fd_plus_, fd_minus_;
+  MatrixX fd_hessian_;  // 2 nq × nq: rows (q, q̇), columns q
+  std::vector<double> start_x_, start_z_lower_, start_z_upper_, start_lambda_;
+  bool start_has_multipliers_ = false;
+  NlpSolution solution_;
+  const std::atomic<bool>* cancel_ = nullptr;
+  double evaluation_seconds_ = 0.0;
+  int iterations_ = 0;
+  double violation_ = 0.0;
+};
+
+}  // namespace momentum

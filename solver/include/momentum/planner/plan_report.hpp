@@ -1,0 +1,18 @@
+#pragma once
+// Builds the plan message from an NLP solution: every knot's variables, end-effector poses,
+// goal errors, the actuator inputs from full inverse dynamics and the dynamic-consistency figure.
+#include "momentum/model/model.hpp"
+#include "momentum/nlp/problem.hpp"
+#include "momentum/nlp/variable_layout.hpp"
+#include "momentum/plan.pb.h"
+
+namespace momentum {
+
+void fillPlan(const Model& model, const PlanningProblem& problem, const VariableLayout& layout, const double* x,
+              plan::Plan* out);
+
+// Max over knots 1..N of |[dk_c/dt + ċ × l − (r − c) × m g]_xy| for the full model's angular
+// momentum k_c about the contact point c, with the plan's backward differences (N m).
+double dynamicConsistency(const Model& model, const VariableLayout& layout, const double* x, double dt);
+
+}  // namespace momentum

@@ -1,0 +1,38 @@
+#pragma once
+// Plans whole-body trajectories for one model. A Planner keeps its Ipopt application, the NLP
+// (with its derivative structure) for the last horizon and the last primal-dual solution, so a
+// new task with the same horizon starts warm. One Planner per thread.
+#include <IpIpoptApplication.hpp>
+
+#include <atomic>
+#include <memory>
+
+#include "momentum/model/model.hpp"
+#include "momentum/nlp/trajectory_nlp.hpp"
+#include "momentum/plan.pb.h"
+#include "momentum/task.pb.h"
+
+namespace momentum {
+
+class Planner {
+ public:
+  // threads: knot evaluation threads (1 or 2 pay on this class of machine).
+  explicit Planner(const Model& model, int threads = 2);
+
+  // Never throws for a bad task or a solver failure: the plan's statistics carry the status.
+  plan::Plan plan(const task::Task& task, const std::atomic<bool>* cancel = nullptr);
+  plan::Plan plan(const PlanningProblem& problem, const std::atomic<bool>* cancel = nullptr);
+
+  const Model& model() const { return model_; }
+
+ private:
+  int warmStartShift(const PlanningProblem& problem) const;
+
+  const Model& model_;
+  int threads_;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  Ipopt::SmartPtr<TrajectoryNlp> nlp_;
+  NlpSolution last_;
+};
+
+}  // namespace momentum

@@ -1,0 +1,85 @@
+#include "momentum/nlp/knot_evaluator.hpp"
+
+#include "momentum/algorithms/centroidal.hpp"
+#include "momentum/algorithms/kinematics.hpp"
+
+namespace momentum {
+
+KnotKinematics::KnotKinematics(const Model& model)
+    : data(model),
+      end_effector_jacobian(model.end_effectors.size(), Matrix6X::Zero(6, model.nq())),
+      end_effector_quaternion_jacobian(model.end_effectors.size(), Matrix4X::Zero(4, model.nq())),
+      end_effector_quaternion(model.end_effectors.size(), Eigen::Quaterniond::Identity()) {}
+
+KnotEvaluator::KnotEvaluator(const Model& model, int knots, int threads)
+    : model_(model), knots_(static_cast<size_t>(knots), KnotKinematics(model)) {
+  if (threads > 1 && knots > 1) {
+    split_ = knots / 2;
+    worker_ = std::thread([this] { workerLoop(); });
+  }
+}
+
+KnotEvaluator::~KnotEvaluator() {
+  if (worker_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_one();
+    worker_.join();
+  }
+}
+
+void KnotEvaluator::evaluateRange(int begin, int end) {
+  const VariableLayout& layout = *layout_;
+  const int nq = layout.nq();
+  for (int k = begin; k < end; ++k) {
+    KnotKinematics& kk = knots_[static_cast<size_t>(k)];
+    const Eigen::Map<const VectorX> q(x_ + layout.q(k), nq);
+    const Eigen::Map<const VectorX> qd(x_ + layout.qd(k), nq);
+    computeCentroidalDerivatives(model_, kk.data, q, qd);
+    for (size_t e = 0; e < model_.end_effectors.size(); ++e) {
+      const int frame = model_.end_effectors[e].frame;
+      frameJacobian(model_, kk.data, frame, kk.end_effector_jacobian[e]);
+      frameQuaternionJacobian(model_, kk.data, frame, kk.end_effector_quaternion_jacobian[e]);
+      kk.end_effector_quaternion[e] = frameQuaternion(kk.data, frame);
+    }
+  }
+}
+
+void KnotEvaluator::evaluate(const VariableLayout& layout, const double* x) {
+  layout_ = &layout;
+  x_ = x;
+  const int n = static_cast<int>(knots_.size());
+  if (!worker_.joinable()) {
+    evaluateRange(0, n);
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    worker_busy_ = true;
+    ++generation_;
+  }
+  wake_.notify_one();
+  evaluateRange(split_, n);
+  std::unique_lock<std::mutex> lock(mutex_);
+  done_.wait(lock, [this] { return !worker_busy_; });
+}
+
+void KnotEvaluator::workerLoop() {
+  int seen = 0;
+  for (;;) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+    if (stop_) return;
+    seen = generation_;
+    lock.unlock();
+    evaluateRange(0, split_);
+    lock.lock();
+    worker_busy_ = false;
+    lock.unlock();
+    done_.notify_one();
+  }
+}
+
+}  // namespace momentum

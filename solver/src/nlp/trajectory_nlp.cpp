@@ -1,0 +1,353 @@
+#include "momentum/nlp/trajectory_nlp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "momentum/algorithms/centroidal.hpp"
+#include "momentum/algorithms/kinematics.hpp"
+
+namespace momentum {
+namespace {
+
+constexpr double kIpoptInfinity = 2e19;
+
+double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallback; }
+
+class Stopwatch {
+ public:
+  explicit Stopwatch(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~Stopwatch() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  Stopwatch(const Stopwatch&) = delete;
+  Stopwatch& operator=(const Stopwatch&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+TrajectoryNlp::TrajectoryNlp(const Model& model, int intervals, int threads)
+    : model_(model),
+      layout_(model.nq(), intervals + 1),
+      evaluator_(model, intervals + 1, threads),
+      cost_(model, layout_, PlanningProblem{}),
+      constraints_(model, layout_),
+      scratch_(model) {
+  buildHessianPattern();
+  fd_q_.assign(static_cast<size_t>(model.nq()), 0.0);
+  fd_plus_.assign(static_cast<size_t>(2 * model.nq()), 0.0);
+  fd_minus_.assign(static_cast<size_t>(2 * model.nq()), 0.0);
+  fd_hessian_ = MatrixX::Zero(2 * model.nq(), model.nq());
+  start_x_.assign(static_cast<size_t>(layout_.size()), 0.0);
+  start_z_lower_.assign(static_cast<size_t>(layout_.size()), 0.0);
+  start_z_upper_.assign(static_cast<size_t>(layout_.size()), 0.0);
+  start_lambda_.assign(static_cast<size_t>(constraints_.size()), 0.0);
+}
+
+void TrajectoryNlp::buildHessianPattern() {
+  // The same pattern in every knot (the collocation rows are linear, so knots do not couple):
+  // all pairs of q (end-effector terms), the diagonals of q̈ and ḣ, the COM-over-contact block and
+  // the contact-moment and friction entries.
+  const int n = layout_.perKnot();
+  hessian_slot_.assign(static_cast<size_t>(n * n), -1);
+  auto add = [&](int i, int j) {
+    if (i < j) std::swap(i, j);
+    int& slot = hessian_slot_[static_cast<size_t>(i * n + j)];
+    if (slot < 0) {
+      slot = hessian_per_knot_++;
+      hessian_rows_.push_back(i);
+      hessian_cols_.push_back(j);
+    }
+  };
+  const int q = layout_.q(0), qdd = layout_.qdd(0), r = layout_.com(0), f = layout_.force(0),
+            hd = layout_.momentumRate(0);
+  for (int i = 0; i < layout_.nq(); ++i) {
+    for (int j = 0; j <= i; ++j) add(q + i, q + j);
+    for (int j = 0; j < layout_.nq(); ++j) add(layout_.qd(0) + i, q + j);  // d²(A(q) q̇)/dq̇ dq
+    add(qdd + i, qdd + i);
+  }
+  for (int i = 0; i < 6; ++i) add(hd + i, hd + i);
+  const int com_block[] = {r, r + 1, q + kBallX, q + kBallY};
+  for (int a : com_block) {
+    for (int b : com_block) add(a, b);
+  }
+  for (int j = 0; j < 3; ++j) {
+    add(f + j, q + kBallX);
+    add(f + j, q + kBallY);
+    for (int i = 0; i < 3; ++i) add(f + j, r + i);
+    add(f + j, f + j);
+  }
+}
+
+void TrajectoryNlp::setProblem(const PlanningProblem& problem) {
+  problem_ = problem;
+  cost_.setProblem(problem);
+  constraints_.setProblem(problem);
+}
+
+void TrajectoryNlp::setColdStart() {
+  Data data(model_);
+  computeCentroidal(model_, data, problem_.q0, problem_.qd0);
+  const int nq = layout_.nq();
+  for (int k = 0; k < layout_.knots(); ++k) {
+    double* xk = start_x_.data() + layout_.knot(k);
+    std::fill(xk, xk + layout_.perKnot(), 0.0);
+    Eigen::Map<VectorX>(start_x_.data() + layout_.q(k), nq) = problem_.q0;
+    Eigen::Map<Vector3>(start_x_.data() + layout_.com(k)) = data.com;
+    start_x_[static_cast<size_t>(layout_.force(k) + 2)] = model_.total_mass * model_.gravity;
+  }
+  Eigen::Map<VectorX>(start_x_.data() + layout_.qd(0), nq) = problem_.qd0;
+  Eigen::Map<VectorX>(start_x_.data() + layout_.qdd(0), nq) = problem_.qdd0;
+  Eigen::Map<Vector3>(start_x_.data() + layout_.comVelocity(0)) = data.momentum.head<3>() / model_.total_mass;
+  Eigen::Map<Vector6>(start_x_.data() + layout_.momentum(0)) = data.momentum;
+  start_has_multipliers_ = false;
+}
+
+void TrajectoryNlp::setWarmStart(const NlpSolution& previous, int shift) {
+  const int n = layout_.knots();
+  const int per = layout_.perKnot();
+  for (int k = 0; k < n; ++k) {
+    const int from = std::min(k + shift, n - 1);
+    const auto src = static_cast<size_t>(layout_.knot(from));
+    const auto dst = static_cast<size_t>(layout_.knot(k));
+    std::copy_n(previous.x.begin() + static_cast<long>(src), per, start_x_.begin() + static_cast<long>(dst));
+    std::copy_n(previous.z_lower.begin() + static_cast<long>(src), per,
+                start_z_lower_.begin() + static_cast<long>(dst));
+    std::copy_n(previous.z_upper.begin() + static_cast<long>(src), per,
+                start_z_upper_.begin() + static_cast<long>(dst));
+    const int rows = TrajectoryConstraints::kKnotRows;
+    std::copy_n(previous.lambda.begin() + constraints_.knotRow(from), rows,
+                start_lambda_.begin() + constraints_.knotRow(k));
+    if (k >= 1) {
+      const int interval_from = std::max(1, from);
+      const int base = constraints_.knotRow(n);
+      const int ir = constraints_.intervalRows();
+      std::copy_n(previous.lambda.begin() + base + (interval_from - 1) * ir, ir,
+                  start_lambda_.begin() + base + (k - 1) * ir);
+    }
+  }
+  start_has_multipliers_ = true;
+}
+
+bool TrajectoryNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
+                                 IndexStyleEnum& index_style) {
+  n = layout_.size();
+  m = constraints_.size();
+  nnz_jac_g = constraints_.nonZeros();
+  nnz_h_lag = hessian_per_knot_ * layout_.knots();
+  index_style = C_STYLE;
+  return true;
+}
+
+bool TrajectoryNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index,
+                                    Ipopt::Number* g_l, Ipopt::Number* g_u) {
+  const int nq = layout_.nq();
+  const Limits& lim = model_.limits;
+  std::fill(x_l, x_l + layout_.size(), -kIpoptInfinity);
+  std::fill(x_u, x_u + layout_.size(), kIpoptInfinity);
+  for (int k = 0; k < layout_.knots(); ++k) {
+    for (int j = 0; j < nq; ++j) {
+      x_l[layout_.q(k) + j] = finiteOr(lim.q_lower[j], -kIpoptInfinity);
+      x_u[layout_.q(k) + j] = finiteOr(lim.q_upper[j], kIpoptInfinity);
+      x_l[layout_.qd(k) + j] = finiteOr(-lim.qd_max[j], -kIpoptInfinity);
+      x_u[layout_.qd(k) + j] = finiteOr(lim.qd_max[j], kIpoptInfinity);
+      x_l[layout_.qdd(k) + j] = finiteOr(-lim.qdd_max[j], -kIpoptInfinity);
+      x_u[layout_.qdd(k) + j] = finiteOr(lim.qdd_max[j], kIpoptInfinity);
+    }
+    x_l[layout_.force(k) + 2] = 0.0;  // unilateral contact
+  }
+  // (21) initial state, including the COM velocity it implies.
+  Data data(model_);
+  computeCentroidal(model_, data, problem_.q0, problem_.qd0);
+  for (int j = 0; j < nq; ++j) {
+    x_l[layout_.q(0) + j] = x_u[layout_.q(0) + j] = problem_.q0[j];
+    x_l[layout_.qd(0) + j] = x_u[layout_.qd(0) + j] = problem_.qd0[j];
+    x_l[layout_.qdd(0) + j] = x_u[layout_.qdd(0) + j] = problem_.qdd0[j];
+  }
+  for (int j = 0; j < 3; ++j) {
+    x_l[layout_.comVelocity(0) + j] = x_u[layout_.comVelocity(0) + j] = data.momentum[j] / model_.total_mass;
+  }
+  // (22) balanced at the end.
+  const int last = layout_.knots() - 1;
+  for (int j = 0; j < 6; ++j) {
+    x_l[layout_.momentum(last) + j] = x_u[layout_.momentum(last) + j] = 0.0;
+    x_l[layout_.momentumRate(last) + j] = x_u[layout_.momentumRate(last) + j] = 0.0;
+  }
+  constraints_.bounds(g_l, g_u);
+  return true;
+}
+
+bool TrajectoryNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number* z_L,
+                                       Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) {
+  if (init_x) std::copy_n(start_x_.begin(), n, x);
+  if (init_z) {
+    if (!start_has_multipliers_) return false;
+    std::copy_n(start_z_lower_.begin(), n, z_L);
+    std::copy_n(start_z_upper_.begin(), n, z_U);
+  }
+  if (init_lambda) {
+    if (start_has_multipliers_) {
+      std::copy_n(start_lambda_.begin(), m, lambda);
+    } else {
+      std::fill(lambda, lambda + m, 0.0);
+    }
+  }
+  return true;
+}
+
+void TrajectoryNlp::update(const double* x, bool new_x) {
+  if (new_x) evaluator_.evaluate(layout_, x);
+}
+
+bool TrajectoryNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) {
+  Stopwatch watch(evaluation_seconds_);
+  update(x, new_x);
+  obj_value = cost_.value(x, evaluator_);
+  return std::isfinite(obj_value);
+}
+
+bool TrajectoryNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number* grad_f) {
+  Stopwatch watch(evaluation_seconds_);
+  update(x, new_x);
+  cost_.gradient(x, evaluator_, grad_f);
+  return true;
+}
+
+bool TrajectoryNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index, Ipopt::Number* g) {
+  Stopwatch watch(evaluation_seconds_);
+  update(x, new_x);
+  constraints_.values(x, evaluator_, g);
+  return true;
+}
+
+bool TrajectoryNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index, Ipopt::Index,
+                               Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
+  Stopwatch watch(evaluation_seconds_);
+  if (values == nullptr) {
+    constraints_.jacobianStructure(iRow, jCol);
+    return true;
+  }
+  update(x, new_x);
+  constraints_.jacobianValues(x, evaluator_, values);
+  return true;
+}
+
+bool TrajectoryNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor, Ipopt::Index,
+                           const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                           Ipopt::Number* values) {
+  Stopwatch watch(evaluation_seconds_);
+  if (values == nullptr) {
+    for (int k = 0; k < layout_.knots(); ++k) {
+      const int base = layout_.knot(k);
+      for (int s = 0; s < hessian_per_knot_; ++s) {
+        iRow[k * hessian_per_knot_ + s] = base + hessian_rows_[static_cast<size_t>(s)];
+        jCol[k * hessian_per_knot_ + s] = base + hessian_cols_[static_cast<size_t>(s)];
+      }
+    }
+    return true;
+  }
+  update(x, new_x);
+  std::fill(values, values + hessian_per_knot_ * layout_.knots(), 0.0);
+  for (int k = 0; k < layout_.knots(); ++k) {
+    double* block = values + k * hessian_per_knot_;
+    const int base = layout_.knot(k);
+    const bool exact = problem_.hessian == HessianMode::kExact;
+    cost_.addGaussNewton(x, evaluator_, k, obj_factor, !exact,
+                         [&](int i, int j, double v) { block[hessianSlot(i, j)] += v; });
+    if (exact && lambda != nullptr) addKinematicHessian(x, lambda, obj_factor, k, block);
+    if (lambda != nullptr) {
+      constraints_.addHessian(x, lambda, k, [&](int i, int j, double v) {
+        block[hessianSlot(std::max(i, j) - base, std::min(i, j) - base)] += v;
+      });
+    }
+  }
+  return true;
+}
+
+void TrajectoryNlp::kinematicGradient(const double* lambda, double obj_factor, int k, const KnotKinematics& kk,
+                                      double* grad) {
+  // ∇ over (q, q̇) of −λ_kᵀ A_k(q) q̇ − λ_rᵀ com(q) + σ · end-effector cost (rows (11) angular, (17)).
+  const int nq = layout_.nq();
+  const double* lk = lambda + constraints_.knotRow(k) + 12;
+  const double* lr = lambda + constraints_.knotRow(k) + 15;
+  for (int j = 0; j < nq; ++j) {
+    double gq = 0.0, gqd = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      gq -= lk[i] * kk.data.momentum_dq(3 + i, j) + lr[i] * kk.data.com_jacobian(i, j);
+      gqd -= lk[i] * kk.data.centroidal_matrix(3 + i, j);
+    }
+    grad[j] = gq;
+    grad[nq + j] = gqd;
+  }
+  cost_.addKinematicGradient(kk, obj_factor, grad);
+}
+
+void TrajectoryNlp::addKinematicHessian(const double* x, const double* lambda, double obj_factor, int k,
+                                        double* block) {
+  // Central differences along each q_j of the analytic gradient; the gradient is linear in q̇,
+  // so the q̇-q̇ block is zero and one sweep over q gives the q-q and q̇-q blocks.
+  const int nq = layout_.nq();
+  constexpr double kStep = 1e-5;
+  const Eigen::Map<const VectorX> qd(x + layout_.qd(k), nq);
+  Eigen::Map<VectorX> q(fd_q_.data(), nq);
+  q = Eigen::Map<const VectorX>(x + layout_.q(k), nq);
+  for (int j = 0; j < nq; ++j) {
+    const double q0 = q[j];
+    for (int side = 0; side < 2; ++side) {
+      q[j] = q0 + (side == 0 ? kStep : -kStep);
+      computeCentroidalDerivatives(model_, scratch_.data, q, qd);
+      for (size_t e = 0; e < model_.end_effectors.size(); ++e) {
+        const int frame = model_.end_effectors[e].frame;
+        frameJacobian(model_, scratch_.data, frame, scratch_.end_effector_jacobian[e]);
+        frameQuaternionJacobian(model_, scratch_.data, frame, scratch_.end_effector_quaternion_jacobian[e]);
+        scratch_.end_effector_quaternion[e] = frameQuaternion(scratch_.data, frame);
+      }
+      kinematicGradient(lambda, obj_factor, k, scratch_, side == 0 ? fd_plus_.data() : fd_minus_.data());
+    }
+    q[j] = q0;
+    for (int i = 0; i < 2 * nq; ++i) {
+      fd_hessian_(i, j) = (fd_plus_[static_cast<size_t>(i)] - fd_minus_[static_cast<size_t>(i)]) / (2.0 * kStep);
+    }
+  }
+  const int q_local = layout_.q(0), qd_local = layout_.qd(0);
+  for (int i = 0; i < nq; ++i) {
+    for (int j = 0; j <= i; ++j) {
+      block[hessianSlot(q_local + i, q_local + j)] += 0.5 * (fd_hessian_(i, j) + fd_hessian_(j, i));
+    }
+    for (int j = 0; j < nq; ++j) block[hessianSlot(qd_local + i, q_local + j)] += fd_hessian_(nq + i, j);
+  }
+}
+
+bool TrajectoryNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number,
+                                          Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                          Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                                          Ipopt::IpoptCalculatedQuantities*) {
+  iterations_ = iter;
+  return cancel_ == nullptr || !cancel_->load(std::memory_order_relaxed);
+}
+
+void TrajectoryNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
+                                      const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
+                                      const Ipopt::Number* g, const Ipopt::Number* lambda, Ipopt::Number obj_value,
+                                      const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+  solution_.x.assign(x, x + n);
+  solution_.z_lower.assign(z_L, z_L + n);
+  solution_.z_upper.assign(z_U, z_U + n);
+  solution_.lambda.assign(lambda, lambda + m);
+  solution_.objective = obj_value;
+  solution_.status = status;
+  solution_.valid = true;
+  std::vector<double> g_l(static_cast<size_t>(m)), g_u(static_cast<size_t>(m)), x_l(static_cast<size_t>(n)),
+      x_u(static_cast<size_t>(n));
+  get_bounds_info(n, x_l.data(), x_u.data(), m, g_l.data(), g_u.data());
+  violation_ = 0.0;
+  for (int i = 0; i < m; ++i) {
+    violation_ = std::max({violation_, g_l[static_cast<size_t>(i)] - g[i], g[i] - g_u[static_cast<size_t>(i)]});
+  }
+  for (int i = 0; i < n; ++i) {
+    violation_ = std::max({violation_, x_l[static_cast<size_t>(i)] - x[i], x[i] - x_u[static_cast<size_t>(i)]});
+  }
+}
+
+}  // namespace momentum

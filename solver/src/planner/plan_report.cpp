@@ -1,0 +1,138 @@
+#include "momentum/planner/plan_report.hpp"
+
+#include <Eigen/QR>
+
+#include "momentum/algorithms/centroidal.hpp"
+#include "momentum/algorithms/dynamics.hpp"
+#include "momentum/algorithms/kinematics.hpp"
+
+namespace momentum {
+namespace {
+
+void setVec3(geometry::Vec3* out, const Vector3& v) {
+  out->set_x(v.x());
+  out->set_y(v.y());
+  out->set_z(v.z());
+}
+
+Eigen::Map<const VectorX> segment(const double* x, int start, int n) { return {x + start, n}; }
+
+double orientationError(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) { return a.angularDistance(b); }
+
+}  // namespace
+
+double dynamicConsistency(const Model& model, const VariableLayout& layout, const double* x, double dt) {
+  Data data(model);
+  const int nq = model.nq();
+  const double m = model.total_mass;
+  auto angularAboutContact = [&](int k, Vector3& contact) {
+    computeCentroidal(model, data, segment(x, layout.q(k), nq), segment(x, layout.qd(k), nq));
+    contact = Vector3(x[layout.q(k) + kBallX], x[layout.q(k) + kBallY], 0.0);
+    return Vector3(data.momentum.tail<3>() + (data.com - contact).cross(Vector3(data.momentum.head<3>())));
+  };
+  Vector3 c_prev;
+  Vector3 k_prev = angularAboutContact(0, c_prev);
+  double worst = 0.0;
+  for (int k = 1; k < layout.knots(); ++k) {
+    Vector3 c;
+    const Vector3 kc = angularAboutContact(k, c);
+    const Vector3 l = data.momentum.head<3>();
+    const Vector3 c_dot(x[layout.qd(k) + kBallX], x[layout.qd(k) + kBallY], 0.0);
+    const Vector3 residual =
+        (kc - k_prev) / dt + c_dot.cross(l) - (data.com - c).cross(Vector3(0, 0, -m * model.gravity));
+    worst = std::max(worst, residual.head<2>().cwiseAbs().maxCoeff());
+    k_prev = kc;
+  }
+  return worst;
+}
+
+void fillPlan(const Model& model, const PlanningProblem& problem, const VariableLayout& layout, const double* x,
+              plan::Plan* out) {
+  const int nq = model.nq();
+  out->set_task_name(problem.name);
+  out->clear_joint_names();
+  for (const auto& name : model.jointNames()) out->add_joint_names(name);
+  out->clear_end_effector_names();
+  for (const auto& ee : model.end_effectors) out->add_end_effector_names(ee.name);
+  out->set_dt(problem.dt);
+  out->clear_knots();
+
+  Data data(model);
+  MatrixX s(nq, model.nu());
+  double worst_ratio = 0.0;
+  int worst_input = 0, worst_knot = 0;
+  for (int k = 0; k < layout.knots(); ++k) {
+    auto* knot = out->add_knots();
+    knot->set_t(k * problem.dt);
+    const auto q = segment(x, layout.q(k), nq), qd = segment(x, layout.qd(k), nq), qdd = segment(x, layout.qdd(k), nq);
+    for (int j = 0; j < nq; ++j) {
+      knot->add_q(q[j]);
+      knot->add_qd(qd[j]);
+      knot->add_qdd(qdd[j]);
+    }
+    setVec3(knot->mutable_com(), Eigen::Map<const Vector3>(x + layout.com(k)));
+    setVec3(knot->mutable_com_velocity(), Eigen::Map<const Vector3>(x + layout.comVelocity(k)));
+    setVec3(knot->mutable_com_acceleration(), Eigen::Map<const Vector3>(x + layout.comAcceleration(k)));
+    setVec3(knot->mutable_contact_force(), Eigen::Map<const Vector3>(x + layout.force(k)));
+    knot->set_contact_torque_z(x[layout.torqueZ(k)]);
+    setVec3(knot->mutable_momentum()->mutable_linear(), Eigen::Map<const Vector3>(x + layout.momentum(k)));
+    setVec3(knot->mutable_momentum()->mutable_angular(), Eigen::Map<const Vector3>(x + layout.momentum(k) + 3));
+    setVec3(knot->mutable_momentum_rate()->mutable_linear(), Eigen::Map<const Vector3>(x + layout.momentumRate(k)));
+    setVec3(knot->mutable_momentum_rate()->mutable_angular(),
+            Eigen::Map<const Vector3>(x + layout.momentumRate(k) + 3));
+    forwardKinematics(model, data, q);
+    for (const auto& ee : model.end_effectors) {
+      auto* pose = knot->add_end_effectors();
+      setVec3(pose->mutable_position(), data.frame_pose[static_cast<size_t>(ee.frame)].translation());
+      const Eigen::Quaterniond qt = frameQuaternion(data, ee.frame);
+      pose->mutable_orientation()->set_x(qt.x());
+      pose->mutable_orientation()->set_y(qt.y());
+      pose->mutable_orientation()->set_z(qt.z());
+      pose->mutable_orientation()->set_w(qt.w());
+    }
+    // Actuator inputs: the least-squares u with S(q) u = M q̈ + C q̇ + G (the lean rows, which
+    // no input drives directly, carry the plan's dynamic inconsistency).
+    rnea(model, data, q, qd, qdd);
+    actuationMatrix(model, q, s);
+    const VectorX u = s.colPivHouseholderQr().solve(data.tau);
+    for (int i = 0; i < u.size(); ++i) {
+      knot->add_actuator_inputs(u[i]);
+      const int coordinate = i < kBaseInputs ? (i < 2 ? i : kYaw) : i + 2;
+      const double ratio = std::abs(u[i]) / model.limits.effort_max[coordinate];
+      if (ratio > worst_ratio) {
+        worst_ratio = ratio;
+        worst_input = coordinate;
+        worst_knot = k;
+      }
+    }
+  }
+  out->mutable_actuator_check()->set_max_ratio(worst_ratio);
+  out->mutable_actuator_check()->set_worst_input(model.joints[static_cast<size_t>(worst_input)].name);
+  out->mutable_actuator_check()->set_worst_knot(worst_knot);
+
+  const int last = layout.knots() - 1;
+  auto* errors = out->mutable_goal_errors();
+  errors->clear_end_effectors();
+  forwardKinematics(model, data, segment(x, layout.q(last), nq));
+  for (const auto& o : problem.end_effectors) {
+    const auto& ee = model.end_effectors[static_cast<size_t>(o.end_effector)];
+    auto* e = errors->add_end_effectors();
+    e->set_name(ee.name);
+    e->set_position_error((data.frame_pose[static_cast<size_t>(ee.frame)].translation() - o.position).norm());
+    e->set_orientation_error(o.orientation ? orientationError(frameQuaternion(data, ee.frame), *o.orientation) : 0.0);
+  }
+  const Eigen::Vector2d ball_end(x[layout.q(last) + kBallX], x[layout.q(last) + kBallY]);
+  const Eigen::Vector2d ball_start(x[layout.q(0) + kBallX], x[layout.q(0) + kBallY]);
+  if (problem.base_weight.maxCoeff() > 0.0) errors->set_base_position_error((ball_end - problem.base_goal).norm());
+  errors->set_final_com_offset((Eigen::Vector2d(x[layout.com(last)], x[layout.com(last) + 1]) - ball_end).norm());
+  // The full model's momentum A(q) q̇ at the last two knots, not the (bounded) h variables.
+  computeCentroidal(model, data, segment(x, layout.q(last - 1), nq), segment(x, layout.qd(last - 1), nq));
+  const Vector6 h_before = data.momentum;
+  computeCentroidal(model, data, segment(x, layout.q(last), nq), segment(x, layout.qd(last), nq));
+  errors->set_final_momentum_norm(data.momentum.norm());
+  errors->set_final_momentum_rate_norm(((data.momentum - h_before) / problem.dt).norm());
+  errors->set_ball_travel((ball_end - ball_start).norm());
+  out->mutable_statistics()->set_dynamic_consistency(dynamicConsistency(model, layout, x, problem.dt));
+}
+
+}  // namespace momentum

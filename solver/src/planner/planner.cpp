@@ -1,0 +1,192 @@
+#include "momentum/planner/planner.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+
+#include "momentum/planner/plan_report.hpp"
+#include "momentum/planner/task_validation.hpp"
+
+namespace momentum {
+namespace {
+
+plan::Status statusOf(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded:
+    case Ipopt::Solved_To_Acceptable_Level:
+      return plan::OK;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return plan::TIMEOUT;
+    case Ipopt::User_Requested_Stop:
+      return plan::CANCELLED;
+    case Ipopt::Infeasible_Problem_Detected:
+      return plan::INFEASIBLE;
+    default:
+      return plan::INTERNAL_ERROR;
+  }
+}
+
+const char* ipoptStatusName(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    case Ipopt::Internal_Error:
+      return "Internal_Error";
+  }
+  return "Unknown";
+}
+
+double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+}  // namespace
+
+Planner::Planner(const Model& model, int threads) : model_(model), threads_(threads) {
+  app_ = IpoptApplicationFactory();
+  const char* print = std::getenv("MOMENTUM_IPOPT_PRINT_LEVEL");  // for diagnosing solves
+  app_->Options()->SetIntegerValue("print_level", print ? std::atoi(print) : 0);
+  app_->Options()->SetStringValue("sb", "yes");  // no banner
+  app_->Options()->SetStringValue("linear_solver", "mumps");
+  app_->Options()->SetStringValue("mu_strategy", "adaptive");
+  app_->Initialize();
+}
+
+int Planner::warmStartShift(const PlanningProblem& problem) const {
+  // The knot of the previous plan the new initial state sits on (re-planning along a plan).
+  const VariableLayout& layout = nlp_->layout();
+  const int nq = model_.nq();
+  int best = 0;
+  double best_distance = 1e-6;
+  for (int k = 0; k < layout.knots(); ++k) {
+    const double d = (Eigen::Map<const VectorX>(last_.x.data() + layout.q(k), nq) - problem.q0).norm() +
+                     (Eigen::Map<const VectorX>(last_.x.data() + layout.qd(k), nq) - problem.qd0).norm();
+    if (d < best_distance) {
+      best_distance = d;
+      best = k;
+    }
+  }
+  return best;
+}
+
+plan::Plan Planner::plan(const task::Task& task, const std::atomic<bool>* cancel) {
+  auto validated = validateTask(model_, task);
+  if (auto* reason = std::get_if<std::string>(&validated)) {
+    plan::Plan out;
+    out.set_task_name(task.name());
+    out.mutable_statistics()->set_status(plan::INVALID_REQUEST);
+    out.mutable_statistics()->set_message(*reason);
+    return out;
+  }
+  return plan(std::get<PlanningProblem>(validated), cancel);
+}
+
+plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>* cancel) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = cpuSeconds();
+  if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots()) {
+    nlp_ = new TrajectoryNlp(model_, problem.intervals, threads_);
+    last_ = NlpSolution{};
+  }
+  const bool warm = problem.warm_start && last_.valid && nlp_->problem().dt == problem.dt;
+  nlp_->setProblem(problem);
+  if (warm) {
+    nlp_->setWarmStart(last_, warmStartShift(problem));
+  } else {
+    nlp_->setColdStart();
+  }
+  nlp_->setCancelFlag(cancel);
+  nlp_->resetCounters();
+
+  auto options = app_->Options();
+  options->SetStringValue("hessian_approximation",
+                          problem.hessian == HessianMode::kLimitedMemory ? "limited-memory" : "exact");
+  options->SetNumericValue("tol", problem.tolerance);
+  options->SetNumericValue("constr_viol_tol", 1e-7);
+  options->SetNumericValue("acceptable_tol", 1e-4);
+  options->SetNumericValue("acceptable_constr_viol_tol", 1e-6);
+  options->SetNumericValue("max_cpu_time", problem.time_budget);
+  options->SetIntegerValue("max_iter", problem.max_iterations);
+  if (warm) {
+    options->SetStringValue("warm_start_init_point", "yes");
+    options->SetNumericValue("warm_start_bound_push", 1e-6);
+    options->SetNumericValue("warm_start_bound_frac", 1e-6);
+    options->SetNumericValue("warm_start_slack_bound_push", 1e-6);
+    options->SetNumericValue("warm_start_slack_bound_frac", 1e-6);
+    options->SetNumericValue("warm_start_mult_bound_push", 1e-6);
+    options->SetNumericValue("mu_init", 1e-4);
+  } else {
+    options->SetStringValue("warm_start_init_point", "no");
+    options->SetNumericValue("mu_init", 0.1);
+  }
+
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  std::string error;
+  try {
+    status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp_)));
+  } catch (const std::exception& e) {
+    error = e.what();
+  } catch (...) {
+    error = "unknown exception in the solver";
+  }
+
+  plan::Plan out;
+  auto* stats = out.mutable_statistics();
+  const NlpSolution& solution = nlp_->solution();
+  if (solution.valid && error.empty()) {
+    fillPlan(model_, problem, nlp_->layout(), solution.x.data(), &out);
+    last_ = solution;
+  } else {
+    out.set_task_name(problem.name);
+  }
+  stats->set_status(error.empty() ? statusOf(status) : plan::INTERNAL_ERROR);
+  stats->set_ipopt_status(ipoptStatusName(status));
+  stats->set_message(error.empty() ? ipoptStatusName(status) : error);
+  stats->set_iterations(nlp_->iterations());
+  stats->set_wall_time(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+  stats->set_cpu_time(cpuSeconds() - cpu_start);
+  stats->set_objective(solution.objective);
+  stats->set_constraint_violation(nlp_->constraintViolation());
+  stats->set_function_evaluation_time(nlp_->evaluationSeconds());
+  stats->set_solver_time(std::max(0.0, stats->wall_time() - nlp_->evaluationSeconds()));
+  stats->set_warm_started(warm);
+  stats->set_hessian(problem.hessian == HessianMode::kLimitedMemory ? "limited-memory"
+                     : problem.hessian == HessianMode::kGaussNewton ? "gauss-newton"
+                                                                    : "exact");
+  return out;
+}
+
+}  // namespace momentum

@@ -1,0 +1,158 @@
+#include "momentum/planner/task_validation.hpp"
+
+#include <cmath>
+
+namespace momentum {
+namespace {
+
+struct Invalid {
+  std::string reason;
+};
+
+void check(bool ok, const std::string& reason) {
+  if (!ok) throw Invalid{reason};
+}
+
+void checkFinite(double v, const std::string& field) { check(std::isfinite(v), field + " is not finite"); }
+
+void checkWeight(double v, const std::string& field) {
+  checkFinite(v, field);
+  check(v >= 0.0 && v <= kMaxWeight, field + " must be in [0, 1e8], got " + std::to_string(v));
+}
+
+Vector3 vec(const geometry::Vec3& v, const std::string& field) {
+  checkFinite(v.x(), field + ".x");
+  checkFinite(v.y(), field + ".y");
+  checkFinite(v.z(), field + ".z");
+  return {v.x(), v.y(), v.z()};
+}
+
+Vector3 weights(const geometry::Vec3& v, const std::string& field) {
+  checkWeight(v.x(), field + ".x");
+  checkWeight(v.y(), field + ".y");
+  checkWeight(v.z(), field + ".z");
+  return {v.x(), v.y(), v.z()};
+}
+
+VectorX stateVector(const google::protobuf::RepeatedField<double>& values, int n, const std::string& field) {
+  if (values.empty()) return VectorX::Zero(n);
+  check(values.size() == n, field + " needs " + std::to_string(n) + " values, got " + std::to_string(values.size()));
+  VectorX out(n);
+  for (int i = 0; i < n; ++i) {
+    checkFinite(values[i], field + "[" + std::to_string(i) + "]");
+    out[i] = values[i];
+  }
+  return out;
+}
+
+PlanningProblem build(const Model& model, const task::Task& task) {
+  PlanningProblem p;
+  const int n = model.nq();
+  p.name = task.name();
+  check(task.knots() >= kMinIntervals && task.knots() <= kMaxIntervals,
+        "knots must be in [2, 1000], got " + std::to_string(task.knots()));
+  p.intervals = task.knots();
+  checkFinite(task.dt(), "dt");
+  check(task.dt() > 0.0 && task.dt() <= 10.0, "dt must be in (0, 10] s, got " + std::to_string(task.dt()));
+  p.dt = task.dt();
+
+  const auto& init = task.initial_state();
+  p.q0 = init.q().empty() ? model.neutral_pose : stateVector(init.q(), n, "initial_state.q");
+  p.qd0 = stateVector(init.qd(), n, "initial_state.qd");
+  p.qdd0 = stateVector(init.qdd(), n, "initial_state.qdd");
+  const auto names = model.jointNames();
+  for (int i = 0; i < n; ++i) {
+    const std::string& j = names[static_cast<size_t>(i)];
+    check(p.q0[i] >= model.limits.q_lower[i] && p.q0[i] <= model.limits.q_upper[i],
+          "initial_state.q of " + j + " (" + std::to_string(p.q0[i]) + ") is outside its limits");
+    check(std::abs(p.qd0[i]) <= model.limits.qd_max[i], "initial_state.qd of " + j + " exceeds its velocity limit");
+    check(std::abs(p.qdd0[i]) <= model.limits.qdd_max[i],
+          "initial_state.qdd of " + j + " exceeds its acceleration limit");
+  }
+
+  for (int i = 0; i < task.end_effectors_size(); ++i) {
+    const auto& g = task.end_effectors(i);
+    const std::string field = "end_effectors[" + std::to_string(i) + "]";
+    EndEffectorObjective o;
+    o.end_effector = model.endEffectorIndex(g.name());
+    check(o.end_effector >= 0, field + ": unknown end effector '" + g.name() + "'");
+    for (const auto& other : p.end_effectors) {
+      check(other.end_effector != o.end_effector, field + ": end effector '" + g.name() + "' has two goals");
+    }
+    o.position = vec(g.position(), field + ".position");
+    o.position_weight = weights(g.position_weight(), field + ".position_weight");
+    if (g.has_orientation()) {
+      const auto& qt = g.orientation();
+      Eigen::Vector4d c(qt.x(), qt.y(), qt.z(), qt.w());
+      check(c.allFinite(), field + ".orientation is not finite");
+      check(std::abs(c.norm() - 1.0) < 1e-3, field + ".orientation must be a unit quaternion (x, y, z, w)");
+      o.orientation = Eigen::Quaterniond(c[3], c[0], c[1], c[2]).normalized();
+      o.orientation_weight = weights(g.orientation_weight(), field + ".orientation_weight");
+    } else {
+      check(!g.has_orientation_weight() || weights(g.orientation_weight(), field).maxCoeff() == 0.0,
+            field + ".orientation_weight is set without an orientation goal");
+    }
+    p.end_effectors.push_back(o);
+  }
+
+  p.base_goal = {task.base().x(), task.base().y()};
+  checkFinite(task.base().x(), "base.x");
+  checkFinite(task.base().y(), "base.y");
+  checkWeight(task.base().weight_x(), "base.weight_x");
+  checkWeight(task.base().weight_y(), "base.weight_y");
+  p.base_weight = {task.base().weight_x(), task.base().weight_y()};
+
+  p.momentum_rate_weight << weights(task.balance().momentum_rate_linear(), "balance.momentum_rate_linear"),
+      weights(task.balance().momentum_rate_angular(), "balance.momentum_rate_angular");
+  checkWeight(task.balance().com_over_contact(), "balance.com_over_contact");
+  p.com_weight = task.balance().com_over_contact();
+
+  const auto& qw = task.joint_acceleration_weight();
+  check(qw.size() == 0 || qw.size() == 1 || qw.size() == n,
+        "joint_acceleration_weight needs 1 or " + std::to_string(n) + " values, got " + std::to_string(qw.size()));
+  p.joint_acceleration_weight = VectorX::Constant(n, qw.empty() ? 1.0 : qw[0]);
+  for (int i = 0; i < qw.size(); ++i) checkWeight(qw[i], "joint_acceleration_weight[" + std::to_string(i) + "]");
+  if (qw.size() == n) {
+    for (int i = 0; i < n; ++i) p.joint_acceleration_weight[i] = qw[i];
+  }
+
+  checkFinite(task.friction_coefficient(), "friction_coefficient");
+  check(task.friction_coefficient() >= 0.0 && task.friction_coefficient() <= 10.0,
+        "friction_coefficient must be in [0, 10]");
+  p.friction_coefficient = task.friction_coefficient() == 0.0 ? 0.8 : task.friction_coefficient();
+
+  const auto& s = task.solver();
+  switch (s.hessian()) {
+    case task::SolverOptions::LIMITED_MEMORY:
+      p.hessian = HessianMode::kLimitedMemory;
+      break;
+    case task::SolverOptions::GAUSS_NEWTON:
+      p.hessian = HessianMode::kGaussNewton;
+      break;
+    default:
+      p.hessian = HessianMode::kExact;
+      break;
+  }
+  checkFinite(s.time_budget(), "solver.time_budget");
+  check(s.time_budget() >= 0.0 && s.time_budget() <= 3600.0, "solver.time_budget must be in [0, 3600] s");
+  p.time_budget = s.time_budget() == 0.0 ? 10.0 : s.time_budget();
+  check(s.max_iterations() >= 0, "solver.max_iterations must be >= 0");
+  p.max_iterations = s.max_iterations() == 0 ? 3000 : s.max_iterations();
+  checkFinite(s.tolerance(), "solver.tolerance");
+  check(s.tolerance() >= 0.0 && s.tolerance() < 1.0, "solver.tolerance must be in [0, 1)");
+  p.tolerance = s.tolerance() == 0.0 ? 1e-6 : s.tolerance();
+  p.warm_start = s.warm_start();
+  return p;
+}
+
+}  // namespace
+
+std::variant<PlanningProblem, std::string> validateTask(const Model& model, const task::Task& task) {
+  try {
+    return build(model, task);
+  } catch (const Invalid& e) {
+    return e.reason;
+  }
+}
+
+}  // namespace momentum
