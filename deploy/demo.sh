@@ -3,4 +3,4 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/deploy/build.sh" "$root/build" >/dev/null
-exec "$root/build/client/momentum" model inspect "$@"
+exec "$root/build/client/momentum" demo "$@"

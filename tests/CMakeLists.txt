@@ -19,6 +19,12 @@ momentum_test(invariants_test solver/invariants_test.cpp)
 momentum_test(dart_crosscheck_test solver/dart_crosscheck_test.cpp)
 target_link_libraries(dart_crosscheck_test PRIVATE dart dart-utils-urdf urdfdom::urdfdom_model)
 
+momentum_test(task_validation_test planner/task_validation_test.cpp)
+add_executable(experiments_test planner/experiments_test.cpp)
+target_link_libraries(experiments_test PRIVATE momentum_test_support)
+momentum_target_defaults(experiments_test)
+gtest_discover_tests(experiments_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 600)
+
 find_program(CHECK_URDF check_urdf REQUIRED)
 add_test(NAME urdf.check_urdf COMMAND ${CHECK_URDF} ${MOMENTUM_CONFIG_DIR}/ballbot/ballbot.urdf)
 set_tests_properties(urdf.check_urdf PROPERTIES PASS_REGULAR_EXPRESSION "Successfully Parsed XML")

@@ -7,5 +7,7 @@ namespace momentum::cli {
 // Each command takes the arguments after its name and returns the process exit code.
 int modelInspect(const std::vector<std::string>& args);
 int plan(const std::vector<std::string>& args);
+int demo(const std::vector<std::string>& args);
+int bench(const std::vector<std::string>& args);
 
 }  // namespace momentum::cli

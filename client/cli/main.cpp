@@ -14,7 +14,10 @@ constexpr const char* kUsage =
     "  model inspect [--model CONFIG] [--q 19 numbers] [--qd 19 numbers] [--json]\n"
     "      the model at a state: joints, mass, COM, centroidal momentum, end-effector poses, limits\n"
     "  plan TASK_FILE [-o PLAN(.json|.pbtxt|.pb)] [--model CONFIG] [--hessian exact|gauss-newton|limited-memory]\n"
-    "      solve a task in-process and print a one-line summary\n";
+    "      solve a task in-process and print a one-line summary\n"
+    "  demo [--out DIR]   plan the paper's three experiments on the CMU ballbot\n"
+    "  bench [--runs N] [--hessian exact|gauss-newton|limited-memory]\n"
+    "      cold and warm solve medians of the three experiments\n";
 
 }  // namespace
 
@@ -29,6 +32,8 @@ int main(int argc, char** argv) {
       return momentum::cli::modelInspect({args.begin() + 2, args.end()});
     }
     if (args[0] == "plan") return momentum::cli::plan({args.begin() + 1, args.end()});
+    if (args[0] == "demo") return momentum::cli::demo({args.begin() + 1, args.end()});
+    if (args[0] == "bench") return momentum::cli::bench({args.begin() + 1, args.end()});
     std::cerr << "momentum: unknown command '" << args[0] << "'\n" << kUsage;
     return 2;
   } catch (const momentum::cli::UsageError& e) {

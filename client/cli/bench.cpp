@@ -1,0 +1,79 @@
+// `momentum bench [--runs N]`: for each paper experiment at N = 40, dt = 0.1, the cold solve and a
+// warm re-solve after moving the goal 5 cm (base_goal: the ball goal), as medians over runs.
+#include <algorithm>
+#include <iomanip>
+#include <iostream>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "momentum/common/text_proto.hpp"
+#include "momentum/model/model_loader.hpp"
+#include "momentum/planner/planner.hpp"
+
+namespace momentum::cli {
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+struct Sample {
+  std::vector<double> wall, eval, iterations;
+  void add(const plan::Plan& p) {
+    wall.push_back(p.statistics().wall_time() * 1e3);
+    eval.push_back(p.statistics().function_evaluation_time() * 1e3);
+    iterations.push_back(p.statistics().iterations());
+  }
+};
+
+void moveGoal(task::Task& task) {
+  if (task.end_effectors_size() == 0) {
+    task.mutable_base()->set_x(task.base().x() + 0.05);
+    return;
+  }
+  for (auto& e : *task.mutable_end_effectors()) e.mutable_position()->set_x(e.position().x() + 0.05);
+}
+
+}  // namespace
+
+int bench(const std::vector<std::string>& args) {
+  int runs = 5;
+  std::string hessian;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--runs") {
+      runs = static_cast<int>(parseNumber(requireValue(args, i, "--runs"), "--runs"));
+      if (runs < 1) throw UsageError("--runs must be >= 1");
+    } else if (args[i] == "--hessian") {
+      hessian = requireValue(args, i, "--hessian");
+    } else {
+      throw UsageError("bench: unknown argument '" + args[i] + "'");
+    }
+  }
+  const Model model = loadModel(defaultModelConfigPath());
+  std::cout << std::fixed << std::setprecision(1);
+  std::cout << "experiment      mode  median_ms  iterations  eval_ms  solver_ms  (" << runs << " runs)\n";
+  for (const char* name : {"reach_single", "reach_double", "base_goal"}) {
+    task::Task task;
+    readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
+    if (hessian == "limited-memory") task.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
+    if (hessian == "gauss-newton") task.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
+    Sample cold, warm;
+    for (int r = 0; r < runs; ++r) {
+      Planner planner(model);
+      cold.add(planner.plan(task));
+      task::Task moved = task;
+      moveGoal(moved);
+      moved.mutable_solver()->set_warm_start(true);
+      warm.add(planner.plan(moved));
+    }
+    for (auto [label, s] : {std::pair{"cold", &cold}, std::pair{"warm", &warm}}) {
+      const double wall = median(s->wall), ev = median(s->eval);
+      std::cout << std::left << std::setw(16) << name << std::setw(6) << label << std::right << std::setw(9) << wall
+                << std::setw(12) << median(s->iterations) << std::setw(9) << ev << std::setw(11) << wall - ev << "\n";
+    }
+  }
+  return 0;
+}
+
+}  // namespace momentum::cli

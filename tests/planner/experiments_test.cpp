@@ -1,0 +1,124 @@
+// The paper's three experiments, solved in-process, checked against the optimizer's acceptance.
+#include <gtest/gtest.h>
+
+#include "momentum/common/text_proto.hpp"
+#include "momentum/planner/planner.hpp"
+#include "support/random_state.hpp"
+
+namespace momentum {
+namespace {
+
+task::Task loadTask(const std::string& name) {
+  task::Task task;
+  readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
+  return task;
+}
+
+Vector3 toVector(const geometry::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+void expectBalancedAndFeasible(const plan::Plan& plan) {
+  ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();
+  EXPECT_LE(plan.statistics().constraint_violation(), 1e-6);
+  ASSERT_EQ(plan.knots_size(), 41);
+  const auto& last = plan.knots(40);
+  const double h = toVector(last.momentum().linear()).norm() + toVector(last.momentum().angular()).norm();
+  const double hd = toVector(last.momentum_rate().linear()).norm() + toVector(last.momentum_rate().angular()).norm();
+  EXPECT_LE(h, 1e-6);
+  EXPECT_LE(hd, 1e-6);
+  EXPECT_LE(plan.goal_errors().final_com_offset(), 0.01);
+  // Friction cone and unilateral contact at every knot.
+  for (const auto& k : plan.knots()) {
+    const Vector3 f = toVector(k.contact_force());
+    EXPECT_GE(f.z(), -1e-6);
+    EXPECT_LE(f.head<2>().norm(), 0.8 * f.z() + 1e-6);
+  }
+}
+
+class Experiments : public ::testing::Test {
+ protected:
+  Planner planner{test::ballbot()};
+};
+
+TEST_F(Experiments, ReachSingleMovesTheBase) {
+  const plan::Plan plan = planner.plan(loadTask("reach_single"));
+  expectBalancedAndFeasible(plan);
+  ASSERT_EQ(plan.goal_errors().end_effectors_size(), 1);
+  // The goal is out of the arm's reach from the start: the ball must move.
+  EXPECT_GE(plan.goal_errors().ball_travel(), 0.10);
+  EXPECT_LE(plan.goal_errors().end_effectors(0).position_error(), 0.03);
+}
+
+TEST_F(Experiments, ReachDoubleMeetsPositionAndOrientation) {
+  const plan::Plan plan = planner.plan(loadTask("reach_double"));
+  expectBalancedAndFeasible(plan);
+  ASSERT_EQ(plan.goal_errors().end_effectors_size(), 2);
+  for (const auto& e : plan.goal_errors().end_effectors()) {
+    EXPECT_LE(e.position_error(), 0.015) << e.name();
+    EXPECT_LE(e.orientation_error(), 2.0 * M_PI / 180.0) << e.name();
+  }
+}
+
+TEST_F(Experiments, BaseGoalReachesTheGoalByLeaning) {
+  const plan::Plan plan = planner.plan(loadTask("base_goal"));
+  expectBalancedAndFeasible(plan);
+  EXPECT_LE(plan.goal_errors().base_position_error(), 0.05);
+  // The ball is driven by leaning. (Known gap, see issue 3: the arms also swing, up to 2.5 rad,
+  // where the paper's Fig. 8 shows them still; no assertion pretends otherwise.)
+  double max_lean = 0.0;
+  for (const auto& k : plan.knots()) max_lean = std::max({max_lean, std::abs(k.q(kLeanX)), std::abs(k.q(kLeanY))});
+  EXPECT_GT(max_lean, 0.02);
+}
+
+TEST_F(Experiments, WarmReplanAfterMovingTheGoal) {
+  task::Task task = loadTask("reach_double");
+  const plan::Plan cold = planner.plan(task);
+  ASSERT_EQ(cold.statistics().status(), plan::OK);
+  task.mutable_end_effectors(0)->mutable_position()->set_y(task.end_effectors(0).position().y() + 0.05);
+  task.mutable_end_effectors(1)->mutable_position()->set_y(task.end_effectors(1).position().y() + 0.05);
+  task.mutable_solver()->set_warm_start(true);
+  const plan::Plan warm = planner.plan(task);
+  ASSERT_EQ(warm.statistics().status(), plan::OK) << warm.statistics().message();
+  EXPECT_TRUE(warm.statistics().warm_started());
+  EXPECT_LT(warm.statistics().iterations(), cold.statistics().iterations());
+  EXPECT_LE(warm.statistics().constraint_violation(), 1e-6);
+}
+
+TEST_F(Experiments, OutOfTimeReturnsTheIterateAsTimeout) {
+  task::Task task = loadTask("reach_single");
+  task.mutable_solver()->set_max_iterations(3);
+  const plan::Plan plan = planner.plan(task);
+  EXPECT_EQ(plan.statistics().status(), plan::TIMEOUT);
+  EXPECT_EQ(plan.knots_size(), 41);
+}
+
+TEST_F(Experiments, CancelStopsTheSolve) {
+  std::atomic<bool> cancel{true};
+  const plan::Plan plan = planner.plan(loadTask("base_goal"), &cancel);
+  EXPECT_EQ(plan.statistics().status(), plan::CANCELLED);
+}
+
+TEST_F(Experiments, UnreachableGoalIsAValidPlanWithLargeError) {
+  task::Task task = loadTask("reach_single");
+  task.mutable_end_effectors(0)->mutable_position()->set_z(5.0);
+  const plan::Plan plan = planner.plan(task);
+  ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();
+  EXPECT_GT(plan.goal_errors().end_effectors(0).position_error(), 1.0);
+}
+
+TEST_F(Experiments, PlansRoundTripThroughJsonTextAndBinary) {
+  task::Task task = loadTask("base_goal");
+  task.set_knots(10);
+  const plan::Plan plan = planner.plan(task);
+  for (const std::string ext : {".json", ".pbtxt", ".pb"}) {
+    const std::string path = ::testing::TempDir() + "/plan" + ext;
+    writeMessage(path, plan);
+    plan::Plan back;
+    readMessage(path, &back);
+    EXPECT_EQ(back.knots_size(), plan.knots_size()) << ext;
+    EXPECT_NEAR(back.knots(5).q(0), plan.knots(5).q(0), 1e-12) << ext;
+  }
+  EXPECT_NE(readFile(::testing::TempDir() + "/plan.json").find("\"task_name\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace momentum

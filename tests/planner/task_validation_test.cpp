@@ -1,0 +1,101 @@
+// Bad tasks get INVALID_REQUEST with a reason naming the field, never a crash.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "momentum/common/text_proto.hpp"
+#include "momentum/planner/planner.hpp"
+#include "momentum/planner/task_validation.hpp"
+#include "support/random_state.hpp"
+
+namespace momentum {
+namespace {
+
+task::Task reachSingle() {
+  task::Task task;
+  readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/reach_single.pbtxt", &task);
+  return task;
+}
+
+void expectInvalid(const task::Task& task, const std::string& fragment) {
+  const auto result = validateTask(test::ballbot(), task);
+  ASSERT_TRUE(std::holds_alternative<std::string>(result)) << "accepted; expected '" << fragment << "'";
+  EXPECT_NE(std::get<std::string>(result).find(fragment), std::string::npos) << std::get<std::string>(result);
+}
+
+TEST(TaskValidation, ThePapersTasksAreValid) {
+  for (const char* name : {"reach_single", "reach_double", "base_goal"}) {
+    task::Task task;
+    readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
+    EXPECT_TRUE(std::holds_alternative<PlanningProblem>(validateTask(test::ballbot(), task))) << name;
+  }
+}
+
+TEST(TaskValidation, NonFiniteGoals) {
+  auto task = reachSingle();
+  task.mutable_end_effectors(0)->mutable_position()->set_x(std::nan(""));
+  expectInvalid(task, "end_effectors[0].position.x is not finite");
+  task = reachSingle();
+  task.mutable_end_effectors(0)->mutable_position()->set_z(INFINITY);
+  expectInvalid(task, "position.z is not finite");
+  task = reachSingle();
+  task.mutable_base()->set_x(-INFINITY);
+  expectInvalid(task, "base.x is not finite");
+}
+
+TEST(TaskValidation, WrongSizesAndUnknownNames) {
+  auto task = reachSingle();
+  task.mutable_initial_state()->add_q(0.0);
+  expectInvalid(task, "initial_state.q needs 19 values, got 1");
+  task = reachSingle();
+  for (int i = 0; i < 3; ++i) task.add_joint_acceleration_weight(1.0);
+  expectInvalid(task, "joint_acceleration_weight needs 1 or 19 values, got 4");
+  task = reachSingle();
+  task.mutable_end_effectors(0)->set_name("middle");
+  expectInvalid(task, "unknown end effector 'middle'");
+}
+
+TEST(TaskValidation, HorizonAndStep) {
+  auto task = reachSingle();
+  task.set_knots(1);
+  expectInvalid(task, "knots must be in [2, 1000], got 1");
+  task.set_knots(1001);
+  expectInvalid(task, "got 1001");
+  task = reachSingle();
+  task.set_dt(0.0);
+  expectInvalid(task, "dt must be in (0, 10]");
+  task.set_dt(-0.1);
+  expectInvalid(task, "dt must be in (0, 10]");
+}
+
+TEST(TaskValidation, WeightsAndInitialState) {
+  auto task = reachSingle();
+  task.mutable_end_effectors(0)->mutable_position_weight()->set_y(-1.0);
+  expectInvalid(task, "position_weight.y must be in [0, 1e8]");
+  task = reachSingle();
+  task.mutable_end_effectors(0)->mutable_position_weight()->set_y(1e12);
+  expectInvalid(task, "position_weight.y must be in [0, 1e8]");
+  task = reachSingle();
+  auto* q = task.mutable_initial_state()->mutable_q();
+  for (int i = 0; i < 19; ++i) q->Add(0.0);
+  q->Set(kLeanX, 1.0);
+  expectInvalid(task, "initial_state.q of lean_x (1.000000) is outside its limits");
+  task = reachSingle();
+  auto* o = task.mutable_end_effectors(0)->mutable_orientation();
+  o->set_x(1.0);
+  o->set_w(1.0);
+  expectInvalid(task, "must be a unit quaternion");
+}
+
+TEST(TaskValidation, ThePlannerAnswersInvalidRequestWithTheReason) {
+  Planner planner(test::ballbot());
+  auto task = reachSingle();
+  task.set_dt(std::nan(""));
+  const plan::Plan plan = planner.plan(task);
+  EXPECT_EQ(plan.statistics().status(), plan::INVALID_REQUEST);
+  EXPECT_EQ(plan.statistics().message(), "dt is not finite");
+  EXPECT_EQ(plan.knots_size(), 0);
+}
+
+}  // namespace
+}  // namespace momentum
