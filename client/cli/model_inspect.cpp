@@ -8,18 +8,13 @@
 #include "commands.hpp"
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/kinematics.hpp"
+#include "momentum/common/geometry_proto.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/model_inspection.pb.h"
 
 namespace momentum::cli {
 namespace {
-
-void setVec3(model::Vec3* out, const Vector3& v) {
-  out->set_x(v.x());
-  out->set_y(v.y());
-  out->set_z(v.z());
-}
 
 VectorX toVector(const std::vector<double>& values, int n, const std::string& flag) {
   if (static_cast<int>(values.size()) != n) {
@@ -65,19 +60,15 @@ int modelInspect(const std::vector<std::string>& args) {
     out.add_qd(qd[k]);
   }
   out.set_total_mass(data.mass);
-  setVec3(out.mutable_center_of_mass(), data.com);
-  setVec3(out.mutable_linear_momentum(), data.momentum.head<3>());
-  setVec3(out.mutable_angular_momentum_about_com(), data.momentum.tail<3>());
+  toProto(data.com, out.mutable_center_of_mass());
+  toProto(data.momentum.head<3>(), out.mutable_linear_momentum());
+  toProto(data.momentum.tail<3>(), out.mutable_angular_momentum_about_com());
   for (const auto& ee : model.end_effectors) {
     auto* pose = out.add_end_effectors();
     pose->set_name(ee.name);
     pose->set_frame(model.frames[static_cast<size_t>(ee.frame)].name);
-    setVec3(pose->mutable_position(), data.frame_pose[static_cast<size_t>(ee.frame)].translation());
-    const Eigen::Quaterniond qt = frameQuaternion(data, ee.frame);
-    pose->mutable_orientation()->set_x(qt.x());
-    pose->mutable_orientation()->set_y(qt.y());
-    pose->mutable_orientation()->set_z(qt.z());
-    pose->mutable_orientation()->set_w(qt.w());
+    toProto(data.frame_pose[static_cast<size_t>(ee.frame)].translation(), pose->mutable_position());
+    toProto(frameQuaternion(data, ee.frame), pose->mutable_orientation());
   }
   const Limits& lim = model.limits;
   for (int k = 0; k < n; ++k) {

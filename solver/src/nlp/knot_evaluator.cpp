@@ -11,6 +11,17 @@ KnotKinematics::KnotKinematics(const Model& model)
       end_effector_quaternion_jacobian(model.end_effectors.size(), Matrix4X::Zero(4, model.nq())),
       end_effector_quaternion(model.end_effectors.size(), Eigen::Quaterniond::Identity()) {}
 
+void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
+                            KnotKinematics& out) {
+  computeCentroidalDerivatives(model, out.data, q, qd);
+  for (size_t e = 0; e < model.end_effectors.size(); ++e) {
+    const int frame = model.end_effectors[e].frame;
+    frameJacobian(model, out.data, frame, out.end_effector_jacobian[e]);
+    frameQuaternionJacobian(model, out.data, frame, out.end_effector_quaternion_jacobian[e]);
+    out.end_effector_quaternion[e] = frameQuaternion(out.data, frame);
+  }
+}
+
 KnotEvaluator::KnotEvaluator(const Model& model, int knots, int threads)
     : model_(model), knots_(static_cast<size_t>(knots), KnotKinematics(model)) {
   if (threads > 1 && knots > 1) {
@@ -37,13 +48,7 @@ void KnotEvaluator::evaluateRange(int begin, int end) {
     KnotKinematics& kk = knots_[static_cast<size_t>(k)];
     const Eigen::Map<const VectorX> q(x_ + layout.q(k), nq);
     const Eigen::Map<const VectorX> qd(x_ + layout.qd(k), nq);
-    computeCentroidalDerivatives(model_, kk.data, q, qd);
-    for (size_t e = 0; e < model_.end_effectors.size(); ++e) {
-      const int frame = model_.end_effectors[e].frame;
-      frameJacobian(model_, kk.data, frame, kk.end_effector_jacobian[e]);
-      frameQuaternionJacobian(model_, kk.data, frame, kk.end_effector_quaternion_jacobian[e]);
-      kk.end_effector_quaternion[e] = frameQuaternion(kk.data, frame);
-    }
+    evaluateKnotKinematics(model_, q, qd, kk);
   }
 }
 

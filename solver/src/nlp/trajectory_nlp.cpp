@@ -296,13 +296,7 @@ void TrajectoryNlp::addKinematicHessian(const double* x, const double* lambda, d
     const double q0 = q[j];
     for (int side = 0; side < 2; ++side) {
       q[j] = q0 + (side == 0 ? kStep : -kStep);
-      computeCentroidalDerivatives(model_, scratch_.data, q, qd);
-      for (size_t e = 0; e < model_.end_effectors.size(); ++e) {
-        const int frame = model_.end_effectors[e].frame;
-        frameJacobian(model_, scratch_.data, frame, scratch_.end_effector_jacobian[e]);
-        frameQuaternionJacobian(model_, scratch_.data, frame, scratch_.end_effector_quaternion_jacobian[e]);
-        scratch_.end_effector_quaternion[e] = frameQuaternion(scratch_.data, frame);
-      }
+      evaluateKnotKinematics(model_, q, qd, scratch_);
       kinematicGradient(lambda, obj_factor, k, scratch_, side == 0 ? fd_plus_.data() : fd_minus_.data());
     }
     q[j] = q0;

@@ -5,15 +5,10 @@
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
+#include "momentum/common/geometry_proto.hpp"
 
 namespace momentum {
 namespace {
-
-void setVec3(geometry::Vec3* out, const Vector3& v) {
-  out->set_x(v.x());
-  out->set_y(v.y());
-  out->set_z(v.z());
-}
 
 Eigen::Map<const VectorX> segment(const double* x, int start, int n) { return {x + start, n}; }
 
@@ -70,25 +65,21 @@ void fillPlan(const Model& model, const PlanningProblem& problem, const Variable
       knot->add_qd(qd[j]);
       knot->add_qdd(qdd[j]);
     }
-    setVec3(knot->mutable_com(), Eigen::Map<const Vector3>(x + layout.com(k)));
-    setVec3(knot->mutable_com_velocity(), Eigen::Map<const Vector3>(x + layout.comVelocity(k)));
-    setVec3(knot->mutable_com_acceleration(), Eigen::Map<const Vector3>(x + layout.comAcceleration(k)));
-    setVec3(knot->mutable_contact_force(), Eigen::Map<const Vector3>(x + layout.force(k)));
+    toProto(Eigen::Map<const Vector3>(x + layout.com(k)), knot->mutable_com());
+    toProto(Eigen::Map<const Vector3>(x + layout.comVelocity(k)), knot->mutable_com_velocity());
+    toProto(Eigen::Map<const Vector3>(x + layout.comAcceleration(k)), knot->mutable_com_acceleration());
+    toProto(Eigen::Map<const Vector3>(x + layout.force(k)), knot->mutable_contact_force());
     knot->set_contact_torque_z(x[layout.torqueZ(k)]);
-    setVec3(knot->mutable_momentum()->mutable_linear(), Eigen::Map<const Vector3>(x + layout.momentum(k)));
-    setVec3(knot->mutable_momentum()->mutable_angular(), Eigen::Map<const Vector3>(x + layout.momentum(k) + 3));
-    setVec3(knot->mutable_momentum_rate()->mutable_linear(), Eigen::Map<const Vector3>(x + layout.momentumRate(k)));
-    setVec3(knot->mutable_momentum_rate()->mutable_angular(),
-            Eigen::Map<const Vector3>(x + layout.momentumRate(k) + 3));
+    toProto(Eigen::Map<const Vector3>(x + layout.momentum(k)), knot->mutable_momentum()->mutable_linear());
+    toProto(Eigen::Map<const Vector3>(x + layout.momentum(k) + 3), knot->mutable_momentum()->mutable_angular());
+    toProto(Eigen::Map<const Vector3>(x + layout.momentumRate(k)), knot->mutable_momentum_rate()->mutable_linear());
+    toProto(Eigen::Map<const Vector3>(x + layout.momentumRate(k) + 3),
+            knot->mutable_momentum_rate()->mutable_angular());
     forwardKinematics(model, data, q);
     for (const auto& ee : model.end_effectors) {
       auto* pose = knot->add_end_effectors();
-      setVec3(pose->mutable_position(), data.frame_pose[static_cast<size_t>(ee.frame)].translation());
-      const Eigen::Quaterniond qt = frameQuaternion(data, ee.frame);
-      pose->mutable_orientation()->set_x(qt.x());
-      pose->mutable_orientation()->set_y(qt.y());
-      pose->mutable_orientation()->set_z(qt.z());
-      pose->mutable_orientation()->set_w(qt.w());
+      toProto(data.frame_pose[static_cast<size_t>(ee.frame)].translation(), pose->mutable_position());
+      toProto(frameQuaternion(data, ee.frame), pose->mutable_orientation());
     }
     // Actuator inputs: the least-squares u with S(q) u = M q̈ + C q̇ + G (the lean rows, which
     // no input drives directly, carry the plan's dynamic inconsistency).

@@ -20,6 +20,10 @@ struct KnotKinematics {
   std::vector<Eigen::Quaterniond> end_effector_quaternion;
 };
 
+// Centroidal quantities with their derivatives and every end effector's pose and Jacobians at (q, q̇).
+void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
+                            KnotKinematics& out);
+
 class KnotEvaluator {
  public:
   KnotEvaluator(const Model& model, int knots, int threads);
