@@ -45,7 +45,7 @@ TEST_F(Experiments, ReachSingleMovesTheBase) {
   ASSERT_EQ(plan.goal_errors().end_effectors_size(), 1);
   // The goal is out of the arm's reach from the start: the ball must move.
   EXPECT_GE(plan.goal_errors().ball_travel(), 0.10);
-  EXPECT_LE(plan.goal_errors().end_effectors(0).position_error(), 0.03);
+  EXPECT_LE(plan.goal_errors().end_effectors(0).position_error(), 0.01);
 }
 
 TEST_F(Experiments, ReachDoubleMeetsPositionAndOrientation) {
@@ -53,7 +53,7 @@ TEST_F(Experiments, ReachDoubleMeetsPositionAndOrientation) {
   expectBalancedAndFeasible(plan);
   ASSERT_EQ(plan.goal_errors().end_effectors_size(), 2);
   for (const auto& e : plan.goal_errors().end_effectors()) {
-    EXPECT_LE(e.position_error(), 0.015) << e.name();
+    EXPECT_LE(e.position_error(), 0.01) << e.name();
     EXPECT_LE(e.orientation_error(), 2.0 * M_PI / 180.0) << e.name();
   }
 }
@@ -61,7 +61,7 @@ TEST_F(Experiments, ReachDoubleMeetsPositionAndOrientation) {
 TEST_F(Experiments, BaseGoalReachesTheGoalByLeaning) {
   const plan::Plan plan = planner.plan(loadTask("base_goal"));
   expectBalancedAndFeasible(plan);
-  EXPECT_LE(plan.goal_errors().base_position_error(), 0.05);
+  EXPECT_LE(plan.goal_errors().base_position_error(), 0.01);
   // The ball is driven by leaning. (Known gap, see issue 3: the arms also swing, up to 2.5 rad,
   // where the paper's Fig. 8 shows them still; no assertion pretends otherwise.)
   double max_lean = 0.0;

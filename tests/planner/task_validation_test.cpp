@@ -76,6 +76,9 @@ TEST(TaskValidation, WeightsAndInitialState) {
   task.mutable_end_effectors(0)->mutable_position_weight()->set_y(1e12);
   expectInvalid(task, "position_weight.y must be in [0, 1e8]");
   task = reachSingle();
+  task.set_terminal_weight(-5.0);
+  expectInvalid(task, "terminal_weight must be in [0, 1e8]");
+  task = reachSingle();
   auto* q = task.mutable_initial_state()->mutable_q();
   for (int i = 0; i < 19; ++i) q->Add(0.0);
   q->Set(kLeanX, 1.0);

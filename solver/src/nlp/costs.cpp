@@ -101,14 +101,15 @@ void TrajectoryCost::evaluateKinematic(Residual& r, const KnotKinematics& kk) co
   r.jacobian.noalias() = sign * leftProductVector(goal_inverse) * kk.end_effector_quaternion_jacobian[e];
 }
 
-void TrajectoryCost::addKinematicGradient(const KnotKinematics& kk, double scale, double* grad_q) {
+void TrajectoryCost::addKinematicGradient(const KnotKinematics& kk, int k, double scale, double* grad_q) {
   for (Residual& r : residuals_) {
     if (!isKinematic(r.kind)) continue;
+    const double knot_scale = scale * knotWeight(r.kind, k);
     evaluateKinematic(r, kk);
     for (size_t a = 0; a < r.index.size(); ++a) {
       double v = 0.0;
       for (int i = 0; i < r.value.size(); ++i) v += r.weight[i] * r.value[i] * r.jacobian(i, static_cast<int>(a));
-      grad_q[a] += 2.0 * scale * v;
+      grad_q[a] += 2.0 * knot_scale * v;
     }
   }
 }
@@ -140,7 +141,7 @@ double TrajectoryCost::value(const double* x, const KnotEvaluator& eval) {
   double total = 0.0;
   for (int k = 0; k < layout_.knots(); ++k) {
     evaluateKnot(x, eval, k);
-    for (const Residual& r : residuals_) total += r.weight.dot(r.value.cwiseAbs2());
+    for (const Residual& r : residuals_) total += knotWeight(r.kind, k) * r.weight.dot(r.value.cwiseAbs2());
   }
   return total;
 }
@@ -154,7 +155,7 @@ void TrajectoryCost::gradient(const double* x, const KnotEvaluator& eval, double
       for (size_t a = 0; a < r.index.size(); ++a) {
         double v = 0.0;
         for (int i = 0; i < r.value.size(); ++i) v += r.weight[i] * r.value[i] * r.jacobian(i, static_cast<int>(a));
-        gk[r.index[a]] += 2.0 * v;
+        gk[r.index[a]] += 2.0 * knotWeight(r.kind, k) * v;
       }
     }
   }

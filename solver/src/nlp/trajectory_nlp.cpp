@@ -280,7 +280,7 @@ void TrajectoryNlp::kinematicGradient(const double* lambda, double obj_factor, i
     grad[j] = gq;
     grad[nq + j] = gqd;
   }
-  cost_.addKinematicGradient(kk, obj_factor, grad);
+  cost_.addKinematicGradient(kk, k, obj_factor, grad);
 }
 
 void TrajectoryNlp::addKinematicHessian(const double* x, const double* lambda, double obj_factor, int k,

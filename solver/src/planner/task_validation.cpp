@@ -121,6 +121,9 @@ PlanningProblem build(const Model& model, const task::Task& task) {
         "friction_coefficient must be in [0, 10]");
   p.friction_coefficient = task.friction_coefficient() == 0.0 ? 0.8 : task.friction_coefficient();
 
+  checkWeight(task.terminal_weight(), "terminal_weight");
+  p.terminal_weight = task.terminal_weight() == 0.0 ? 1.0 : task.terminal_weight();
+
   const auto& s = task.solver();
   switch (s.hessian()) {
     case task::SolverOptions::LIMITED_MEMORY:

@@ -45,20 +45,27 @@ class TrajectoryCost {
     evaluateKnot(x, eval, k);
     for (const Residual& r : residuals_) {
       if (!include_kinematic && isKinematic(r.kind)) continue;
+      const double knot_scale = scale * knotWeight(r.kind, k);
       const int n = static_cast<int>(r.index.size());
       for (int a = 0; a < n; ++a) {
         for (int b = 0; b <= a; ++b) {
           double v = 0.0;
           for (int i = 0; i < r.value.size(); ++i) v += r.weight[i] * r.jacobian(i, a) * r.jacobian(i, b);
           const int ia = r.index[static_cast<size_t>(a)], ib = r.index[static_cast<size_t>(b)];
-          add(std::max(ia, ib), std::min(ia, ib), 2.0 * scale * v);
+          add(std::max(ia, ib), std::min(ia, ib), 2.0 * knot_scale * v);
         }
       }
     }
   }
   const std::vector<Residual>& residuals() const { return residuals_; }
   // Gradient with respect to q of the end-effector terms at one knot's kinematics, added to grad_q.
-  void addKinematicGradient(const KnotKinematics& kk, double scale, double* grad_q);
+  void addKinematicGradient(const KnotKinematics& kk, int k, double scale, double* grad_q);
+  // Goal terms (end-effector pose, ball position) count terminal_weight times at the last knot.
+  double knotWeight(ResidualKind kind, int k) const {
+    const bool goal = kind == ResidualKind::kEndEffectorPosition || kind == ResidualKind::kEndEffectorOrientation ||
+                      kind == ResidualKind::kBasePosition;
+    return goal && k == layout_.knots() - 1 ? problem_.terminal_weight : 1.0;
+  }
   static bool isKinematic(ResidualKind kind) {
     return kind == ResidualKind::kEndEffectorPosition || kind == ResidualKind::kEndEffectorOrientation;
   }

@@ -34,6 +34,7 @@ struct PlanningProblem {
   double com_weight = 0.0;
   VectorX joint_acceleration_weight;  // nq
   double friction_coefficient = 0.8;
+  double terminal_weight = 1.0;  // multiplier of the goal terms at the last knot
 
   HessianMode hessian = HessianMode::kExact;
   double time_budget = 10.0;  // CPU seconds
