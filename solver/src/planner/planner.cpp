@@ -122,6 +122,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots()) {
     nlp_ = new TrajectoryNlp(model_, problem.intervals, threads_);
     last_ = NlpSolution{};
+    solved_nlp_ = false;
   }
   const bool warm = problem.warm_start && last_.valid && nlp_->problem().dt == problem.dt;
   nlp_->setProblem(problem);
@@ -158,7 +159,10 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   std::string error;
   try {
-    status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp_)));
+    // Re-optimizing the same TNLP keeps Ipopt's problem structure and MUMPS's symbolic analysis.
+    const Ipopt::SmartPtr<Ipopt::TNLP> tnlp(GetRawPtr(nlp_));
+    status = solved_nlp_ ? app_->ReOptimizeTNLP(tnlp) : app_->OptimizeTNLP(tnlp);
+    solved_nlp_ = true;
   } catch (const std::exception& e) {
     error = e.what();
   } catch (...) {

@@ -33,6 +33,7 @@ class Planner {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   Ipopt::SmartPtr<TrajectoryNlp> nlp_;
   NlpSolution last_;
+  bool solved_nlp_ = false;  // nlp_ has been through Ipopt once
 };
 
 }  // namespace momentum
