@@ -77,8 +77,7 @@ void crba(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q) {
 }
 
 void gravityVector(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q) {
-  const VectorX zero = VectorX::Zero(model.nq());
-  rnea(model, data, q, zero, zero);
+  rnea(model, data, q, data.zero, data.zero);
 }
 
 void actuationMatrix(const Model& model, const Eigen::Ref<const VectorX>& q, Eigen::Ref<MatrixX> s) {

@@ -37,6 +37,7 @@ Data::Data(const Model& model)
       body_acceleration(model.bodies.size(), Vector6::Zero()),
       body_force(model.bodies.size(), Vector6::Zero()),
       tau(VectorX::Zero(model.nq())),
+      zero(VectorX::Zero(model.nq())),
       mass_matrix(MatrixX::Zero(model.nq(), model.nq())) {}
 
 }  // namespace momentum

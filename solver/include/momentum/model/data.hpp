@@ -33,7 +33,8 @@ struct Data {
   // Dynamics.
   std::vector<Vector6> body_acceleration;
   std::vector<Vector6> body_force;
-  VectorX tau;  // generalized forces from rnea
+  VectorX tau;   // generalized forces from rnea
+  VectorX zero;  // nq zeros, so that gravityVector needs no temporary
   MatrixX mass_matrix;
 };
 

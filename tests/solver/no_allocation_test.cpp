@@ -1,0 +1,107 @@
+// The hot paths allocate nothing: the model algorithms per knot and every Ipopt callback of the
+// NLP on a new iterate. malloc is interposed in this test binary to count heap allocations
+// (not built under the sanitizers, which interpose malloc themselves).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+
+#include "momentum/algorithms/centroidal.hpp"
+#include "momentum/algorithms/dynamics.hpp"
+#include "momentum/algorithms/kinematics.hpp"
+#include "momentum/common/text_proto.hpp"
+#include "momentum/nlp/trajectory_nlp.hpp"
+#include "momentum/planner/task_validation.hpp"
+#include "support/random_state.hpp"
+
+extern "C" void* __libc_malloc(size_t size);
+extern "C" void* __libc_calloc(size_t n, size_t size);
+extern "C" void* __libc_realloc(void* p, size_t size);
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+}  // namespace
+
+extern "C" void* malloc(size_t size) {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+extern "C" void* calloc(size_t n, size_t size) {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, size);
+}
+extern "C" void* realloc(void* p, size_t size) {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, size);
+}
+
+namespace momentum {
+namespace {
+
+class AllocationCounter {
+ public:
+  AllocationCounter() {
+    allocations = 0;
+    counting = true;
+  }
+  ~AllocationCounter() { counting = false; }
+  long count() const { return allocations.load(); }
+};
+
+TEST(NoAllocation, TheCounterSeesAnAllocation) {
+  AllocationCounter counter;
+  void* volatile p = std::malloc(64);
+  std::free(p);
+  EXPECT_GE(counter.count(), 1);
+}
+
+TEST(NoAllocation, ModelAlgorithms) {
+  const Model& model = test::ballbot();
+  Data data(model);
+  std::mt19937 rng(3);
+  const auto s = test::randomState(model, rng);
+  Matrix6X jacobian(6, model.nq());
+  Matrix4X quaternion_jacobian(4, model.nq());
+  MatrixX actuation(model.nq(), model.nu());
+  AllocationCounter counter;
+  computeCentroidalDerivatives(model, data, s.q, s.qd);
+  frameJacobian(model, data, model.end_effectors[0].frame, jacobian);
+  frameQuaternionJacobian(model, data, model.end_effectors[1].frame, quaternion_jacobian);
+  rnea(model, data, s.q, s.qd, s.qdd);
+  crba(model, data, s.q);
+  gravityVector(model, data, s.q);
+  actuationMatrix(model, s.q, actuation);
+  EXPECT_EQ(counter.count(), 0);
+}
+
+TEST(NoAllocation, IpoptCallbacksOnANewIterate) {
+  const Model& model = test::ballbot();
+  task::Task task;
+  readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/reach_double.pbtxt", &task);
+  const auto problem = std::get<PlanningProblem>(validateTask(model, task));
+  Ipopt::SmartPtr<TrajectoryNlp> nlp = new TrajectoryNlp(model, problem.intervals, 2);
+  nlp->setProblem(problem);
+  nlp->setColdStart();
+  Ipopt::Index n = 0, m = 0, nnz_jac = 0, nnz_h = 0;
+  Ipopt::TNLP::IndexStyleEnum style;
+  nlp->get_nlp_info(n, m, nnz_jac, nnz_h, style);
+  std::vector<double> x(static_cast<size_t>(n)), g(static_cast<size_t>(m)), grad(static_cast<size_t>(n)),
+      jac(static_cast<size_t>(nnz_jac)), hess(static_cast<size_t>(nnz_h)), lambda(static_cast<size_t>(m), 0.5);
+  nlp->get_starting_point(n, true, x.data(), false, nullptr, nullptr, m, false, nullptr);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.01, 0.01);
+  for (double& v : x) v += jitter(rng);
+  double f = 0.0;
+  AllocationCounter counter;
+  nlp->eval_f(n, x.data(), true, f);
+  nlp->eval_grad_f(n, x.data(), false, grad.data());
+  nlp->eval_g(n, x.data(), false, m, g.data());
+  nlp->eval_jac_g(n, x.data(), false, m, nnz_jac, nullptr, nullptr, jac.data());
+  nlp->eval_h(n, x.data(), false, 1.0, m, lambda.data(), true, nnz_h, nullptr, nullptr, hess.data());
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_TRUE(std::isfinite(f));
+}
+
+}  // namespace
+}  // namespace momentum
