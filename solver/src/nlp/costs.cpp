@@ -101,8 +101,9 @@ void TrajectoryCost::evaluateKinematic(Residual& r, const KnotKinematics& kk) co
   r.jacobian.noalias() = sign * leftProductVector(goal_inverse) * kk.end_effector_quaternion_jacobian[e];
 }
 
-void TrajectoryCost::addKinematicGradient(const KnotKinematics& kk, int k, double scale, double* grad_q) {
-  for (Residual& r : residuals_) {
+void TrajectoryCost::addKinematicGradient(const KnotKinematics& kk, int k, double scale, double* grad_q,
+                                          std::vector<Residual>& workspace) const {
+  for (Residual& r : workspace) {
     if (!isKinematic(r.kind)) continue;
     const double knot_scale = scale * knotWeight(r.kind, k);
     evaluateKinematic(r, kk);
@@ -114,10 +115,11 @@ void TrajectoryCost::addKinematicGradient(const KnotKinematics& kk, int k, doubl
   }
 }
 
-void TrajectoryCost::evaluateKnot(const double* x, const KnotEvaluator& eval, int k) {
+void TrajectoryCost::evaluateKnot(const double* x, const KnotEvaluator& eval, int k,
+                                  std::vector<Residual>& out) const {
   const double* xk = x + layout_.knot(k);
   const KnotKinematics& kk = eval.knot(k);
-  for (Residual& r : residuals_) {
+  for (Residual& r : out) {
     switch (r.kind) {
       case ResidualKind::kEndEffectorPosition:
       case ResidualKind::kEndEffectorOrientation:
@@ -140,7 +142,7 @@ void TrajectoryCost::evaluateKnot(const double* x, const KnotEvaluator& eval, in
 double TrajectoryCost::value(const double* x, const KnotEvaluator& eval) {
   double total = 0.0;
   for (int k = 0; k < layout_.knots(); ++k) {
-    evaluateKnot(x, eval, k);
+    evaluateKnot(x, eval, k, residuals_);
     for (const Residual& r : residuals_) total += knotWeight(r.kind, k) * r.weight.dot(r.value.cwiseAbs2());
   }
   return total;
@@ -149,7 +151,7 @@ double TrajectoryCost::value(const double* x, const KnotEvaluator& eval) {
 void TrajectoryCost::gradient(const double* x, const KnotEvaluator& eval, double* grad) {
   std::fill(grad, grad + layout_.size(), 0.0);
   for (int k = 0; k < layout_.knots(); ++k) {
-    evaluateKnot(x, eval, k);
+    evaluateKnot(x, eval, k, residuals_);
     double* gk = grad + layout_.knot(k);
     for (const Residual& r : residuals_) {
       for (size_t a = 0; a < r.index.size(); ++a) {

@@ -55,18 +55,25 @@ void KnotEvaluator::evaluateRange(int begin, int end) {
 void KnotEvaluator::evaluate(const VariableLayout& layout, const double* x) {
   layout_ = &layout;
   x_ = x;
+  parallelFor([](void* self, int begin, int end, int) { static_cast<KnotEvaluator*>(self)->evaluateRange(begin, end); },
+              this);
+}
+
+void KnotEvaluator::parallelFor(RangeTask task, void* context) {
   const int n = static_cast<int>(knots_.size());
   if (!worker_.joinable()) {
-    evaluateRange(0, n);
+    task(context, 0, n, 0);
     return;
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    task_ = task;
+    context_ = context;
     worker_busy_ = true;
     ++generation_;
   }
   wake_.notify_one();
-  evaluateRange(split_, n);
+  task(context, split_, n, 0);
   std::unique_lock<std::mutex> lock(mutex_);
   done_.wait(lock, [this] { return !worker_busy_; });
 }
@@ -79,7 +86,7 @@ void KnotEvaluator::workerLoop() {
     if (stop_) return;
     seen = generation_;
     lock.unlock();
-    evaluateRange(0, split_);
+    task_(context_, 0, split_, 1);
     lock.lock();
     worker_busy_ = false;
     lock.unlock();

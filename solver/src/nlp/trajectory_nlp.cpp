@@ -33,17 +33,20 @@ TrajectoryNlp::TrajectoryNlp(const Model& model, int intervals, int threads)
       evaluator_(model, intervals + 1, threads),
       cost_(model, layout_, PlanningProblem{}),
       constraints_(model, layout_),
-      scratch_(model) {
+      hessian_work_(2, HessianWorkspace(model)) {
   buildHessianPattern();
-  fd_q_.assign(static_cast<size_t>(model.nq()), 0.0);
-  fd_plus_.assign(static_cast<size_t>(2 * model.nq()), 0.0);
-  fd_minus_.assign(static_cast<size_t>(2 * model.nq()), 0.0);
-  fd_hessian_ = MatrixX::Zero(2 * model.nq(), model.nq());
   start_x_.assign(static_cast<size_t>(layout_.size()), 0.0);
   start_z_lower_.assign(static_cast<size_t>(layout_.size()), 0.0);
   start_z_upper_.assign(static_cast<size_t>(layout_.size()), 0.0);
   start_lambda_.assign(static_cast<size_t>(constraints_.size()), 0.0);
 }
+
+TrajectoryNlp::HessianWorkspace::HessianWorkspace(const Model& model)
+    : kinematics(model),
+      q(VectorX::Zero(model.nq())),
+      plus(static_cast<size_t>(2 * model.nq()), 0.0),
+      minus(static_cast<size_t>(2 * model.nq()), 0.0),
+      hessian(MatrixX::Zero(2 * model.nq(), model.nq())) {}
 
 void TrajectoryNlp::buildHessianPattern() {
   // The same pattern in every knot (the collocation rows are linear, so knots do not couple):
@@ -84,6 +87,7 @@ void TrajectoryNlp::setProblem(const PlanningProblem& problem) {
   problem_ = problem;
   cost_.setProblem(problem);
   constraints_.setProblem(problem);
+  for (auto& work : hessian_work_) work.residuals = cost_.residuals();
 }
 
 void TrajectoryNlp::setColdStart() {
@@ -248,29 +252,40 @@ bool TrajectoryNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipo
     return true;
   }
   update(x, new_x);
-  std::fill(values, values + hessian_per_knot_ * layout_.knots(), 0.0);
-  for (int k = 0; k < layout_.knots(); ++k) {
-    double* block = values + k * hessian_per_knot_;
-    const int base = layout_.knot(k);
-    const bool exact = problem_.hessian == HessianMode::kExact;
-    cost_.addGaussNewton(x, evaluator_, k, obj_factor, !exact,
-                         [&](int i, int j, double v) { block[hessianSlot(i, j)] += v; });
-    if (exact && lambda != nullptr) addKinematicHessian(x, lambda, obj_factor, k, block);
-    if (lambda != nullptr) {
-      constraints_.addHessian(x, lambda, k, [&](int i, int j, double v) {
-        block[hessianSlot(std::max(i, j) - base, std::min(i, j) - base)] += v;
-      });
-    }
-  }
+  h_x_ = x;
+  h_lambda_ = lambda;
+  h_obj_factor_ = obj_factor;
+  h_values_ = values;
+  evaluator_.parallelFor(
+      [](void* self, int begin, int end, int thread) {
+        static_cast<TrajectoryNlp*>(self)->hessianBlocks(begin, end, thread);
+      },
+      this);
   return true;
 }
 
-void TrajectoryNlp::kinematicGradient(const double* lambda, double obj_factor, int k, const KnotKinematics& kk,
-                                      double* grad) {
+void TrajectoryNlp::hessianBlocks(int begin, int end, int thread) {
+  const bool exact = problem_.hessian == HessianMode::kExact;
+  for (int k = begin; k < end; ++k) {
+    double* block = h_values_ + k * hessian_per_knot_;
+    std::fill(block, block + hessian_per_knot_, 0.0);
+    const int base = layout_.knot(k);
+    HessianWorkspace& work = hessian_work_[static_cast<size_t>(thread)];
+    cost_.addGaussNewton(h_x_, evaluator_, k, h_obj_factor_, !exact, work.residuals,
+                         [&](int i, int j, double v) { block[hessianSlot(i, j)] += v; });
+    if (h_lambda_ == nullptr) continue;
+    if (exact) addKinematicHessian(k, work, block);
+    constraints_.addHessian(h_x_, h_lambda_, k, [&](int i, int j, double v) {
+      block[hessianSlot(std::max(i, j) - base, std::min(i, j) - base)] += v;
+    });
+  }
+}
+
+void TrajectoryNlp::kinematicGradient(int k, const KnotKinematics& kk, HessianWorkspace& work, double* grad) {
   // ∇ over (q, q̇) of −λ_kᵀ A_k(q) q̇ − λ_rᵀ com(q) + σ · end-effector cost (rows (11) angular, (17)).
   const int nq = layout_.nq();
-  const double* lk = lambda + constraints_.knotRow(k) + 12;
-  const double* lr = lambda + constraints_.knotRow(k) + 15;
+  const double* lk = h_lambda_ + constraints_.knotRow(k) + 12;
+  const double* lr = h_lambda_ + constraints_.knotRow(k) + 15;
   for (int j = 0; j < nq; ++j) {
     double gq = 0.0, gqd = 0.0;
     for (int i = 0; i < 3; ++i) {
@@ -280,36 +295,34 @@ void TrajectoryNlp::kinematicGradient(const double* lambda, double obj_factor, i
     grad[j] = gq;
     grad[nq + j] = gqd;
   }
-  cost_.addKinematicGradient(kk, k, obj_factor, grad);
+  cost_.addKinematicGradient(kk, k, h_obj_factor_, grad, work.residuals);
 }
 
-void TrajectoryNlp::addKinematicHessian(const double* x, const double* lambda, double obj_factor, int k,
-                                        double* block) {
+void TrajectoryNlp::addKinematicHessian(int k, HessianWorkspace& work, double* block) {
   // Central differences along each q_j of the analytic gradient; the gradient is linear in q̇,
   // so the q̇-q̇ block is zero and one sweep over q gives the q-q and q̇-q blocks.
   const int nq = layout_.nq();
   constexpr double kStep = 1e-5;
-  const Eigen::Map<const VectorX> qd(x + layout_.qd(k), nq);
-  Eigen::Map<VectorX> q(fd_q_.data(), nq);
-  q = Eigen::Map<const VectorX>(x + layout_.q(k), nq);
+  const Eigen::Map<const VectorX> qd(h_x_ + layout_.qd(k), nq);
+  work.q = Eigen::Map<const VectorX>(h_x_ + layout_.q(k), nq);
   for (int j = 0; j < nq; ++j) {
-    const double q0 = q[j];
+    const double q0 = work.q[j];
     for (int side = 0; side < 2; ++side) {
-      q[j] = q0 + (side == 0 ? kStep : -kStep);
-      evaluateKnotKinematics(model_, q, qd, scratch_);
-      kinematicGradient(lambda, obj_factor, k, scratch_, side == 0 ? fd_plus_.data() : fd_minus_.data());
+      work.q[j] = q0 + (side == 0 ? kStep : -kStep);
+      evaluateKnotKinematics(model_, work.q, qd, work.kinematics);
+      kinematicGradient(k, work.kinematics, work, side == 0 ? work.plus.data() : work.minus.data());
     }
-    q[j] = q0;
+    work.q[j] = q0;
     for (int i = 0; i < 2 * nq; ++i) {
-      fd_hessian_(i, j) = (fd_plus_[static_cast<size_t>(i)] - fd_minus_[static_cast<size_t>(i)]) / (2.0 * kStep);
+      work.hessian(i, j) = (work.plus[static_cast<size_t>(i)] - work.minus[static_cast<size_t>(i)]) / (2.0 * kStep);
     }
   }
   const int q_local = layout_.q(0), qd_local = layout_.qd(0);
   for (int i = 0; i < nq; ++i) {
     for (int j = 0; j <= i; ++j) {
-      block[hessianSlot(q_local + i, q_local + j)] += 0.5 * (fd_hessian_(i, j) + fd_hessian_(j, i));
+      block[hessianSlot(q_local + i, q_local + j)] += 0.5 * (work.hessian(i, j) + work.hessian(j, i));
     }
-    for (int j = 0; j < nq; ++j) block[hessianSlot(qd_local + i, q_local + j)] += fd_hessian_(nq + i, j);
+    for (int j = 0; j < nq; ++j) block[hessianSlot(qd_local + i, q_local + j)] += work.hessian(nq + i, j);
   }
 }
 

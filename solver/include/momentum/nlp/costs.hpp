@@ -39,11 +39,12 @@ class TrajectoryCost {
   // Adds 2 Jᵀ W J of every term of knot k, scaled, through add(local_i, local_j, value) for i >= j.
   // With include_kinematic = false the end-effector terms are left out (their second derivatives
   // come from the kinematic Hessian instead).
+  // `workspace` is a copy of residuals() owned by the calling thread.
   template <class Add>
   void addGaussNewton(const double* x, const KnotEvaluator& eval, int k, double scale, bool include_kinematic,
-                      Add&& add) {
-    evaluateKnot(x, eval, k);
-    for (const Residual& r : residuals_) {
+                      std::vector<Residual>& workspace, Add&& add) const {
+    evaluateKnot(x, eval, k, workspace);
+    for (const Residual& r : workspace) {
       if (!include_kinematic && isKinematic(r.kind)) continue;
       const double knot_scale = scale * knotWeight(r.kind, k);
       const int n = static_cast<int>(r.index.size());
@@ -59,7 +60,9 @@ class TrajectoryCost {
   }
   const std::vector<Residual>& residuals() const { return residuals_; }
   // Gradient with respect to q of the end-effector terms at one knot's kinematics, added to grad_q.
-  void addKinematicGradient(const KnotKinematics& kk, int k, double scale, double* grad_q);
+  // `workspace` is a copy of residuals() owned by the calling thread.
+  void addKinematicGradient(const KnotKinematics& kk, int k, double scale, double* grad_q,
+                            std::vector<Residual>& workspace) const;
   // Goal terms (end-effector pose, ball position) count terminal_weight times at the last knot.
   double knotWeight(ResidualKind kind, int k) const {
     const bool goal = kind == ResidualKind::kEndEffectorPosition || kind == ResidualKind::kEndEffectorOrientation ||
@@ -72,7 +75,7 @@ class TrajectoryCost {
   void setProblem(const PlanningProblem& problem);
 
  private:
-  void evaluateKnot(const double* x, const KnotEvaluator& eval, int k);
+  void evaluateKnot(const double* x, const KnotEvaluator& eval, int k, std::vector<Residual>& out) const;
   void evaluateKinematic(Residual& r, const KnotKinematics& kk) const;
 
   const Model& model_;

@@ -34,6 +34,11 @@ class KnotEvaluator {
   void evaluate(const VariableLayout& layout, const double* x);
   const KnotKinematics& knot(int k) const { return knots_[static_cast<size_t>(k)]; }
 
+  // Runs task(context, begin, end, thread) over the knots, split between the worker (thread 1)
+  // and the caller (thread 0); without a worker the caller runs all of them as thread 0.
+  using RangeTask = void (*)(void* context, int begin, int end, int thread);
+  void parallelFor(RangeTask task, void* context);
+
  private:
   void evaluateRange(int begin, int end);
   void workerLoop();
@@ -50,6 +55,8 @@ class KnotEvaluator {
   bool worker_busy_ = false;
   bool stop_ = false;
   int split_ = 0;
+  RangeTask task_ = nullptr;
+  void* context_ = nullptr;
 };
 
 }  // namespace momentum

@@ -72,9 +72,20 @@ class TrajectoryNlp : public Ipopt::TNLP {
  private:
   void update(const double* x, bool new_x);
   void buildHessianPattern();
+  // What one thread needs to difference the kinematic gradient.
+  struct HessianWorkspace {
+    explicit HessianWorkspace(const Model& model);
+    KnotKinematics kinematics;
+    VectorX q;
+    std::vector<double> plus, minus;
+    MatrixX hessian;  // 2 nq × nq: rows (q, q̇), columns q
+    std::vector<Residual> residuals;
+  };
+  // Hessian blocks of knots [begin, end) (the thread's part of eval_h).
+  void hessianBlocks(int begin, int end, int thread);
   // Second derivatives of the kinematic terms of knot k's Lagrangian, added to its Hessian block.
-  void addKinematicHessian(const double* x, const double* lambda, double obj_factor, int k, double* block);
-  void kinematicGradient(const double* lambda, double obj_factor, int k, const KnotKinematics& kk, double* grad);
+  void addKinematicHessian(int k, HessianWorkspace& work, double* block);
+  void kinematicGradient(int k, const KnotKinematics& kk, HessianWorkspace& work, double* grad);
   int hessianSlot(int local_i, int local_j) const {
     return hessian_slot_[static_cast<size_t>(local_i * layout_.perKnot() + local_j)];
   }
@@ -90,9 +101,12 @@ class TrajectoryNlp : public Ipopt::TNLP {
   std::vector<int> hessian_rows_, hessian_cols_;  // local
   int hessian_per_knot_ = 0;
 
-  KnotKinematics scratch_;
-  std::vector<double> fd_q_, fd_plus_, fd_minus_;
-  MatrixX fd_hessian_;  // 2 nq × nq: rows (q, q̇), columns q
+  std::vector<HessianWorkspace> hessian_work_;  // one per thread
+  // The arguments of the eval_h call in progress, read by both threads.
+  const double* h_x_ = nullptr;
+  const double* h_lambda_ = nullptr;
+  double h_obj_factor_ = 0.0;
+  double* h_values_ = nullptr;
   std::vector<double> start_x_, start_z_lower_, start_z_upper_, start_lambda_;
   bool start_has_multipliers_ = false;
   NlpSolution solution_;
