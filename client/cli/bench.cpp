@@ -1,5 +1,5 @@
-// `momentum bench [--runs N]`: for each paper experiment at N = 40, dt = 0.1, the cold solve and a
-// warm re-solve after moving the goal 5 cm (base_goal: the ball goal), as medians over runs.
+// `momentum bench [--runs N] [--threads 1|2] [--hessian ...]`: for each paper experiment at N = 40, dt = 0.1, the cold
+// solve and a warm re-solve after moving the goal 5 cm (base_goal: the ball goal), as medians over runs.
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
@@ -39,11 +39,15 @@ void moveGoal(task::Task& task) {
 
 int bench(const std::vector<std::string>& args) {
   int runs = 5;
+  int threads = 2;
   std::string hessian;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--runs") {
       runs = static_cast<int>(parseNumber(requireValue(args, i, "--runs"), "--runs"));
       if (runs < 1) throw UsageError("--runs must be >= 1");
+    } else if (args[i] == "--threads") {
+      threads = static_cast<int>(parseNumber(requireValue(args, i, "--threads"), "--threads"));
+      if (threads < 1 || threads > 2) throw UsageError("--threads must be 1 or 2");
     } else if (args[i] == "--hessian") {
       hessian = requireValue(args, i, "--hessian");
     } else {
@@ -60,7 +64,7 @@ int bench(const std::vector<std::string>& args) {
     if (hessian == "gauss-newton") task.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
     Sample cold, warm;
     for (int r = 0; r < runs; ++r) {
-      Planner planner(model);
+      Planner planner(model, threads);
       cold.add(planner.plan(task));
       task::Task moved = task;
       moveGoal(moved);

@@ -16,7 +16,7 @@ constexpr const char* kUsage =
     "  plan TASK_FILE [-o PLAN(.json|.pbtxt|.pb)] [--model CONFIG] [--hessian exact|gauss-newton|limited-memory]\n"
     "      solve a task in-process and print a one-line summary\n"
     "  demo [--out DIR]   plan the paper's three experiments on the CMU ballbot\n"
-    "  bench [--runs N] [--hessian exact|gauss-newton|limited-memory]\n"
+    "  bench [--runs N] [--threads 1|2] [--hessian exact|gauss-newton|limited-memory]\n"
     "      cold and warm solve medians of the three experiments\n";
 
 }  // namespace

@@ -48,8 +48,11 @@ class TrajectoryCost {
       if (!include_kinematic && isKinematic(r.kind)) continue;
       const double knot_scale = scale * knotWeight(r.kind, k);
       const int n = static_cast<int>(r.index.size());
+      // Terms with an identity Jacobian have a diagonal Hessian (and the pattern holds no more).
+      const bool diagonal = r.kind == ResidualKind::kBasePosition || r.kind == ResidualKind::kMomentumRate ||
+                            r.kind == ResidualKind::kJointAcceleration;
       for (int a = 0; a < n; ++a) {
-        for (int b = 0; b <= a; ++b) {
+        for (int b = diagonal ? a : 0; b <= a; ++b) {
           double v = 0.0;
           for (int i = 0; i < r.value.size(); ++i) v += r.weight[i] * r.jacobian(i, a) * r.jacobian(i, b);
           const int ia = r.index[static_cast<size_t>(a)], ib = r.index[static_cast<size_t>(b)];
