@@ -12,4 +12,4 @@ echo "== ASan/UBSan build and tests"
 "$root/deploy/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOMENTUM_SANITIZE=ON \
   -DMOMENTUM_BUILD_BENCHMARKS=OFF
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir "$root/build-sanitize" --output-on-failure --parallel "$jobs" --timeout 1800 -LE slow
+  ctest --test-dir "$root/build-sanitize" --output-on-failure --parallel "$jobs" --timeout 1800

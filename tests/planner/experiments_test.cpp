@@ -119,6 +119,8 @@ TEST_F(Experiments, CancelStopsTheSolve) {
 TEST_F(Experiments, UnreachableGoalIsAValidPlanWithLargeError) {
   task::Task task = loadTask("reach_single");
   task.mutable_end_effectors(0)->mutable_position()->set_z(5.0);
+  // About 4 s of CPU in Release: leave room for the sanitizer build, where everything is slower.
+  task.mutable_solver()->set_time_budget(120.0);
   const plan::Plan plan = planner.plan(task);
   ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();
   EXPECT_GT(plan.goal_errors().end_effectors(0).position_error(), 1.0);
