@@ -10,15 +10,22 @@
 namespace momentum {
 namespace {
 
-void BM_KnotEvaluation(benchmark::State& state) {
+class ModelFixture : public benchmark::Fixture {
+ public:
+  void SetUp(const benchmark::State&) override {
+    std::mt19937 rng(1);
+    state_ = test::randomState(model, rng);
+  }
   const Model& model = test::ballbot();
-  Data data(model);
-  std::mt19937 rng(1);
-  const auto s = test::randomState(model, rng);
+  Data data{model};
+  test::State state_;
+};
+
+BENCHMARK_F(ModelFixture, KnotEvaluation)(benchmark::State& st) {
   Matrix6X jacobian(6, model.nq());
   Matrix4X quat_jacobian(4, model.nq());
-  for (auto _ : state) {
-    computeCentroidalDerivatives(model, data, s.q, s.qd);
+  for (auto _ : st) {
+    computeCentroidalDerivatives(model, data, state_.q, state_.qd);
     for (const auto& ee : model.end_effectors) {
       frameJacobian(model, data, ee.frame, jacobian);
       frameQuaternionJacobian(model, data, ee.frame, quat_jacobian);
@@ -28,43 +35,27 @@ void BM_KnotEvaluation(benchmark::State& state) {
     benchmark::DoNotOptimize(data.momentum_dq.data());
   }
 }
-BENCHMARK(BM_KnotEvaluation);
 
-void BM_CentroidalOnly(benchmark::State& state) {
-  const Model& model = test::ballbot();
-  Data data(model);
-  std::mt19937 rng(1);
-  const auto s = test::randomState(model, rng);
-  for (auto _ : state) {
-    computeCentroidal(model, data, s.q, s.qd);
+BENCHMARK_F(ModelFixture, CentroidalOnly)(benchmark::State& st) {
+  for (auto _ : st) {
+    computeCentroidal(model, data, state_.q, state_.qd);
     benchmark::DoNotOptimize(data.momentum.data());
   }
 }
-BENCHMARK(BM_CentroidalOnly);
 
-void BM_Rnea(benchmark::State& state) {
-  const Model& model = test::ballbot();
-  Data data(model);
-  std::mt19937 rng(1);
-  const auto s = test::randomState(model, rng);
-  for (auto _ : state) {
-    rnea(model, data, s.q, s.qd, s.qdd);
+BENCHMARK_F(ModelFixture, Rnea)(benchmark::State& st) {
+  for (auto _ : st) {
+    rnea(model, data, state_.q, state_.qd, state_.qdd);
     benchmark::DoNotOptimize(data.tau.data());
   }
 }
-BENCHMARK(BM_Rnea);
 
-void BM_Crba(benchmark::State& state) {
-  const Model& model = test::ballbot();
-  Data data(model);
-  std::mt19937 rng(1);
-  const auto s = test::randomState(model, rng);
-  for (auto _ : state) {
-    crba(model, data, s.q);
+BENCHMARK_F(ModelFixture, Crba)(benchmark::State& st) {
+  for (auto _ : st) {
+    crba(model, data, state_.q);
     benchmark::DoNotOptimize(data.mass_matrix.data());
   }
 }
-BENCHMARK(BM_Crba);
 
 }  // namespace
 }  // namespace momentum
