@@ -14,6 +14,9 @@ namespace {
 task::Task loadTask(const std::string& name) {
   task::Task task;
   readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
+  // These tests are about what the plans are, not how fast they come: a CPU budget that also holds
+  // under the sanitizers with two tests running at once (speed is in `momentum bench`).
+  task.mutable_solver()->set_time_budget(600.0);
   return task;
 }
 
@@ -119,8 +122,6 @@ TEST_F(Experiments, CancelStopsTheSolve) {
 TEST_F(Experiments, UnreachableGoalIsAValidPlanWithLargeError) {
   task::Task task = loadTask("reach_single");
   task.mutable_end_effectors(0)->mutable_position()->set_z(5.0);
-  // About 4 s of CPU in Release: leave room for the sanitizer build, where everything is slower.
-  task.mutable_solver()->set_time_budget(120.0);
   const plan::Plan plan = planner.plan(task);
   ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();
   EXPECT_GT(plan.goal_errors().end_effectors(0).position_error(), 1.0);
