@@ -1,4 +1,4 @@
-// `momentum plan TASK_FILE [-o plan.json|.pbtxt|.pb] [--model CONFIG]`: solves in-process.
+// `momentum plan TASK_FILE [-o plan.json|.pbtxt|.pb] [--model CONFIG] [--time-budget S]`: solves in-process.
 #include <cstdio>
 #include <iostream>
 
@@ -14,6 +14,7 @@ namespace momentum::cli {
 int plan(const std::vector<std::string>& args) {
   std::string config_path = defaultModelConfigPath(), task_path, output;
   std::string hessian;
+  double time_budget = 0.0;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--model") {
       config_path = requireValue(args, i, "--model");
@@ -24,6 +25,9 @@ int plan(const std::vector<std::string>& args) {
       if (hessian != "gauss-newton" && hessian != "limited-memory" && hessian != "exact") {
         throw UsageError("--hessian must be exact, gauss-newton or limited-memory");
       }
+    } else if (args[i] == "--time-budget") {
+      time_budget = parseNumber(requireValue(args, i, "--time-budget"), "--time-budget");
+      if (time_budget <= 0.0) throw UsageError("--time-budget must be > 0 s");
     } else if (!args[i].empty() && args[i][0] == '-') {
       throw UsageError("plan: unknown option '" + args[i] + "'");
     } else if (task_path.empty()) {
@@ -36,6 +40,7 @@ int plan(const std::vector<std::string>& args) {
   const Model model = loadModel(config_path);
   task::Task task;
   readMessage(task_path, &task);
+  if (time_budget > 0.0) task.mutable_solver()->set_time_budget(time_budget);
   if (hessian == "limited-memory") task.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
   if (hessian == "gauss-newton") task.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
   if (hessian == "exact") task.mutable_solver()->set_hessian(task::SolverOptions::EXACT);

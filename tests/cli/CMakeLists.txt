@@ -32,5 +32,6 @@ set_tests_properties(cli.plan_invalid_exit PROPERTIES WILL_FAIL ON)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_goal.json "{\"name\": \"x\", \"knots\": 40, \"dt\": 0.1, \"end_effectors\": [{\"name\": \"tail\"}]}")
 add_test(NAME cli.plan_unknown_end_effector COMMAND ${cli} plan ${CMAKE_CURRENT_BINARY_DIR}/bad_goal.json)
 set_tests_properties(cli.plan_unknown_end_effector PROPERTIES PASS_REGULAR_EXPRESSION "unknown end effector 'tail'")
-add_test(NAME cli.plan_base_goal COMMAND ${cli} plan ${MOMENTUM_CONFIG_DIR}/tasks/base_goal.pbtxt -o ${CMAKE_CURRENT_BINARY_DIR}/plan.json)
+add_test(NAME cli.plan_base_goal COMMAND ${cli} plan ${MOMENTUM_CONFIG_DIR}/tasks/base_goal.pbtxt --time-budget 600
+  -o ${CMAKE_CURRENT_BINARY_DIR}/plan.json)
 set_tests_properties(cli.plan_base_goal PROPERTIES PASS_REGULAR_EXPRESSION "base_goal: OK")
