@@ -34,11 +34,14 @@ set(MOMENTUM_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/config")
 
 function(momentum_target_defaults target)
   target_compile_options(${target} PRIVATE ${MOMENTUM_WARNINGS})
-  target_compile_definitions(${target} PRIVATE MOMENTUM_CONFIG_DIR="${MOMENTUM_CONFIG_DIR}")
+  target_compile_definitions(${target} PRIVATE MOMENTUM_CONFIG_DIR="${MOMENTUM_CONFIG_DIR}"
+    MOMENTUM_VERSION="${PROJECT_VERSION}")
 endfunction()
 
 add_subdirectory(proto)
 add_subdirectory(solver)
+add_subdirectory(idl)
+add_subdirectory(server)
 add_subdirectory(client)
 
 if(MOMENTUM_BUILD_TESTS)

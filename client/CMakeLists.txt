@@ -1,5 +1,10 @@
-# The command-line tool `momentum`.
+# The client library (momentum_client) and the command-line tool `momentum`.
+add_library(momentum_client STATIC src/client.cpp)
+target_include_directories(momentum_client PUBLIC include)
+target_link_libraries(momentum_client PUBLIC momentum_transport momentum_proto)
+momentum_target_defaults(momentum_client)
+
 add_executable(momentum cli/main.cpp cli/model_inspect.cpp cli/plan.cpp cli/plan_summary.cpp
-  cli/demo.cpp cli/bench.cpp)
-target_link_libraries(momentum PRIVATE momentum_solver)
+  cli/demo.cpp cli/bench.cpp cli/submit.cpp)
+target_link_libraries(momentum PRIVATE momentum_solver momentum_client)
 momentum_target_defaults(momentum)

@@ -13,6 +13,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libdart-dev libdart-utils-urdf-dev
   libopenblas0-pthread
+  libfastrtps-dev libfastcdr-dev fastddsgen libspdlog-dev
   clang-format
 )
 

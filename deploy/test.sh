@@ -11,5 +11,6 @@ ctest --test-dir "$root/build" --output-on-failure --parallel "$jobs" --timeout 
 echo "== ASan/UBSan build and tests"
 "$root/deploy/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOMENTUM_SANITIZE=ON \
   -DMOMENTUM_BUILD_BENCHMARKS=OFF
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+# new_delete_type_mismatch: Debian's libfastrtps 2.9.1 trips it in its own RTPSReader destructor.
+ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build-sanitize" --output-on-failure --parallel "$jobs" --timeout 1800

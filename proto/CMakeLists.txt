@@ -5,6 +5,7 @@ set(MOMENTUM_PROTOS
   momentum/geometry.proto
   momentum/task.proto
   momentum/plan.proto
+  momentum/daemon_config.proto
 )
 add_library(momentum_proto STATIC ${MOMENTUM_PROTOS})
 protobuf_generate(TARGET momentum_proto LANGUAGE cpp

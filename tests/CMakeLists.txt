@@ -42,3 +42,8 @@ if(MOMENTUM_BUILD_BENCHMARKS)
   target_link_libraries(model_bench PRIVATE momentum_solver benchmark::benchmark)
   momentum_target_defaults(model_bench)
 endif()
+
+# momentumd and the client over DDS, as separate processes.
+add_test(NAME dds.daemon_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/daemon_end_to_end.sh
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 71)
+set_tests_properties(dds.daemon_end_to_end PROPERTIES TIMEOUT 900 LABELS dds)

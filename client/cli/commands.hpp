@@ -9,5 +9,7 @@ int modelInspect(const std::vector<std::string>& args);
 int plan(const std::vector<std::string>& args);
 int demo(const std::vector<std::string>& args);
 int bench(const std::vector<std::string>& args);
+int submit(const std::vector<std::string>& args);
+int status(const std::vector<std::string>& args);
 
 }  // namespace momentum::cli

@@ -18,7 +18,10 @@ constexpr const char* kUsage =
     "      solve a task in-process and print a one-line summary\n"
     "  demo [--out DIR]   plan the paper's three experiments on the CMU ballbot\n"
     "  bench [--runs N] [--threads 1|2] [--hessian exact|gauss-newton|limited-memory]\n"
-    "      cold and warm solve medians of the three experiments\n";
+    "      cold and warm solve medians of the three experiments\n"
+    "  submit TASK_FILE [--domain D] [--profile XML] [--timeout S] [-o PLAN]\n"
+    "      send a task to a running momentumd over DDS and wait for its plan\n"
+    "  status [--domain D] [--profile XML]   list the daemons and their load\n";
 
 }  // namespace
 
@@ -35,6 +38,8 @@ int main(int argc, char** argv) {
     if (args[0] == "plan") return momentum::cli::plan({args.begin() + 1, args.end()});
     if (args[0] == "demo") return momentum::cli::demo({args.begin() + 1, args.end()});
     if (args[0] == "bench") return momentum::cli::bench({args.begin() + 1, args.end()});
+    if (args[0] == "submit") return momentum::cli::submit({args.begin() + 1, args.end()});
+    if (args[0] == "status") return momentum::cli::status({args.begin() + 1, args.end()});
     std::cerr << "momentum: unknown command '" << args[0] << "'\n" << kUsage;
     return 2;
   } catch (const momentum::cli::UsageError& e) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <thread>
 
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/common/text_proto.hpp"
@@ -125,6 +126,23 @@ TEST_F(Experiments, UnreachableGoalIsAValidPlanWithLargeError) {
   const plan::Plan plan = planner.plan(task);
   ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();
   EXPECT_GT(plan.goal_errors().end_effectors(0).position_error(), 1.0);
+}
+
+TEST(ConcurrentPlanners, TwoThreadsPlanAtOnce) {
+  // Each thread has its own Planner; Ipopt's MUMPS is not thread-safe, so the Planner serializes
+  // the solves (without that this crashes in dmumps_load_mem_update).
+  plan::Plan a, b;
+  std::thread other([&] {
+    Planner planner(test::ballbot(), 1);
+    a = planner.plan(loadTask("base_goal"));
+  });
+  Planner planner(test::ballbot(), 1);
+  b = planner.plan(loadTask("reach_single"));
+  other.join();
+  EXPECT_EQ(a.statistics().status(), plan::OK);
+  EXPECT_EQ(b.statistics().status(), plan::OK);
+  EXPECT_LE(a.goal_errors().base_position_error(), 0.01);
+  EXPECT_LE(b.goal_errors().end_effectors(0).position_error(), 0.01);
 }
 
 TEST_F(Experiments, PlansRoundTripThroughJsonTextAndBinary) {

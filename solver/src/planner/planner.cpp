@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
+#include <mutex>
 
 #include "momentum/planner/plan_report.hpp"
 #include "momentum/planner/task_validation.hpp"
@@ -72,6 +73,14 @@ const char* ipoptStatusName(Ipopt::ApplicationReturnStatus s) {
 }
 
 double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+// Debian's MUMPS (libmumps-seq 5.5) keeps module-level state: two Ipopt solves running at once in
+// one process crash inside dmumps_load_mem_update. So solves take turns, process-wide; parallel
+// solving needs planner processes.
+std::mutex& solverMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
 
 }  // namespace
 
@@ -161,6 +170,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   try {
     // Re-optimizing the same TNLP keeps Ipopt's problem structure and MUMPS's symbolic analysis.
     const Ipopt::SmartPtr<Ipopt::TNLP> tnlp(GetRawPtr(nlp_));
+    const std::lock_guard<std::mutex> one_solve_at_a_time(solverMutex());
     status = solved_nlp_ ? app_->ReOptimizeTNLP(tnlp) : app_->OptimizeTNLP(tnlp);
     solved_nlp_ = true;
   } catch (const std::exception& e) {

@@ -1,0 +1,97 @@
+// `momentum submit TASK_FILE [--domain D] [--profile XML] [--timeout S] [-o PLAN]` and
+// `momentum status [--domain D] [--profile XML]`: use a running momentumd over DDS.
+#include <iostream>
+#include <thread>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "momentum/client/client.hpp"
+#include "momentum/common/text_proto.hpp"
+#include "plan_summary.hpp"
+
+namespace momentum::cli {
+namespace {
+
+struct Connection {
+  int domain = 0;
+  std::string profile = std::string(MOMENTUM_CONFIG_DIR) + "/fastdds/loopback.xml";
+  double timeout = 60.0;
+};
+
+bool connectionOption(const std::vector<std::string>& args, size_t& i, Connection& c) {
+  if (args[i] == "--domain") {
+    c.domain = static_cast<int>(parseNumber(requireValue(args, i, "--domain"), "--domain"));
+    if (c.domain < 0 || c.domain > 232) throw UsageError("--domain must be in [0, 232]");
+    return true;
+  }
+  if (args[i] == "--profile") {
+    c.profile = requireValue(args, i, "--profile");
+    return true;
+  }
+  if (args[i] == "--timeout") {
+    c.timeout = parseNumber(requireValue(args, i, "--timeout"), "--timeout");
+    if (c.timeout <= 0.0) throw UsageError("--timeout must be > 0 s");
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int submit(const std::vector<std::string>& args) {
+  Connection c;
+  std::string task_path, output;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (connectionOption(args, i, c)) continue;
+    if (args[i] == "-o" || args[i] == "--output") {
+      output = requireValue(args, i, args[i]);
+    } else if (args[i] == "--wait") {
+      // Waiting is the default; kept for scripts that say so.
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      throw UsageError("submit: unknown option '" + args[i] + "'");
+    } else if (task_path.empty()) {
+      task_path = args[i];
+    } else {
+      throw UsageError("submit: more than one task file");
+    }
+  }
+  if (task_path.empty()) throw UsageError("submit: no task file");
+  task::Task task;
+  readMessage(task_path, &task);
+  client::Client client(c.domain, c.profile);
+  const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
+  if (!client.waitForDaemon(timeout)) {
+    std::cerr << "momentum: no momentumd answered on domain " << c.domain << "\n";
+    return 4;
+  }
+  auto future = client.submit(task);
+  const plan::Plan result = client::Client::wait(future, timeout);
+  if (!output.empty()) writeMessage(output, result);
+  std::cout << planSummary(result) << "\n";
+  return result.statistics().status() == plan::OK ? 0 : 3;
+}
+
+int status(const std::vector<std::string>& args) {
+  Connection c;
+  c.timeout = 3.0;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (!connectionOption(args, i, c)) throw UsageError("status: unknown argument '" + args[i] + "'");
+  }
+  client::Client client(c.domain, c.profile);
+  client.waitForDaemon(std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // one heartbeat period, to hear them all
+  const auto daemons = client.daemons();
+  if (daemons.empty()) {
+    std::cout << "no momentumd on domain " << c.domain << "\n";
+    return 4;
+  }
+  for (const auto& d : daemons) {
+    std::cout << d.daemon_id << " v" << d.version << (d.accepting ? "" : " (stopping)") << ": workers "
+              << d.workers_busy << "/" << d.workers << " busy, queue " << d.queue_depth << "/" << d.queue_limit
+              << ", jobs done " << d.jobs_done << ", failed " << d.jobs_failed << ", up " << static_cast<long>(d.uptime)
+              << " s\n";
+  }
+  return 0;
+}
+
+}  // namespace momentum::cli

@@ -1,0 +1,227 @@
+#include "daemon.hpp"
+
+#include <fastdds/rtps/common/WriteParams.h>
+#include <spdlog/spdlog.h>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <filesystem>
+
+#include "momentum/common/text_proto.hpp"
+#include "momentum/planner/planner.hpp"
+#include "momentum/planner/task_validation.hpp"
+
+namespace momentum::server {
+
+using eprosima::fastdds::dds::DataReader;
+using eprosima::fastdds::dds::SampleInfo;
+using eprosima::fastrtps::rtps::SampleIdentity;
+using eprosima::fastrtps::rtps::WriteParams;
+namespace wire = transport::wire;
+
+namespace {
+
+std::string jobKey(const wire::PlanRequest_& r) { return r.client_id() + "/" + r.request_id(); }
+
+double millisecondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+DaemonOptions readDaemonConfig(const std::string& path, std::string* model_config_path) {
+  config::DaemonConfig c;
+  readMessage(path, &c);  // names the line and field of a parse error
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  auto resolve = [&](const std::string& p) {
+    return p.empty() || std::filesystem::path(p).is_absolute() ? p : (dir / p).string();
+  };
+  if (c.model().empty()) throw FileFormatError(path + ": model is not set");
+  *model_config_path = resolve(c.model());
+  DaemonOptions o;
+  if (c.domain() < 0 || c.domain() > 232) throw FileFormatError(path + ": domain must be in [0, 232]");
+  o.domain = c.domain();
+  o.fastdds_profile = resolve(c.fastdds_profile());
+  if (c.workers() < 0 || c.workers() > 64) throw FileFormatError(path + ": workers must be in [0, 64]");
+  o.workers = c.workers() == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : c.workers();
+  if (c.queue_limit() < 1) throw FileFormatError(path + ": queue_limit must be >= 1");
+  o.queue_limit = c.queue_limit();
+  if (!(c.default_time_budget() > 0.0)) throw FileFormatError(path + ": default_time_budget must be > 0");
+  o.default_time_budget = c.default_time_budget();
+  if (!c.log_level().empty()) {
+    const auto level = spdlog::level::from_str(c.log_level());
+    if (level == spdlog::level::off && c.log_level() != "off") {
+      throw FileFormatError(path + ": log_level '" + c.log_level() + "' is not one of trace, debug, info, warn, error");
+    }
+    spdlog::set_level(level);
+  }
+  o.daemon_id = c.daemon_id();
+  o.result_cache_size = c.result_cache_size() > 0 ? c.result_cache_size() : 256;
+  return o;
+}
+
+Daemon::Daemon(const Model& model, DaemonOptions options)
+    : model_(model),
+      options_(std::move(options)),
+      node_(std::make_unique<transport::DdsNode>(options_.domain, options_.fastdds_profile)),
+      queue_(static_cast<size_t>(options_.queue_limit)) {
+  result_writer_ = node_->writer(transport::Channel::kResult);
+  status_writer_ = node_->writer(transport::Channel::kStatus);
+  for (int i = 0; i < options_.workers; ++i) cancel_.push_back(std::make_unique<std::atomic<bool>>(false));
+  for (int i = 0; i < options_.workers; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
+  request_reader_ = node_->reader(transport::Channel::kRequest, this);
+  publishStatus(true);
+  spdlog::info("momentumd {} ready: domain {}, {} workers, queue limit {}", options_.daemon_id, options_.domain,
+               options_.workers, options_.queue_limit);
+}
+
+Daemon::~Daemon() {
+  request_reader_->set_listener(nullptr);
+  queue_.close();
+  for (auto& c : cancel_) c->store(true);
+  for (auto& w : workers_) {
+    if (w.joinable()) w.join();
+  }
+  node_.reset();
+}
+
+void Daemon::run(const std::atomic<bool>& stop) {
+  auto next_heartbeat = std::chrono::steady_clock::now();
+  while (!stop.load()) {
+    if (std::chrono::steady_clock::now() >= next_heartbeat) {
+      publishStatus(true);
+      next_heartbeat += std::chrono::seconds(1);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  spdlog::info("momentumd {} shutting down", options_.daemon_id);
+  accepting_ = false;
+  for (auto& job : queue_.close())
+    replyStatus(job.request, job.identity, plan::SHUTTING_DOWN, "the daemon is stopping");
+  for (auto& c : cancel_) c->store(true);
+  for (auto& w : workers_) {
+    if (w.joinable()) w.join();
+  }
+  publishStatus(false);
+  // Let the last replies and the final heartbeat reach their readers before the participant goes.
+  result_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  status_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+  spdlog::info("momentumd {} stopped: {} jobs done, {} failed", options_.daemon_id, done_.load(), failed_.load());
+}
+
+void Daemon::on_data_available(DataReader* reader) {
+  wire::PlanRequest_ request;
+  SampleInfo info;
+  while (reader->take_next_sample(&request, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    if (!request.target_daemon_id().empty() && request.target_daemon_id() != options_.daemon_id) continue;
+    if (request.request_id().empty()) {
+      spdlog::warn("request without request_id from client '{}' dropped", request.client_id());
+      continue;
+    }
+    {
+      std::lock_guard<std::mutex> lock(cache_mutex_);
+      const auto hit = cache_.find(jobKey(request));
+      if (hit != cache_.end()) {
+        std::lock_guard<std::mutex> write(write_mutex_);
+        WriteParams params;
+        params.related_sample_identity(info.sample_identity);
+        wire::PlanResult_ copy = hit->second;
+        result_writer_->write(&copy, params);
+        spdlog::info("job id={} client={} answered from the result cache", request.request_id(), request.client_id());
+        continue;
+      }
+    }
+    if (!accepting_) {
+      replyStatus(request, info.sample_identity, plan::SHUTTING_DOWN, "the daemon is stopping");
+      continue;
+    }
+    const task::Task task = transport::fromWire(request.task());
+    const auto validated = validateTask(model_, task);
+    if (const auto* reason = std::get_if<std::string>(&validated)) {
+      spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
+                   request.client_id(), *reason);
+      replyStatus(request, info.sample_identity, plan::INVALID_REQUEST, *reason);
+      continue;
+    }
+    Job job{request, info.sample_identity, std::chrono::steady_clock::now()};
+    if (!queue_.push(std::move(job))) {
+      spdlog::info("job id={} client={} status=BUSY queue={}", request.request_id(), request.client_id(),
+                   queue_.limit());
+      replyStatus(request, info.sample_identity, plan::BUSY,
+                  "queue full (" + std::to_string(queue_.limit()) + " jobs waiting)");
+    }
+  }
+}
+
+void Daemon::workerLoop(int index) {
+  Planner planner(model_, 1);
+  while (auto job = queue_.pop()) {
+    ++busy_;
+    const double queue_ms = millisecondsSince(job->received);
+    task::Task task = transport::fromWire(job->request.task());
+    if (task.solver().time_budget() == 0.0) task.mutable_solver()->set_time_budget(options_.default_time_budget);
+    plan::Plan result = planner.plan(task, cancel_[static_cast<size_t>(index)].get());
+    result.mutable_statistics()->set_queue_time(queue_ms / 1e3);
+    const auto status = result.statistics().status();
+    if (status == plan::OK) {
+      ++done_;
+    } else {
+      ++failed_;
+    }
+    spdlog::info("job id={} client={} status={} iterations={} solve_ms={:.1f} queue_ms={:.1f}",
+                 job->request.request_id(), job->request.client_id(), plan::Status_Name(status),
+                 result.statistics().iterations(), result.statistics().wall_time() * 1e3, queue_ms);
+    reply(job->request, job->identity, result);
+    --busy_;
+  }
+}
+
+void Daemon::reply(const wire::PlanRequest_& request, const SampleIdentity& identity, const plan::Plan& plan) {
+  wire::PlanResult_ result = transport::toWire(plan);
+  result.request_id(request.request_id());
+  result.client_id(request.client_id());
+  result.daemon_id(options_.daemon_id);
+  {
+    std::lock_guard<std::mutex> write(write_mutex_);
+    WriteParams params;
+    params.related_sample_identity(identity);
+    result_writer_->write(&result, params);
+  }
+  const auto status = plan.statistics().status();
+  if (status == plan::BUSY || status == plan::SHUTTING_DOWN || status == plan::CANCELLED) return;  // retryable
+  std::lock_guard<std::mutex> lock(cache_mutex_);
+  const std::string key = jobKey(request);
+  if (cache_.emplace(key, std::move(result)).second) cache_order_.push_back(key);
+  while (cache_order_.size() > static_cast<size_t>(options_.result_cache_size)) {
+    cache_.erase(cache_order_.front());
+    cache_order_.pop_front();
+  }
+}
+
+void Daemon::replyStatus(const wire::PlanRequest_& request, const SampleIdentity& identity, plan::Status status,
+                         const std::string& message) {
+  plan::Plan p;
+  p.set_task_name(request.task().name());
+  p.mutable_statistics()->set_status(status);
+  p.mutable_statistics()->set_message(message);
+  reply(request, identity, p);
+}
+
+void Daemon::publishStatus(bool accepting) {
+  wire::PlannerStatus_ s;
+  s.daemon_id(options_.daemon_id);
+  s.version(MOMENTUM_VERSION);
+  s.model_hash(options_.model_hash);
+  s.workers(static_cast<uint32_t>(options_.workers));
+  s.workers_busy(static_cast<uint32_t>(busy_.load()));
+  s.queue_depth(static_cast<uint32_t>(queue_.size()));
+  s.queue_limit(static_cast<uint32_t>(queue_.limit()));
+  s.jobs_done(done_.load());
+  s.jobs_failed(failed_.load());
+  s.uptime(millisecondsSince(started_) / 1e3);
+  s.accepting(accepting);
+  std::lock_guard<std::mutex> write(write_mutex_);
+  status_writer_->write(&s);
+}
+
+}  // namespace momentum::server

@@ -1,0 +1,86 @@
+#pragma once
+// momentumd's core: takes PlanRequests from DDS, plans them on a pool of warm-started workers,
+// and replies to the requesting client only (related_sample_identity), with a heartbeat.
+#include <fastdds/rtps/common/SampleIdentity.h>
+
+#include <atomic>
+#include <chrono>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <unordered_map>
+#include <vector>
+
+#include "job_queue.hpp"
+#include "momentum/daemon_config.pb.h"
+#include "momentum/model/model.hpp"
+#include "momentum/transport/convert.hpp"
+#include "momentum/transport/dds_node.hpp"
+
+namespace momentum::server {
+
+struct DaemonOptions {
+  std::string daemon_id;
+  int domain = 0;
+  std::string fastdds_profile;
+  int workers = 2;
+  int queue_limit = 16;
+  double default_time_budget = 10.0;
+  int result_cache_size = 256;
+  std::string model_hash;
+};
+
+// Reads config/momentumd.pbtxt-style files; throws with a message naming the bad field.
+DaemonOptions readDaemonConfig(const std::string& path, std::string* model_config_path);
+
+class Daemon : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  Daemon(const Model& model, DaemonOptions options);
+  ~Daemon() override;
+
+  // Publishes heartbeats until stop is set, then shuts down in order: stop accepting, cancel the
+  // running jobs, answer the queued ones SHUTTING_DOWN, publish a last heartbeat.
+  void run(const std::atomic<bool>& stop);
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
+
+ private:
+  struct Job {
+    transport::wire::PlanRequest_ request;
+    eprosima::fastrtps::rtps::SampleIdentity identity;
+    std::chrono::steady_clock::time_point received;
+  };
+
+  void workerLoop(int index);
+  void reply(const transport::wire::PlanRequest_& request, const eprosima::fastrtps::rtps::SampleIdentity& identity,
+             const plan::Plan& plan);
+  void replyStatus(const transport::wire::PlanRequest_& request,
+                   const eprosima::fastrtps::rtps::SampleIdentity& identity, plan::Status status,
+                   const std::string& message);
+  void publishStatus(bool accepting);
+
+  const Model& model_;
+  DaemonOptions options_;
+  std::unique_ptr<transport::DdsNode> node_;  // torn down first in the destructor
+  eprosima::fastdds::dds::DataWriter* result_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
+  eprosima::fastdds::dds::DataReader* request_reader_ = nullptr;
+  std::mutex write_mutex_;
+
+  JobQueue<Job> queue_;
+  std::vector<std::thread> workers_;
+  std::vector<std::unique_ptr<std::atomic<bool>>> cancel_;
+  std::atomic<bool> accepting_{true};
+  std::atomic<int> busy_{0};
+  std::atomic<uint64_t> done_{0}, failed_{0};
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+
+  // Recent results by client id + request id, for idempotent retries.
+  std::mutex cache_mutex_;
+  std::list<std::string> cache_order_;
+  std::unordered_map<std::string, transport::wire::PlanResult_> cache_;
+};
+
+}  // namespace momentum::server

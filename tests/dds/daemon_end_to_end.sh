@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# momentumd and clients as separate processes over DDS (loopback UDP, a domain of this test's own):
+# the paper's experiments end to end, bad requests answered while good ones keep succeeding,
+# concurrent clients each receiving their own plan, queue overflow → BUSY, SIGTERM during a job.
+# usage: daemon_end_to_end.sh MOMENTUMD MOMENTUM CONFIG_DIR DOMAIN
+set -u
+daemon_bin=$1 cli=$2 config=$3 domain=$4
+work=$(mktemp -d)
+failures=0
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done; rm -rf "$work"; }
+trap cleanup EXIT
+
+check() {  # check NAME OUTPUT_FILE REGEX
+  if grep -qE "$3" "$2"; then echo "ok   $1"; else echo "FAIL $1: expected /$3/ in:"; cat "$2"; failures=$((failures + 1)); fi
+}
+
+start_daemon() {  # start_daemon CONFIG LOG [args]
+  local cfg=$1 log=$2; shift 2
+  "$daemon_bin" --config "$cfg" --domain "$domain" "$@" > "$log" 2>&1 &
+  daemon_pid=$!
+  pids+=("$daemon_pid")
+}
+
+submit() {  # submit TASK OUT [args]
+  local task=$1 out=$2; shift 2
+  "$cli" submit "$task" --domain "$domain" --timeout 120 "$@" > "$out" 2>&1
+}
+
+# 1. The three experiments, then a bad request, then a good one again.
+start_daemon "$config/momentumd.pbtxt" "$work/daemon.log" --workers 2 --daemon-id e2e-a
+"$cli" status --domain "$domain" > "$work/status" 2>&1
+check "status lists the daemon" "$work/status" "^e2e-a v.*workers 0/2"
+for t in reach_single reach_double base_goal; do
+  submit "$config/tasks/$t.pbtxt" "$work/$t.out" -o "$work/$t.json"
+  check "$t over DDS" "$work/$t.out" "^$t: OK \(Solve_Succeeded\)"
+done
+check "plan file has 41 knots" <(grep -c '"qdd":' "$work/base_goal.json") "^41$"
+printf 'name: "bad"\nknots: 1\ndt: 0.1\n' > "$work/bad.pbtxt"
+submit "$work/bad.pbtxt" "$work/bad.out"
+check "bad request → INVALID_REQUEST" "$work/bad.out" "^bad: INVALID_REQUEST \(knots must be in \[2, 1000\], got 1\)"
+printf 'name: "nan"\nknots: 40\ndt: 0.1\nend_effectors { name: "left" position { x: nan } }\n' > "$work/nan.pbtxt"
+submit "$work/nan.pbtxt" "$work/nan.out"
+check "NaN goal → INVALID_REQUEST" "$work/nan.out" "INVALID_REQUEST \(end_effectors\[0\].position.x is not finite\)"
+submit "$config/tasks/base_goal.pbtxt" "$work/after_bad.out"
+check "still serving after bad requests" "$work/after_bad.out" "^base_goal: OK"
+
+# 2. Concurrent clients each get their own plan.
+clients=()
+for t in reach_single base_goal reach_double; do submit "$config/tasks/$t.pbtxt" "$work/c_$t.out" & clients+=($!); done
+wait "${clients[@]}"
+for t in reach_single base_goal reach_double; do check "concurrent $t gets its own plan" "$work/c_$t.out" "^$t: OK"; done
+
+# 3. SIGTERM while a job runs: the client gets an explicit status, the daemon exits 0.
+submit "$config/tasks/reach_double.pbtxt" "$work/term.out" &
+client_pid=$!
+sleep 0.5
+kill -TERM "$daemon_pid"
+wait "$daemon_pid"; rc=$?
+wait "$client_pid"
+echo "daemon exit $rc" > "$work/term_rc"
+check "daemon exits 0 on SIGTERM" "$work/term_rc" "^daemon exit 0$"
+check "running job answered CANCELLED or OK" "$work/term.out" "^reach_double: (CANCELLED|OK)"
+check "shutdown logged" "$work/daemon.log" "stopped: [0-9]+ jobs done"
+check "one log line per job" "$work/daemon.log" "job id=.* status=OK iterations=[0-9]+ solve_ms=[0-9.]+ queue_ms="
+
+# 4. A queue limit below the offered load: BUSY, never silence.
+sed -e 's/^queue_limit: .*/queue_limit: 1/' "$config/momentumd.pbtxt" > "$work/busy.pbtxt"
+sed -i -e "s#^model: .*#model: \"$config/ballbot/model.pbtxt\"#" -e "s#^fastdds_profile: .*#fastdds_profile: \"$config/fastdds/loopback.xml\"#" "$work/busy.pbtxt"
+start_daemon "$work/busy.pbtxt" "$work/busy.log" --workers 1 --daemon-id e2e-busy
+"$cli" status --domain "$domain" > /dev/null 2>&1
+clients=()
+for i in 1 2 3 4; do submit "$config/tasks/reach_single.pbtxt" "$work/busy_$i.out" & clients+=($!); done
+wait "${clients[@]}"
+cat "$work"/busy_*.out > "$work/busy_all"
+check "overflow answered BUSY" "$work/busy_all" "BUSY"
+check "accepted jobs still planned" "$work/busy_all" "reach_single: OK"
+check "every request answered" <(grep -cE "^reach_single: (OK|BUSY)" "$work/busy_all") "^4$"
+kill -TERM "$daemon_pid"; wait "$daemon_pid"
+
+if [ "$failures" -ne 0 ]; then echo "--- daemon logs"; cat "$work"/daemon.log "$work"/busy.log 2>/dev/null; fi
+echo "$failures failure(s)"
+[ "$failures" -eq 0 ]
