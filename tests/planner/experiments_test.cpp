@@ -114,6 +114,24 @@ TEST_F(Experiments, OutOfTimeReturnsTheIterateAsTimeout) {
   EXPECT_EQ(plan.knots_size(), 41);
 }
 
+TEST_F(Experiments, TheTimeBudgetCountsPerSolve) {
+  // A long-lived planner (the daemon's) solves job after job; each gets its whole budget.
+  task::Task task = loadTask("base_goal");
+  task.set_knots(5);
+  task.mutable_solver()->set_time_budget(1.0);
+  for (int i = 0; i < 50; ++i) {
+    task.mutable_base()->set_x(0.2 + 0.01 * i);
+    const plan::Plan plan = planner.plan(task);
+    ASSERT_EQ(plan.statistics().status(), plan::OK) << "solve " << i << ": " << plan.statistics().message();
+  }
+  task.mutable_solver()->set_time_budget(0.001);
+  task.set_knots(40);
+  const plan::Plan out_of_time = planner.plan(task);
+  EXPECT_EQ(out_of_time.statistics().status(), plan::TIMEOUT);
+  EXPECT_NE(out_of_time.statistics().message().find("CPU-time budget"), std::string::npos);
+  EXPECT_EQ(out_of_time.knots_size(), 41);
+}
+
 TEST_F(Experiments, CancelStopsTheSolve) {
   std::atomic<bool> cancel{true};
   const plan::Plan plan = planner.plan(loadTask("base_goal"), &cancel);

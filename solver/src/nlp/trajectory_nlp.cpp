@@ -90,6 +90,12 @@ void TrajectoryNlp::setProblem(const PlanningProblem& problem) {
   for (auto& work : hessian_work_) work.residuals = cost_.residuals();
 }
 
+void TrajectoryNlp::setCpuBudget(double seconds) {
+  cpu_start_ = std::clock();
+  cpu_budget_ = seconds;
+  out_of_time_ = false;
+}
+
 void TrajectoryNlp::setColdStart() {
   Data data(model_);
   computeCentroidal(model_, data, problem_.q0, problem_.qd0);
@@ -256,11 +262,9 @@ bool TrajectoryNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipo
   h_lambda_ = lambda;
   h_obj_factor_ = obj_factor;
   h_values_ = values;
-  evaluator_.parallelFor(
-      [](void* self, int begin, int end, int thread) {
-        static_cast<TrajectoryNlp*>(self)->hessianBlocks(begin, end, thread);
-      },
-      this);
+  evaluator_.parallelFor([](void* self, int begin, int end,
+                            int thread) { static_cast<TrajectoryNlp*>(self)->hessianBlocks(begin, end, thread); },
+                         this);
   return true;
 }
 
@@ -331,6 +335,10 @@ bool TrajectoryNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index ite
                                           Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                                           Ipopt::IpoptCalculatedQuantities*) {
   iterations_ = iter;
+  if (static_cast<double>(std::clock() - cpu_start_) / CLOCKS_PER_SEC > cpu_budget_) {
+    out_of_time_ = true;
+    return false;
+  }
   return cancel_ == nullptr || !cancel_->load(std::memory_order_relaxed);
 }
 

@@ -141,6 +141,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
     nlp_->setColdStart();
   }
   nlp_->setCancelFlag(cancel);
+  nlp_->setCpuBudget(problem.time_budget);
   nlp_->resetCounters();
 
   auto options = app_->Options();
@@ -150,7 +151,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   options->SetNumericValue("constr_viol_tol", 1e-7);
   options->SetNumericValue("acceptable_tol", 1e-4);
   options->SetNumericValue("acceptable_constr_viol_tol", 1e-6);
-  options->SetNumericValue("max_cpu_time", problem.time_budget);
+  options->SetNumericValue("max_cpu_time", 1e9);  // the budget is the NLP's own (setCpuBudget)
   options->SetIntegerValue("max_iter", problem.max_iterations);
   if (warm) {
     options->SetStringValue("warm_start_init_point", "yes");
@@ -188,9 +189,14 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   } else {
     out.set_task_name(problem.name);
   }
-  stats->set_status(error.empty() ? statusOf(status) : plan::INTERNAL_ERROR);
+  plan::Status final_status = error.empty() ? statusOf(status) : plan::INTERNAL_ERROR;
+  if (status == Ipopt::User_Requested_Stop && nlp_->ranOutOfTime()) final_status = plan::TIMEOUT;
+  stats->set_status(final_status);
   stats->set_ipopt_status(ipoptStatusName(status));
-  stats->set_message(error.empty() ? ipoptStatusName(status) : error);
+  stats->set_message(!error.empty() ? error
+                     : final_status == plan::TIMEOUT && nlp_->ranOutOfTime()
+                         ? "CPU-time budget of " + std::to_string(problem.time_budget) + " s used up"
+                         : ipoptStatusName(status));
   stats->set_iterations(nlp_->iterations());
   stats->set_wall_time(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
   stats->set_cpu_time(cpuSeconds() - cpu_start);

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <vector>
 
 #include "momentum/nlp/constraints.hpp"
@@ -32,6 +33,10 @@ class TrajectoryNlp : public Ipopt::TNLP {
   void setColdStart();
   void setWarmStart(const NlpSolution& previous, int shift);
   void setCancelFlag(const std::atomic<bool>* cancel) { cancel_ = cancel; }
+  // The solve stops (TIMEOUT) once it has used `seconds` of process CPU time from now. Ipopt 3.11's
+  // own max_cpu_time counts from the first solve of an application, so re-solves would expire.
+  void setCpuBudget(double seconds);
+  bool ranOutOfTime() const { return out_of_time_; }
 
   const NlpSolution& solution() const { return solution_; }
   const VariableLayout& layout() const { return layout_; }
@@ -111,6 +116,9 @@ class TrajectoryNlp : public Ipopt::TNLP {
   bool start_has_multipliers_ = false;
   NlpSolution solution_;
   const std::atomic<bool>* cancel_ = nullptr;
+  std::clock_t cpu_start_ = 0;
+  double cpu_budget_ = 0.0;
+  bool out_of_time_ = false;
   double evaluation_seconds_ = 0.0;
   int iterations_ = 0;
   double violation_ = 0.0;
