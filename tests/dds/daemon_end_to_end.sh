@@ -24,11 +24,16 @@ start_daemon() {  # start_daemon CONFIG LOG [args]
 
 submit() {  # submit TASK OUT [args]
   local task=$1 out=$2; shift 2
-  "$cli" submit "$task" --domain "$domain" --timeout 120 "$@" > "$out" 2>&1
+  "$cli" submit "$task" --domain "$domain" --timeout 600 "$@" > "$out" 2>&1
 }
 
+# The shipped config with absolute paths and a CPU budget that also holds under the sanitizers.
+sed -e "s#^model: .*#model: \"$config/ballbot/model.pbtxt\"#" \
+    -e "s#^fastdds_profile: .*#fastdds_profile: \"$config/fastdds/loopback.xml\"#" \
+    -e "s#^default_time_budget: .*#default_time_budget: 600#" "$config/momentumd.pbtxt" > "$work/momentumd.pbtxt"
+
 # 1. The three experiments, then a bad request, then a good one again.
-start_daemon "$config/momentumd.pbtxt" "$work/daemon.log" --workers 2 --daemon-id e2e-a
+start_daemon "$work/momentumd.pbtxt" "$work/daemon.log" --workers 2 --daemon-id e2e-a
 "$cli" status --domain "$domain" > "$work/status" 2>&1
 check "status lists the daemon" "$work/status" "^e2e-a v.*workers 0/2"
 for t in reach_single reach_double base_goal; do
@@ -65,8 +70,7 @@ check "shutdown logged" "$work/daemon.log" "stopped: [0-9]+ jobs done"
 check "one log line per job" "$work/daemon.log" "job id=.* status=OK iterations=[0-9]+ solve_ms=[0-9.]+ queue_ms="
 
 # 4. A queue limit below the offered load: BUSY, never silence.
-sed -e 's/^queue_limit: .*/queue_limit: 1/' "$config/momentumd.pbtxt" > "$work/busy.pbtxt"
-sed -i -e "s#^model: .*#model: \"$config/ballbot/model.pbtxt\"#" -e "s#^fastdds_profile: .*#fastdds_profile: \"$config/fastdds/loopback.xml\"#" "$work/busy.pbtxt"
+sed -e 's/^queue_limit: .*/queue_limit: 1/' "$work/momentumd.pbtxt" > "$work/busy.pbtxt"
 start_daemon "$work/busy.pbtxt" "$work/busy.log" --workers 1 --daemon-id e2e-busy
 "$cli" status --domain "$domain" > /dev/null 2>&1
 clients=()

@@ -141,7 +141,6 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
     nlp_->setColdStart();
   }
   nlp_->setCancelFlag(cancel);
-  nlp_->setCpuBudget(problem.time_budget);
   nlp_->resetCounters();
 
   auto options = app_->Options();
@@ -172,6 +171,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
     // Re-optimizing the same TNLP keeps Ipopt's problem structure and MUMPS's symbolic analysis.
     const Ipopt::SmartPtr<Ipopt::TNLP> tnlp(GetRawPtr(nlp_));
     const std::lock_guard<std::mutex> one_solve_at_a_time(solverMutex());
+    nlp_->setCpuBudget(problem.time_budget);  // from here: waiting for the lock costs no budget
     status = solved_nlp_ ? app_->ReOptimizeTNLP(tnlp) : app_->OptimizeTNLP(tnlp);
     solved_nlp_ = true;
   } catch (const std::exception& e) {
