@@ -35,3 +35,13 @@ set_tests_properties(cli.plan_unknown_end_effector PROPERTIES PASS_REGULAR_EXPRE
 add_test(NAME cli.plan_base_goal COMMAND ${cli} plan ${MOMENTUM_CONFIG_DIR}/tasks/base_goal.pbtxt --time-budget 600
   -o ${CMAKE_CURRENT_BINARY_DIR}/plan.json)
 set_tests_properties(cli.plan_base_goal PROPERTIES PASS_REGULAR_EXPRESSION "base_goal: OK")
+
+# momentumd refuses a bad config with a message naming the field, and exits non-zero.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_daemon.pbtxt "model: \"x\"\nworker_count: 3\n")
+add_test(NAME daemon.config_unknown_field COMMAND $<TARGET_FILE:momentumd> --config ${CMAKE_CURRENT_BINARY_DIR}/bad_daemon.pbtxt)
+set_tests_properties(daemon.config_unknown_field PROPERTIES PASS_REGULAR_EXPRESSION "bad_daemon.pbtxt:2:.*worker_count")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_queue.pbtxt "model: \"${MOMENTUM_CONFIG_DIR}/ballbot/model.pbtxt\"\nqueue_limit: 0\n")
+add_test(NAME daemon.config_bad_queue COMMAND $<TARGET_FILE:momentumd> --config ${CMAKE_CURRENT_BINARY_DIR}/bad_queue.pbtxt)
+set_tests_properties(daemon.config_bad_queue PROPERTIES PASS_REGULAR_EXPRESSION "queue_limit must be >= 1")
+add_test(NAME daemon.config_bad_exit COMMAND $<TARGET_FILE:momentumd> --config ${CMAKE_CURRENT_BINARY_DIR}/bad_queue.pbtxt)
+set_tests_properties(daemon.config_bad_exit PROPERTIES WILL_FAIL ON)
