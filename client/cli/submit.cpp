@@ -65,7 +65,7 @@ int submit(const std::vector<std::string>& args) {
     return 4;
   }
   auto future = client.submit(task);
-  const plan::Plan result = client::Client::wait(future, timeout);
+  const plan::Plan result = client.wait(future, timeout);
   if (!output.empty()) writeMessage(output, result);
   std::cout << planSummary(result) << "\n";
   return result.statistics().status() == plan::OK ? 0 : 3;
@@ -78,7 +78,11 @@ int status(const std::vector<std::string>& args) {
     if (!connectionOption(args, i, c)) throw UsageError("status: unknown argument '" + args[i] + "'");
   }
   client::Client client(c.domain, c.profile);
-  client.waitForDaemon(std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3)));
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
+  while (client.daemons().empty() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // one heartbeat period, to hear them all
   const auto daemons = client.daemons();
   if (daemons.empty()) {

@@ -54,12 +54,27 @@ std::future<plan::Plan> Client::submit(const task::Task& task, std::string* requ
   return future;
 }
 
-plan::Plan Client::wait(std::future<plan::Plan>& future, std::chrono::milliseconds timeout) {
-  if (future.wait_for(timeout) == std::future_status::ready) return future.get();
+plan::Plan Client::wait(std::future<plan::Plan>& future, std::chrono::milliseconds timeout) const {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::string why = "no reply within " + std::to_string(timeout.count()) + " ms";
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (future.wait_for(std::chrono::milliseconds(100)) == std::future_status::ready) return future.get();
+    if (!anyAcceptingDaemon()) {
+      why = "no momentumd alive to answer";
+      break;
+    }
+  }
   plan::Plan p;
   p.mutable_statistics()->set_status(plan::TIMEOUT);
-  p.mutable_statistics()->set_message("no reply within " + std::to_string(timeout.count()) + " ms");
+  p.mutable_statistics()->set_message(why);
   return p;
+}
+
+bool Client::anyAcceptingDaemon() const {
+  for (const auto& d : daemons()) {
+    if (d.accepting) return true;
+  }
+  return false;
 }
 
 std::vector<DaemonInfo> Client::daemons(std::chrono::milliseconds fresh) const {
@@ -75,7 +90,7 @@ std::vector<DaemonInfo> Client::daemons(std::chrono::milliseconds fresh) const {
 bool Client::waitForDaemon(std::chrono::milliseconds timeout) const {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (!daemons().empty()) return true;
+    if (anyAcceptingDaemon()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return false;

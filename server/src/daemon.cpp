@@ -158,6 +158,8 @@ void Daemon::workerLoop(int index) {
   while (auto job = queue_.pop()) {
     ++busy_;
     const double queue_ms = millisecondsSince(job->received);
+    spdlog::info("job id={} client={} started on worker {}", job->request.request_id(), job->request.client_id(),
+                 index);
     task::Task task = transport::fromWire(job->request.task());
     if (task.solver().time_budget() == 0.0) task.mutable_solver()->set_time_budget(options_.default_time_budget);
     plan::Plan result = planner.plan(task, cancel_[static_cast<size_t>(index)].get());

@@ -59,7 +59,11 @@ for t in reach_single base_goal reach_double; do check "concurrent $t gets its o
 # 3. SIGTERM while a job runs: the client gets an explicit status, the daemon exits 0.
 submit "$config/tasks/reach_double.pbtxt" "$work/term.out" &
 client_pid=$!
-sleep 0.5
+started=$(grep -c "started on worker" "$work/daemon.log")
+for _ in $(seq 600); do  # until a worker has taken this job
+  [ "$(grep -c "started on worker" "$work/daemon.log")" -gt "$started" ] && break
+  sleep 0.1
+done
 kill -TERM "$daemon_pid"
 wait "$daemon_pid"; rc=$?
 wait "$client_pid"

@@ -34,12 +34,15 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
   // Sends the task to the least-loaded live daemon (or any daemon when none is known yet).
   // The future holds the plan; a request that is never answered never completes — use wait().
   std::future<plan::Plan> submit(const task::Task& task, std::string* request_id = nullptr);
-  // Waits up to timeout; on timeout the plan has status TIMEOUT and a message saying so.
-  static plan::Plan wait(std::future<plan::Plan>& future, std::chrono::milliseconds timeout);
+  // Waits up to timeout, or until no accepting daemon has been heard from for 3 s; then the plan
+  // has status TIMEOUT and a message saying which.
+  plan::Plan wait(std::future<plan::Plan>& future, std::chrono::milliseconds timeout) const;
 
   // Daemons heard from within the last `fresh` (heartbeats come every second).
   std::vector<DaemonInfo> daemons(std::chrono::milliseconds fresh = std::chrono::seconds(3)) const;
+  // Until a daemon that accepts jobs is heard from.
   bool waitForDaemon(std::chrono::milliseconds timeout) const;
+  bool anyAcceptingDaemon() const;
   const std::string& clientId() const { return client_id_; }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
