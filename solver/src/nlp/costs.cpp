@@ -115,8 +115,7 @@ void TrajectoryCost::addKinematicGradient(const KnotKinematics& kk, int k, doubl
   }
 }
 
-void TrajectoryCost::evaluateKnot(const double* x, const KnotEvaluator& eval, int k,
-                                  std::vector<Residual>& out) const {
+void TrajectoryCost::evaluateKnot(const double* x, const KnotEvaluator& eval, int k, std::vector<Residual>& out) const {
   const double* xk = x + layout_.knot(k);
   const KnotKinematics& kk = eval.knot(k);
   for (Residual& r : out) {
