@@ -5,16 +5,25 @@ find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set(idl ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs.idl)
-set(generated ${gen}/momentum_msgs.cxx ${gen}/momentum_msgs.h ${gen}/momentum_msgsPubSubTypes.cxx
-  ${gen}/momentum_msgsPubSubTypes.h)
+# Momentum's own types, and the ROS 2 standard messages its joint trajectories are published as.
+set(idl_files momentum_msgs.idl ros2/builtin_interfaces.idl ros2/std_msgs.idl ros2/trajectory_msgs.idl)
+set(generated)
+set(generated_sources)
+foreach(file ${idl_files})
+  get_filename_component(stem ${file} NAME_WE)
+  list(APPEND generated ${gen}/${stem}.cxx ${gen}/${stem}.h ${gen}/${stem}PubSubTypes.cxx ${gen}/${stem}PubSubTypes.h)
+  list(APPEND generated_sources ${gen}/${stem}.cxx ${gen}/${stem}PubSubTypes.cxx)
+endforeach()
+# One call: fastddsgen also regenerates the files an IDL includes, so separate calls would race.
 add_custom_command(OUTPUT ${generated}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
-  COMMAND ${FASTDDSGEN} -cs -replace -d ${gen} ${idl}
-  DEPENDS ${idl}
-  COMMENT "fastddsgen momentum_msgs.idl")
+  COMMAND ${FASTDDSGEN} -cs -replace -I ${CMAKE_CURRENT_SOURCE_DIR}/ros2 -d ${gen}
+    ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/trajectory_msgs.idl
+  DEPENDS ${idl_files}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  COMMENT "fastddsgen: momentum_msgs, trajectory_msgs, std_msgs, builtin_interfaces")
 
-add_library(momentum_dds_types STATIC ${gen}/momentum_msgs.cxx ${gen}/momentum_msgsPubSubTypes.cxx)
+add_library(momentum_dds_types STATIC ${generated_sources})
 target_include_directories(momentum_dds_types SYSTEM PUBLIC ${gen})
 target_link_libraries(momentum_dds_types PUBLIC fastrtps fastcdr)
 

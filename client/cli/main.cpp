@@ -19,7 +19,7 @@ constexpr const char* kUsage =
     "  demo [--out DIR]   plan the paper's three experiments on the CMU ballbot\n"
     "  bench [--runs N] [--threads 1|2] [--hessian exact|gauss-newton|limited-memory]\n"
     "      cold and warm solve medians of the three experiments\n"
-    "  submit TASK_FILE [--domain D] [--profile XML] [--timeout S] [-o PLAN]\n"
+    "  submit TASK_FILE [--domain D] [--profile XML] [--timeout S] [--cancel-after S] [-o PLAN]\n"
     "      send a task to a running momentumd over DDS and wait for its plan\n"
     "  status [--domain D] [--profile XML]   list the daemons and their load\n";
 

@@ -1,68 +1,127 @@
 #include "momentum/client/client.hpp"
 
-#include <fastdds/rtps/common/WriteParams.h>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-
-#include <thread>
-
-#include "momentum/transport/convert.hpp"
 
 namespace momentum::client {
 
 namespace wire = transport::wire;
 using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::SampleInfo;
+using Clock = std::chrono::steady_clock;
 
-Client::Client(int domain, const std::string& fastdds_profile, std::string client_id)
-    : node_(std::make_unique<transport::DdsNode>(domain, fastdds_profile)), client_id_(std::move(client_id)) {
+Client::Client(int domain, const std::string& fastdds_profile, std::string client_id, ClientOptions options)
+    : node_(std::make_unique<transport::DdsNode>(domain, fastdds_profile)),
+      client_id_(std::move(client_id)),
+      options_(options) {
   if (client_id_.empty()) client_id_ = "client-" + node_->guid();
   request_writer_ = node_->writer(transport::Channel::kRequest);
+  cancel_writer_ = node_->writer(transport::Channel::kCancel);
   result_reader_ = node_->reader(transport::Channel::kResult, this);
+  progress_reader_ = node_->reader(transport::Channel::kProgress, this);
   status_reader_ = node_->reader(transport::Channel::kStatus, this);
+  resender_ = std::thread([this] { resendLoop(); });
 }
 
 Client::~Client() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  stop_.notify_all();
+  resender_.join();
   // Tear DDS down (its threads call on_data_available) before the members those calls touch.
   result_reader_->set_listener(nullptr);
+  progress_reader_->set_listener(nullptr);
   status_reader_->set_listener(nullptr);
   node_.reset();
 }
 
-std::future<plan::Plan> Client::submit(const task::Task& task, std::string* request_id) {
+std::string Client::pickDaemon() const {
+  // Least loaded by waiting plus running jobs per worker.
+  std::string best_id;
+  double best = 1e300;
+  const auto now = Clock::now();
+  for (const auto& [id, d] : daemons_) {
+    if (!d.accepting || now - d.last_seen > options_.daemon_timeout || d.workers == 0) continue;
+    const double load = static_cast<double>(d.queue_depth + d.workers_busy) / d.workers;
+    if (load < best) {
+      best = load;
+      best_id = id;
+    }
+  }
+  return best_id;
+}
+
+bool Client::alive(const std::string& daemon_id, Clock::time_point now) const {
+  const auto it = daemons_.find(daemon_id);
+  return it != daemons_.end() && it->second.accepting && now - it->second.last_seen <= options_.daemon_timeout;
+}
+
+Submission Client::submit(const task::Task& task, ProgressCallback on_progress) {
   wire::PlanRequest_ request;
-  std::future<plan::Plan> future;
+  request.client_id(client_id_);
+  request.task(transport::toWire(task));
+  Submission submission;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     request.request_id(client_id_ + "-" + std::to_string(next_id_++));
-    request.client_id(client_id_);
-    // The least-loaded accepting daemon, by waiting plus running jobs per worker.
-    double best = 1e300;
-    const auto now = std::chrono::steady_clock::now();
-    for (const auto& [id, d] : daemons_) {
-      if (!d.accepting || now - d.last_seen > std::chrono::seconds(3) || d.workers == 0) continue;
-      const double load = static_cast<double>(d.queue_depth + d.workers_busy) / d.workers;
-      if (load < best) {
-        best = load;
-        request.target_daemon_id(id);
-      }
-    }
-    future = pending_[request.request_id()].get_future();
+    request.target_daemon_id(pickDaemon());
+    Pending& p = pending_[request.request_id()];
+    p.request = request;
+    p.on_progress = std::move(on_progress);
+    p.last_sent = p.last_heard = Clock::now();
+    submission.plan = p.promise.get_future();
   }
-  request.task(transport::toWire(task));
-  if (request_id != nullptr) *request_id = request.request_id();
+  submission.request_id = request.request_id();
   request_writer_->write(&request);
-  return future;
+  return submission;
 }
 
-plan::Plan Client::wait(std::future<plan::Plan>& future, std::chrono::milliseconds timeout) const {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
+void Client::resendLoop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stop_.wait_for(lock, std::chrono::milliseconds(100), [&] { return stopping_; })) {
+    std::vector<wire::PlanRequest_> to_send;
+    const auto now = Clock::now();
+    for (auto& [id, p] : pending_) {
+      const std::string& target = p.request.target_daemon_id();
+      if (!target.empty() && !alive(target, now)) {
+        // Its daemon is gone (killed, or stopping): the same request id goes to another one.
+        const std::string other = pickDaemon();
+        if (other.empty() || other == target) continue;
+        p.request.target_daemon_id(other);
+      } else if (now - p.last_heard < options_.resend_after || now - p.last_sent < options_.resend_after) {
+        continue;
+      } else if (target.empty()) {
+        p.request.target_daemon_id(pickDaemon());
+      }
+      p.last_sent = now;
+      ++resends_;
+      to_send.push_back(p.request);
+    }
+    lock.unlock();
+    for (auto& r : to_send) request_writer_->write(&r);
+    lock.lock();
+  }
+}
+
+plan::Plan Client::wait(Submission& submission, std::chrono::milliseconds timeout) {
+  const auto deadline = Clock::now() + timeout;
   std::string why = "no reply within " + std::to_string(timeout.count()) + " ms";
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (future.wait_for(std::chrono::milliseconds(100)) == std::future_status::ready) return future.get();
-    if (!anyAcceptingDaemon()) {
+  while (Clock::now() < deadline) {
+    if (submission.plan.wait_for(std::chrono::milliseconds(100)) == std::future_status::ready) {
+      return submission.plan.get();
+    }
+    if (daemons().empty()) {  // not even a stopping one: nobody left to answer
       why = "no momentumd alive to answer";
       break;
     }
+  }
+  {
+    // Forgotten: no more re-sends, and a late reply is dropped.
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.erase(submission.request_id);
   }
   plan::Plan p;
   p.mutable_statistics()->set_status(plan::TIMEOUT);
@@ -70,56 +129,115 @@ plan::Plan Client::wait(std::future<plan::Plan>& future, std::chrono::millisecon
   return p;
 }
 
+bool Client::cancel(const std::string& request_id) {
+  wire::Cancel_ c;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (pending_.find(request_id) == pending_.end()) return false;
+  }
+  c.request_id(request_id);
+  c.client_id(client_id_);
+  return cancel_writer_->write(&c);
+}
+
 bool Client::anyAcceptingDaemon() const {
-  for (const auto& d : daemons()) {
-    if (d.accepting) return true;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto now = Clock::now();
+  for (const auto& [id, d] : daemons_) {
+    if (alive(id, now)) return true;
   }
   return false;
 }
 
-std::vector<DaemonInfo> Client::daemons(std::chrono::milliseconds fresh) const {
+std::vector<DaemonInfo> Client::daemons() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<DaemonInfo> out;
-  const auto now = std::chrono::steady_clock::now();
+  const auto now = Clock::now();
   for (const auto& [id, d] : daemons_) {
-    if (now - d.last_seen <= fresh) out.push_back(d);
+    if (now - d.last_seen <= options_.daemon_timeout) out.push_back(d);
   }
   return out;
 }
 
 bool Client::waitForDaemon(std::chrono::milliseconds timeout) const {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (anyAcceptingDaemon()) return true;
+  const auto deadline = Clock::now() + timeout;
+  while (Clock::now() < deadline) {
+    eprosima::fastdds::dds::PublicationMatchedStatus requests;
+    eprosima::fastdds::dds::SubscriptionMatchedStatus results;
+    request_writer_->get_publication_matched_status(requests);
+    result_reader_->get_subscription_matched_status(results);
+    if (anyAcceptingDaemon() && requests.current_count > 0 && results.current_count > 0) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return false;
 }
 
+unsigned long long Client::resends() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return resends_;
+}
+
 void Client::on_data_available(DataReader* reader) {
-  SampleInfo info;
   if (reader == status_reader_) {
-    wire::PlannerStatus_ s;
-    while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      DaemonInfo d;
-      d.daemon_id = s.daemon_id();
-      d.version = s.version();
-      d.workers = s.workers();
-      d.workers_busy = s.workers_busy();
-      d.queue_depth = s.queue_depth();
-      d.queue_limit = s.queue_limit();
-      d.jobs_done = s.jobs_done();
-      d.jobs_failed = s.jobs_failed();
-      d.uptime = s.uptime();
-      d.accepting = s.accepting();
-      d.last_seen = std::chrono::steady_clock::now();
-      std::lock_guard<std::mutex> lock(mutex_);
-      daemons_[d.daemon_id] = d;
-    }
-    return;
+    onStatus(reader);
+  } else if (reader == progress_reader_) {
+    onProgress(reader);
+  } else {
+    onResult(reader);
   }
+}
+
+void Client::onStatus(DataReader* reader) {
+  wire::PlannerStatus_ s;
+  SampleInfo info;
+  while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    DaemonInfo d;
+    d.daemon_id = s.daemon_id();
+    d.version = s.version();
+    d.workers = s.workers();
+    d.workers_busy = s.workers_busy();
+    d.queue_depth = s.queue_depth();
+    d.queue_limit = s.queue_limit();
+    d.jobs_done = s.jobs_done();
+    d.jobs_failed = s.jobs_failed();
+    d.uptime = s.uptime();
+    d.accepting = s.accepting();
+    d.last_seen = Clock::now();
+    std::lock_guard<std::mutex> lock(mutex_);
+    daemons_[d.daemon_id] = d;
+  }
+}
+
+void Client::onProgress(DataReader* reader) {
+  wire::Progress_ w;
+  SampleInfo info;
+  while (reader->take_next_sample(&w, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data || w.client_id() != client_id_) continue;
+    ProgressCallback callback;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = pending_.find(w.request_id());
+      if (it == pending_.end()) continue;
+      it->second.last_heard = Clock::now();
+      callback = it->second.on_progress;
+    }
+    if (!callback) continue;
+    JobProgress p;
+    p.request_id = w.request_id();
+    p.daemon_id = w.daemon_id();
+    p.state = w.state() == 2 ? JobProgress::State::kRunning : JobProgress::State::kQueued;
+    p.iteration = w.iteration();
+    p.objective = w.objective();
+    p.infeasibility = w.infeasibility();
+    p.elapsed = w.elapsed();
+    callback(p);
+  }
+}
+
+void Client::onResult(DataReader* reader) {
   wire::PlanResult_ r;
+  SampleInfo info;
   while (reader->take_next_sample(&r, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data || r.client_id() != client_id_) continue;
     std::promise<plan::Plan> promise;
@@ -127,7 +245,7 @@ void Client::on_data_available(DataReader* reader) {
       std::lock_guard<std::mutex> lock(mutex_);
       const auto it = pending_.find(r.request_id());
       if (it == pending_.end()) continue;  // answered already (a retry's second reply)
-      promise = std::move(it->second);
+      promise = std::move(it->second.promise);
       pending_.erase(it);
     }
     // Last: the waiting thread may destroy this Client as soon as the value is set.

@@ -1,5 +1,7 @@
 #include "momentum/transport/convert.hpp"
 
+#include <cmath>
+
 namespace momentum::transport {
 namespace {
 
@@ -243,6 +245,32 @@ plan::Plan fromWire(const wire::PlanResult_& r) {
   p.mutable_actuator_check()->set_worst_input(r.actuator_check().worst_input());
   p.mutable_actuator_check()->set_worst_knot(r.actuator_check().worst_knot());
   return p;
+}
+
+trajectory_msgs::msg::dds_::JointTrajectory_ toJointTrajectory(const plan::Plan& p) {
+  trajectory_msgs::msg::dds_::JointTrajectory_ t;
+  t.header().frame_id("world");
+  t.joint_names({p.joint_names().begin(), p.joint_names().end()});
+  const size_t n = static_cast<size_t>(p.joint_names_size());
+  for (const auto& k : p.knots()) {
+    trajectory_msgs::msg::dds_::JointTrajectoryPoint_ point;
+    point.positions(toVector(k.q()));
+    point.velocities(toVector(k.qd()));
+    point.accelerations(toVector(k.qdd()));
+    // actuator_inputs are [f_x, f_y, tau_yaw, arms]; the two lean coordinates have no actuator.
+    if (static_cast<size_t>(k.actuator_inputs_size()) + 2 == n) {
+      std::vector<double> effort(n, 0.0);
+      effort[0] = k.actuator_inputs(0);
+      effort[1] = k.actuator_inputs(1);
+      for (int i = 2; i < k.actuator_inputs_size(); ++i) effort[static_cast<size_t>(i) + 2] = k.actuator_inputs(i);
+      point.effort(std::move(effort));
+    }
+    const long long ns = std::llround(k.t() * 1e9);
+    point.time_from_start().sec(static_cast<int32_t>(ns / 1000000000LL));
+    point.time_from_start().nanosec(static_cast<uint32_t>(ns % 1000000000LL));
+    t.points().push_back(std::move(point));
+  }
+  return t;
 }
 
 }  // namespace momentum::transport

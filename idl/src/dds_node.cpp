@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "momentum_msgsPubSubTypes.h"
+#include "trajectory_msgsPubSubTypes.h"
 
 namespace momentum::transport {
 
@@ -15,21 +16,60 @@ using namespace eprosima::fastdds::dds;
 
 namespace {
 
-void reliable(DataWriterQos& q, bool transient, int depth) {
-  q.reliability().kind = RELIABLE_RELIABILITY_QOS;
-  q.durability().kind = transient ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
-  q.history().kind = KEEP_LAST_HISTORY_QOS;
-  q.history().depth = depth;
+struct ChannelSpec {
+  const char* topic;
+  bool transient_local;
+  int writer_depth, reader_depth;
+};
+
+ChannelSpec spec(Channel channel) {
+  switch (channel) {
+    case Channel::kRequest:
+      return {"rt/momentum/plan_request", false, 256, 256};
+    case Channel::kResult:
+      return {"rt/momentum/plan_result", false, 256, 256};
+    case Channel::kStatus:
+      return {"rt/momentum/planner_status", true, 1, 16};
+    case Channel::kCancel:
+      return {"rt/momentum/cancel", false, 64, 64};
+    case Channel::kProgress:
+      return {"rt/momentum/progress", false, 16, 64};
+    case Channel::kJointTrajectory:
+      return {"rt/momentum/joint_trajectory", false, 16, 16};
+  }
+  throw TransportError("unknown channel");
 }
 
-void reliable(DataReaderQos& q, bool transient, int depth) {
+TopicDataType* newType(Channel channel) {
+  namespace m = momentum_msgs::msg::dds_;
+  switch (channel) {
+    case Channel::kRequest:
+      return new m::PlanRequest_PubSubType();
+    case Channel::kResult:
+      return new m::PlanResult_PubSubType();
+    case Channel::kStatus:
+      return new m::PlannerStatus_PubSubType();
+    case Channel::kCancel:
+      return new m::Cancel_PubSubType();
+    case Channel::kProgress:
+      return new m::Progress_PubSubType();
+    case Channel::kJointTrajectory:
+      return new trajectory_msgs::msg::dds_::JointTrajectory_PubSubType();
+  }
+  throw TransportError("unknown channel");
+}
+
+template <class Qos>
+void configure(Qos& q, const ChannelSpec& s, int depth) {
   q.reliability().kind = RELIABLE_RELIABILITY_QOS;
-  q.durability().kind = transient ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
+  q.durability().kind = s.transient_local ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
   q.history().kind = KEEP_LAST_HISTORY_QOS;
   q.history().depth = depth;
 }
 
 }  // namespace
+
+const char* topicName(Channel channel) { return spec(channel).topic; }
 
 DdsNode::DdsNode(int domain, const std::string& profile_file) {
   auto* factory = DomainParticipantFactory::get_instance();
@@ -42,20 +82,9 @@ DdsNode::DdsNode(int domain, const std::string& profile_file) {
   participant_ = factory->create_participant(static_cast<DomainId_t>(domain), qos);
   if (participant_ == nullptr)
     throw TransportError("cannot create a DDS participant on domain " + std::to_string(domain));
-  TypeSupport request(new momentum_msgs::msg::dds_::PlanRequest_PubSubType());
-  TypeSupport result(new momentum_msgs::msg::dds_::PlanResult_PubSubType());
-  TypeSupport status(new momentum_msgs::msg::dds_::PlannerStatus_PubSubType());
-  request.register_type(participant_);
-  result.register_type(participant_);
-  status.register_type(participant_);
-  request_topic_ = participant_->create_topic(kRequestTopic, request.get_type_name(), TOPIC_QOS_DEFAULT);
-  result_topic_ = participant_->create_topic(kResultTopic, result.get_type_name(), TOPIC_QOS_DEFAULT);
-  status_topic_ = participant_->create_topic(kStatusTopic, status.get_type_name(), TOPIC_QOS_DEFAULT);
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
-  if (!request_topic_ || !result_topic_ || !status_topic_ || !publisher_ || !subscriber_) {
-    throw TransportError("cannot create the DDS topics");
-  }
+  if (!publisher_ || !subscriber_) throw TransportError("cannot create the DDS publisher and subscriber");
 }
 
 DdsNode::~DdsNode() {
@@ -65,31 +94,32 @@ DdsNode::~DdsNode() {
   }
 }
 
-Topic* DdsNode::topic(Channel channel) const {
-  switch (channel) {
-    case Channel::kRequest:
-      return request_topic_;
-    case Channel::kResult:
-      return result_topic_;
-    case Channel::kStatus:
-      return status_topic_;
+Topic* DdsNode::topic(Channel channel) {
+  Topic*& t = topics_[static_cast<size_t>(channel)];
+  if (t == nullptr) {
+    TypeSupport type(newType(channel));
+    type.register_type(participant_);
+    t = participant_->create_topic(spec(channel).topic, type.get_type_name(), TOPIC_QOS_DEFAULT);
+    if (t == nullptr) throw TransportError(std::string("cannot create the DDS topic ") + spec(channel).topic);
   }
-  return nullptr;
+  return t;
 }
 
 DataWriter* DdsNode::writer(Channel channel) {
+  const ChannelSpec s = spec(channel);
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
-  reliable(qos, channel == Channel::kStatus, channel == Channel::kStatus ? 1 : 256);
+  configure(qos, s, s.writer_depth);
   DataWriter* w = publisher_->create_datawriter(topic(channel), qos);
-  if (w == nullptr) throw TransportError("cannot create a DDS writer");
+  if (w == nullptr) throw TransportError(std::string("cannot create a DDS writer on ") + s.topic);
   return w;
 }
 
 DataReader* DdsNode::reader(Channel channel, DataReaderListener* listener) {
+  const ChannelSpec s = spec(channel);
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
-  reliable(qos, channel == Channel::kStatus, channel == Channel::kStatus ? 16 : 256);
+  configure(qos, s, s.reader_depth);
   DataReader* r = subscriber_->create_datareader(topic(channel), qos, listener);
-  if (r == nullptr) throw TransportError("cannot create a DDS reader");
+  if (r == nullptr) throw TransportError(std::string("cannot create a DDS reader on ") + s.topic);
   return r;
 }
 

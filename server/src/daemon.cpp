@@ -5,6 +5,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <filesystem>
+#include <optional>
 
 #include "momentum/common/text_proto.hpp"
 #include "momentum/planner/planner.hpp"
@@ -66,8 +67,14 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
       queue_(static_cast<size_t>(options_.queue_limit)) {
   result_writer_ = node_->writer(transport::Channel::kResult);
   status_writer_ = node_->writer(transport::Channel::kStatus);
-  for (int i = 0; i < options_.workers; ++i) cancel_.push_back(std::make_unique<std::atomic<bool>>(false));
+  progress_writer_ = node_->writer(transport::Channel::kProgress);
+  trajectory_writer_ = node_->writer(transport::Channel::kJointTrajectory);
+  for (int i = 0; i < options_.workers; ++i) {
+    cancel_.push_back(std::make_unique<std::atomic<bool>>(false));
+    progress_.push_back(std::make_unique<SolveProgress>());
+  }
   for (int i = 0; i < options_.workers; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
+  cancel_reader_ = node_->reader(transport::Channel::kCancel, this);
   request_reader_ = node_->reader(transport::Channel::kRequest, this);
   publishStatus(true);
   spdlog::info("momentumd {} ready: domain {}, {} workers, queue limit {}", options_.daemon_id, options_.domain,
@@ -76,6 +83,7 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
 
 Daemon::~Daemon() {
   request_reader_->set_listener(nullptr);
+  cancel_reader_->set_listener(nullptr);
   queue_.close();
   for (auto& c : cancel_) c->store(true);
   for (auto& w : workers_) {
@@ -86,17 +94,26 @@ Daemon::~Daemon() {
 
 void Daemon::run(const std::atomic<bool>& stop) {
   auto next_heartbeat = std::chrono::steady_clock::now();
+  auto next_progress = next_heartbeat;
   while (!stop.load()) {
-    if (std::chrono::steady_clock::now() >= next_heartbeat) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= next_heartbeat) {
       publishStatus(true);
       next_heartbeat += std::chrono::seconds(1);
+    }
+    if (now >= next_progress) {
+      publishRunningProgress();
+      next_progress = now + std::chrono::milliseconds(100);  // ≤ 10 Hz per job
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   spdlog::info("momentumd {} shutting down", options_.daemon_id);
   accepting_ = false;
-  for (auto& job : queue_.close())
+  for (auto& job : queue_.close()) {
     replyStatus(job.request, job.identity, plan::SHUTTING_DOWN, "the daemon is stopping");
+    std::lock_guard<std::mutex> lock(held_mutex_);
+    held_.erase(jobKey(job.request));
+  }
   for (auto& c : cancel_) c->store(true);
   for (auto& w : workers_) {
     if (w.joinable()) w.join();
@@ -109,6 +126,14 @@ void Daemon::run(const std::atomic<bool>& stop) {
 }
 
 void Daemon::on_data_available(DataReader* reader) {
+  if (reader == cancel_reader_) {
+    onCancels(reader);
+  } else {
+    onRequests(reader);
+  }
+}
+
+void Daemon::onRequests(DataReader* reader) {
   wire::PlanRequest_ request;
   SampleInfo info;
   while (reader->take_next_sample(&request, &info) == ReturnCode_t::RETCODE_OK) {
@@ -118,16 +143,17 @@ void Daemon::on_data_available(DataReader* reader) {
       spdlog::warn("request without request_id from client '{}' dropped", request.client_id());
       continue;
     }
+    const std::string key = jobKey(request);
+    if (answerFromCache(key, info.sample_identity)) {
+      spdlog::info("job id={} client={} answered from the result cache", request.request_id(), request.client_id());
+      continue;
+    }
     {
-      std::lock_guard<std::mutex> lock(cache_mutex_);
-      const auto hit = cache_.find(jobKey(request));
-      if (hit != cache_.end()) {
-        std::lock_guard<std::mutex> write(write_mutex_);
-        WriteParams params;
-        params.related_sample_identity(info.sample_identity);
-        wire::PlanResult_ copy = hit->second;
-        result_writer_->write(&copy, params);
-        spdlog::info("job id={} client={} answered from the result cache", request.request_id(), request.client_id());
+      // A retry of a job this daemon holds: say so, and plan it once.
+      std::lock_guard<std::mutex> lock(held_mutex_);
+      const auto held = held_.find(key);
+      if (held != held_.end()) {
+        publishProgress(key, held->second);
         continue;
       }
     }
@@ -143,8 +169,19 @@ void Daemon::on_data_available(DataReader* reader) {
       replyStatus(request, info.sample_identity, plan::INVALID_REQUEST, *reason);
       continue;
     }
-    Job job{request, info.sample_identity, std::chrono::steady_clock::now()};
-    if (!queue_.push(std::move(job))) {
+    const auto received = std::chrono::steady_clock::now();
+    bool queued = false;
+    {
+      std::lock_guard<std::mutex> lock(held_mutex_);
+      held_[key] = HeldJob{-1, false, received};
+      queued = queue_.push(Job{request, info.sample_identity, received});
+      if (queued) {
+        publishProgress(key, held_[key]);
+      } else {
+        held_.erase(key);
+      }
+    }
+    if (!queued) {
       spdlog::info("job id={} client={} status=BUSY queue={}", request.request_id(), request.client_id(),
                    queue_.limit());
       replyStatus(request, info.sample_identity, plan::BUSY,
@@ -153,16 +190,67 @@ void Daemon::on_data_available(DataReader* reader) {
   }
 }
 
+void Daemon::onCancels(DataReader* reader) {
+  wire::Cancel_ cancel;
+  SampleInfo info;
+  while (reader->take_next_sample(&cancel, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    const std::string key = cancel.client_id() + "/" + cancel.request_id();
+    std::optional<Job> waiting;
+    {
+      std::lock_guard<std::mutex> lock(held_mutex_);
+      const auto held = held_.find(key);
+      if (held == held_.end()) continue;  // not ours, or finished (its result is on its way)
+      if (held->second.worker >= 0) {
+        cancel_[static_cast<size_t>(held->second.worker)]->store(true);
+        spdlog::info("job id={} client={} cancel requested while running", cancel.request_id(), cancel.client_id());
+        continue;
+      }
+      waiting = queue_.remove([&](const Job& j) { return jobKey(j.request) == key; });
+      if (waiting) {
+        held_.erase(key);
+      } else {
+        held->second.cancelled = true;  // a worker has just taken it: it answers CANCELLED
+      }
+    }
+    if (waiting) {
+      spdlog::info("job id={} client={} status=CANCELLED while queued", cancel.request_id(), cancel.client_id());
+      replyStatus(waiting->request, waiting->identity, plan::CANCELLED, "cancelled before it started");
+    }
+  }
+}
+
 void Daemon::workerLoop(int index) {
   Planner planner(model_, 1);
+  const auto slot = static_cast<size_t>(index);
   while (auto job = queue_.pop()) {
+    const std::string key = jobKey(job->request);
+    bool cancelled = false;
+    {
+      std::lock_guard<std::mutex> lock(held_mutex_);
+      const auto held = held_.find(key);
+      cancelled = held == held_.end() || held->second.cancelled;
+      if (cancelled) {
+        held_.erase(key);
+      } else {
+        held->second.worker = index;
+        progress_[slot]->reset();
+        if (accepting_) cancel_[slot]->store(false);  // a cancel of the previous job must not carry over
+      }
+    }
+    if (cancelled) {
+      spdlog::info("job id={} client={} status=CANCELLED before it started", job->request.request_id(),
+                   job->request.client_id());
+      replyStatus(job->request, job->identity, plan::CANCELLED, "cancelled before it started");
+      continue;
+    }
     ++busy_;
     const double queue_ms = millisecondsSince(job->received);
     spdlog::info("job id={} client={} started on worker {}", job->request.request_id(), job->request.client_id(),
                  index);
     task::Task task = transport::fromWire(job->request.task());
     if (task.solver().time_budget() == 0.0) task.mutable_solver()->set_time_budget(options_.default_time_budget);
-    plan::Plan result = planner.plan(task, cancel_[static_cast<size_t>(index)].get());
+    plan::Plan result = planner.plan(task, cancel_[slot].get(), progress_[slot].get());
     result.mutable_statistics()->set_queue_time(queue_ms / 1e3);
     const auto status = result.statistics().status();
     if (status == plan::OK) {
@@ -174,8 +262,30 @@ void Daemon::workerLoop(int index) {
                  job->request.request_id(), job->request.client_id(), plan::Status_Name(status),
                  result.statistics().iterations(), result.statistics().wall_time() * 1e3, queue_ms);
     reply(job->request, job->identity, result);
+    if (status == plan::OK) {
+      auto trajectory = transport::toJointTrajectory(result);
+      std::lock_guard<std::mutex> write(write_mutex_);
+      trajectory_writer_->write(&trajectory);
+    }
+    {
+      // After reply(): a retry from here on is answered from the cache.
+      std::lock_guard<std::mutex> lock(held_mutex_);
+      held_.erase(key);
+    }
     --busy_;
   }
+}
+
+bool Daemon::answerFromCache(const std::string& key, const SampleIdentity& identity) {
+  std::lock_guard<std::mutex> lock(cache_mutex_);
+  const auto hit = cache_.find(key);
+  if (hit == cache_.end()) return false;
+  std::lock_guard<std::mutex> write(write_mutex_);
+  WriteParams params;
+  params.related_sample_identity(identity);
+  wire::PlanResult_ copy = hit->second;
+  result_writer_->write(&copy, params);
+  return true;
 }
 
 void Daemon::reply(const wire::PlanRequest_& request, const SampleIdentity& identity, const plan::Plan& plan) {
@@ -183,21 +293,20 @@ void Daemon::reply(const wire::PlanRequest_& request, const SampleIdentity& iden
   result.request_id(request.request_id());
   result.client_id(request.client_id());
   result.daemon_id(options_.daemon_id);
-  {
-    std::lock_guard<std::mutex> write(write_mutex_);
-    WriteParams params;
-    params.related_sample_identity(identity);
-    result_writer_->write(&result, params);
-  }
   const auto status = plan.statistics().status();
-  if (status == plan::BUSY || status == plan::SHUTTING_DOWN || status == plan::CANCELLED) return;  // retryable
-  std::lock_guard<std::mutex> lock(cache_mutex_);
-  const std::string key = jobKey(request);
-  if (cache_.emplace(key, std::move(result)).second) cache_order_.push_back(key);
-  while (cache_order_.size() > static_cast<size_t>(options_.result_cache_size)) {
-    cache_.erase(cache_order_.front());
-    cache_order_.pop_front();
+  if (status != plan::BUSY && status != plan::SHUTTING_DOWN) {  // those may be retried for a plan
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    const std::string key = jobKey(request);
+    if (cache_.emplace(key, result).second) cache_order_.push_back(key);
+    while (cache_order_.size() > static_cast<size_t>(options_.result_cache_size)) {
+      cache_.erase(cache_order_.front());
+      cache_order_.pop_front();
+    }
   }
+  std::lock_guard<std::mutex> write(write_mutex_);
+  WriteParams params;
+  params.related_sample_identity(identity);
+  result_writer_->write(&result, params);
 }
 
 void Daemon::replyStatus(const wire::PlanRequest_& request, const SampleIdentity& identity, plan::Status status,
@@ -207,6 +316,31 @@ void Daemon::replyStatus(const wire::PlanRequest_& request, const SampleIdentity
   p.mutable_statistics()->set_status(status);
   p.mutable_statistics()->set_message(message);
   reply(request, identity, p);
+}
+
+void Daemon::publishProgress(const std::string& key, const HeldJob& job) {
+  wire::Progress_ p;
+  const auto slash = key.find('/');
+  p.client_id(key.substr(0, slash));
+  p.request_id(key.substr(slash + 1));
+  p.daemon_id(options_.daemon_id);
+  p.state(job.worker < 0 ? 1 : 2);
+  if (job.worker >= 0) {
+    const SolveProgress& s = *progress_[static_cast<size_t>(job.worker)];
+    p.iteration(s.iteration.load(std::memory_order_acquire));
+    p.objective(s.objective.load(std::memory_order_relaxed));
+    p.infeasibility(s.infeasibility.load(std::memory_order_relaxed));
+  }
+  p.elapsed(millisecondsSince(job.received) / 1e3);
+  std::lock_guard<std::mutex> write(write_mutex_);
+  progress_writer_->write(&p);
+}
+
+void Daemon::publishRunningProgress() {
+  std::lock_guard<std::mutex> lock(held_mutex_);
+  for (const auto& [key, job] : held_) {
+    if (job.worker >= 0) publishProgress(key, job);
+  }
 }
 
 void Daemon::publishStatus(bool accepting) {

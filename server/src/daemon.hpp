@@ -1,6 +1,7 @@
 #pragma once
 // momentumd's core: takes PlanRequests from DDS, plans them on a pool of warm-started workers,
-// and replies to the requesting client only (related_sample_identity), with a heartbeat.
+// and replies to the requesting client only (related_sample_identity), with a heartbeat, progress
+// of the running jobs, cancellation, and each plan also as a ROS 2 JointTrajectory.
 #include <fastdds/rtps/common/SampleIdentity.h>
 
 #include <atomic>
@@ -16,6 +17,7 @@
 #include "job_queue.hpp"
 #include "momentum/daemon_config.pb.h"
 #include "momentum/model/model.hpp"
+#include "momentum/nlp/solve_progress.hpp"
 #include "momentum/transport/convert.hpp"
 #include "momentum/transport/dds_node.hpp"
 
@@ -52,13 +54,25 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
     eprosima::fastrtps::rtps::SampleIdentity identity;
     std::chrono::steady_clock::time_point received;
   };
+  // A job the daemon holds (queued or running), by client id + request id.
+  struct HeldJob {
+    int worker = -1;         // -1 while queued
+    bool cancelled = false;  // cancelled after a worker took it from the queue, before it started
+    std::chrono::steady_clock::time_point received;
+  };
 
+  void onRequests(eprosima::fastdds::dds::DataReader* reader);
+  void onCancels(eprosima::fastdds::dds::DataReader* reader);
   void workerLoop(int index);
+  // Publishes the cached result of a finished job; false when there is none.
+  bool answerFromCache(const std::string& key, const eprosima::fastrtps::rtps::SampleIdentity& identity);
   void reply(const transport::wire::PlanRequest_& request, const eprosima::fastrtps::rtps::SampleIdentity& identity,
              const plan::Plan& plan);
   void replyStatus(const transport::wire::PlanRequest_& request,
                    const eprosima::fastrtps::rtps::SampleIdentity& identity, plan::Status status,
                    const std::string& message);
+  void publishProgress(const std::string& key, const HeldJob& job);
+  void publishRunningProgress();
   void publishStatus(bool accepting);
 
   const Model& model_;
@@ -66,16 +80,24 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   std::unique_ptr<transport::DdsNode> node_;  // torn down first in the destructor
   eprosima::fastdds::dds::DataWriter* result_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* progress_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* trajectory_writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* request_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* cancel_reader_ = nullptr;
   std::mutex write_mutex_;
 
   JobQueue<Job> queue_;
   std::vector<std::thread> workers_;
   std::vector<std::unique_ptr<std::atomic<bool>>> cancel_;
+  std::vector<std::unique_ptr<SolveProgress>> progress_;
   std::atomic<bool> accepting_{true};
   std::atomic<int> busy_{0};
   std::atomic<uint64_t> done_{0}, failed_{0};
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+
+  // Jobs queued or running, so that a retried request is not planned twice and a cancel finds its job.
+  std::mutex held_mutex_;
+  std::unordered_map<std::string, HeldJob> held_;
 
   // Recent results by client id + request id, for idempotent retries.
   std::mutex cache_mutex_;

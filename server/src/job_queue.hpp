@@ -33,6 +33,20 @@ class JobQueue {
     return job;
   }
 
+  // Takes out the first waiting job that `match` accepts (a cancelled one), if any.
+  template <class Match>
+  std::optional<Job> remove(Match match) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = jobs_.begin(); it != jobs_.end(); ++it) {
+      if (match(*it)) {
+        Job job = std::move(*it);
+        jobs_.erase(it);
+        return job;
+      }
+    }
+    return std::nullopt;
+  }
+
   // Stops accepting; returns the jobs still waiting, which no worker will take.
   std::deque<Job> close() {
     std::deque<Job> left;

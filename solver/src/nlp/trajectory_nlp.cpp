@@ -330,11 +330,16 @@ void TrajectoryNlp::addKinematicHessian(int k, HessianWorkspace& work, double* b
   }
 }
 
-bool TrajectoryNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number,
-                                          Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                                          Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
-                                          Ipopt::IpoptCalculatedQuantities*) {
+bool TrajectoryNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj_value,
+                                          Ipopt::Number inf_pr, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                          Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
   iterations_ = iter;
+  if (progress_ != nullptr) {
+    progress_->objective.store(obj_value, std::memory_order_relaxed);
+    progress_->infeasibility.store(inf_pr, std::memory_order_relaxed);
+    progress_->iteration.store(iter, std::memory_order_release);
+  }
   if (static_cast<double>(std::clock() - cpu_start_) / CLOCKS_PER_SEC > cpu_budget_) {
     out_of_time_ = true;
     return false;

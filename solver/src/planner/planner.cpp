@@ -113,7 +113,7 @@ int Planner::warmStartShift(const PlanningProblem& problem) const {
   return best;
 }
 
-plan::Plan Planner::plan(const task::Task& task, const std::atomic<bool>* cancel) {
+plan::Plan Planner::plan(const task::Task& task, const std::atomic<bool>* cancel, SolveProgress* progress) {
   auto validated = validateTask(model_, task);
   if (auto* reason = std::get_if<std::string>(&validated)) {
     plan::Plan out;
@@ -122,10 +122,11 @@ plan::Plan Planner::plan(const task::Task& task, const std::atomic<bool>* cancel
     out.mutable_statistics()->set_message(*reason);
     return out;
   }
-  return plan(std::get<PlanningProblem>(validated), cancel);
+  return plan(std::get<PlanningProblem>(validated), cancel, progress);
 }
 
-plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>* cancel) {
+plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>* cancel,
+                         SolveProgress* progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpuSeconds();
   if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots()) {
@@ -141,6 +142,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
     nlp_->setColdStart();
   }
   nlp_->setCancelFlag(cancel);
+  nlp_->setProgress(progress);
   nlp_->resetCounters();
 
   auto options = app_->Options();

@@ -1,16 +1,22 @@
 #pragma once
 // The Momentum client library: discovers momentumd daemons from their heartbeats and sends them
-// plan requests over DDS; each reply reaches only this client.
+// plan requests over DDS; each reply reaches only this client. A request that goes unanswered is
+// re-sent with the same request id (daemons plan each id once and answer repeats from a cache),
+// and moved to another live daemon when its daemon stops sending heartbeats.
 #include <chrono>
+#include <condition_variable>
+#include <functional>
 #include <future>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "momentum/plan.pb.h"
 #include "momentum/task.pb.h"
+#include "momentum/transport/convert.hpp"
 #include "momentum/transport/dds_node.hpp"
 
 namespace momentum::client {
@@ -25,39 +31,92 @@ struct DaemonInfo {
   std::chrono::steady_clock::time_point last_seen;
 };
 
+struct JobProgress {
+  enum class State { kQueued = 1, kRunning = 2 };
+  std::string request_id;
+  std::string daemon_id;
+  State state = State::kQueued;
+  int iteration = 0;
+  double objective = 0.0;
+  double infeasibility = 0.0;
+  double elapsed = 0.0;  // s since the daemon received the request
+};
+
+// A request in flight: its id and the future that receives its plan.
+struct Submission {
+  std::string request_id;
+  std::future<plan::Plan> plan;
+};
+
+struct ClientOptions {
+  // Re-send a request after this long without a word about it (result or progress).
+  std::chrono::milliseconds resend_after{2000};
+  // A daemon not heard from for this long is taken as gone; its requests move to another.
+  std::chrono::milliseconds daemon_timeout{3000};
+};
+
 class Client : public eprosima::fastdds::dds::DataReaderListener {
  public:
+  using ProgressCallback = std::function<void(const JobProgress&)>;
+
   // client_id "" = a unique one from the participant's GUID.
-  Client(int domain, const std::string& fastdds_profile, std::string client_id = "");
+  Client(int domain, const std::string& fastdds_profile, std::string client_id = "", ClientOptions options = {});
   ~Client() override;
 
-  // Sends the task to the least-loaded live daemon (or any daemon when none is known yet).
-  // The future holds the plan; a request that is never answered never completes — use wait().
-  std::future<plan::Plan> submit(const task::Task& task, std::string* request_id = nullptr);
-  // Waits up to timeout, or until no accepting daemon has been heard from for 3 s; then the plan
-  // has status TIMEOUT and a message saying which.
-  plan::Plan wait(std::future<plan::Plan>& future, std::chrono::milliseconds timeout) const;
+  // Sends the task to the least-loaded live daemon (or to any daemon when none is known yet).
+  // on_progress (optional) is called from a DDS thread on each progress report.
+  Submission submit(const task::Task& task, ProgressCallback on_progress = {});
+  // Waits up to timeout, or until no daemon at all has been heard from for daemon_timeout; then
+  // the plan has status TIMEOUT and a message saying which, and the request is forgotten.
+  plan::Plan wait(Submission& submission, std::chrono::milliseconds timeout);
+  // Asks the daemon holding the request to cancel it; its reply (CANCELLED, or the plan if it had
+  // finished) completes the future. False when this client has no such request pending.
+  bool cancel(const std::string& request_id);
 
-  // Daemons heard from within the last `fresh` (heartbeats come every second).
-  std::vector<DaemonInfo> daemons(std::chrono::milliseconds fresh = std::chrono::seconds(3)) const;
-  // Until a daemon that accepts jobs is heard from.
+  // Daemons heard from within daemon_timeout (heartbeats come every second).
+  std::vector<DaemonInfo> daemons() const;
+  // Until a daemon that accepts jobs is heard from and the request and result topics are matched.
   bool waitForDaemon(std::chrono::milliseconds timeout) const;
   bool anyAcceptingDaemon() const;
   const std::string& clientId() const { return client_id_; }
+  // How many times a request was sent again (same daemon or another).
+  unsigned long long resends() const;
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
 
  private:
+  struct Pending {
+    transport::wire::PlanRequest_ request;
+    std::promise<plan::Plan> promise;
+    ProgressCallback on_progress;
+    std::chrono::steady_clock::time_point last_sent, last_heard;
+  };
+
+  void onStatus(eprosima::fastdds::dds::DataReader* reader);
+  void onProgress(eprosima::fastdds::dds::DataReader* reader);
+  void onResult(eprosima::fastdds::dds::DataReader* reader);
+  // The least-loaded accepting daemon ("" if none); caller holds mutex_.
+  std::string pickDaemon() const;
+  bool alive(const std::string& daemon_id, std::chrono::steady_clock::time_point now) const;
+  void resendLoop();
+
   std::unique_ptr<transport::DdsNode> node_;  // destroyed first: no callback outlives the members
   std::string client_id_;
+  ClientOptions options_;
   eprosima::fastdds::dds::DataWriter* request_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* cancel_writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* result_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* progress_reader_ = nullptr;
 
   mutable std::mutex mutex_;
-  std::map<std::string, std::promise<plan::Plan>> pending_;
+  std::map<std::string, Pending> pending_;
   std::map<std::string, DaemonInfo> daemons_;
   unsigned long long next_id_ = 1;
+  unsigned long long resends_ = 0;
+  bool stopping_ = false;
+  std::condition_variable stop_;
+  std::thread resender_;
 };
 
 }  // namespace momentum::client

@@ -1,7 +1,8 @@
 #pragma once
-// One DDS participant with Momentum's three topics registered, and readers and writers with the
-// QoS each topic needs. Requests and results: reliable, volatile (replies are correlated with
-// related_sample_identity). Planner status: reliable, transient-local, last sample only.
+// One DDS participant with Momentum's topics registered, and readers and writers with the QoS
+// each topic needs. Requests, results, cancels, progress and joint trajectories: reliable, volatile
+// (replies are correlated with related_sample_identity and the request id). Planner status:
+// reliable, transient-local, last sample only, so that a new client learns the daemons at once.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -10,21 +11,22 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
 namespace momentum::transport {
-
-inline constexpr const char* kRequestTopic = "rt/momentum/plan_request";
-inline constexpr const char* kResultTopic = "rt/momentum/plan_result";
-inline constexpr const char* kStatusTopic = "rt/momentum/planner_status";
 
 class TransportError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-enum class Channel { kRequest, kResult, kStatus };
+enum class Channel { kRequest, kResult, kStatus, kCancel, kProgress, kJointTrajectory };
+inline constexpr size_t kChannelCount = 6;
+
+// The DDS topic name of a channel ("rt/momentum/plan_request", ...).
+const char* topicName(Channel channel);
 
 class DdsNode {
  public:
@@ -38,16 +40,15 @@ class DdsNode {
   eprosima::fastdds::dds::DataWriter* writer(Channel channel);
   eprosima::fastdds::dds::DataReader* reader(Channel channel, eprosima::fastdds::dds::DataReaderListener* listener);
   std::string guid() const;
+  eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
 
  private:
-  eprosima::fastdds::dds::Topic* topic(Channel channel) const;
+  eprosima::fastdds::dds::Topic* topic(Channel channel);
 
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  eprosima::fastdds::dds::Topic* request_topic_ = nullptr;
-  eprosima::fastdds::dds::Topic* result_topic_ = nullptr;
-  eprosima::fastdds::dds::Topic* status_topic_ = nullptr;
+  std::array<eprosima::fastdds::dds::Topic*, kChannelCount> topics_{};  // created on first use
 };
 
 }  // namespace momentum::transport

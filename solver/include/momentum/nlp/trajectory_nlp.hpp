@@ -9,6 +9,7 @@
 #include <ctime>
 #include <vector>
 
+#include "momentum/nlp/solve_progress.hpp"
 #include "momentum/nlp/constraints.hpp"
 #include "momentum/nlp/costs.hpp"
 #include "momentum/nlp/knot_evaluator.hpp"
@@ -33,6 +34,8 @@ class TrajectoryNlp : public Ipopt::TNLP {
   void setColdStart();
   void setWarmStart(const NlpSolution& previous, int shift);
   void setCancelFlag(const std::atomic<bool>* cancel) { cancel_ = cancel; }
+  // Where each iteration is reported (nullptr: nowhere).
+  void setProgress(SolveProgress* progress) { progress_ = progress; }
   // The solve stops (TIMEOUT) once it has used `seconds` of process CPU time from now. Ipopt 3.11's
   // own max_cpu_time counts from the first solve of an application, so re-solves would expire.
   void setCpuBudget(double seconds);
@@ -116,6 +119,7 @@ class TrajectoryNlp : public Ipopt::TNLP {
   bool start_has_multipliers_ = false;
   NlpSolution solution_;
   const std::atomic<bool>* cancel_ = nullptr;
+  SolveProgress* progress_ = nullptr;
   std::clock_t cpu_start_ = 0;
   double cpu_budget_ = 0.0;
   bool out_of_time_ = false;

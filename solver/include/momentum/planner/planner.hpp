@@ -20,8 +20,11 @@ class Planner {
   explicit Planner(const Model& model, int threads = 2);
 
   // Never throws for a bad task or a solver failure: the plan's statistics carry the status.
-  plan::Plan plan(const task::Task& task, const std::atomic<bool>* cancel = nullptr);
-  plan::Plan plan(const PlanningProblem& problem, const std::atomic<bool>* cancel = nullptr);
+  // cancel: checked once per iteration; progress: written once per iteration.
+  plan::Plan plan(const task::Task& task, const std::atomic<bool>* cancel = nullptr,
+                  SolveProgress* progress = nullptr);
+  plan::Plan plan(const PlanningProblem& problem, const std::atomic<bool>* cancel = nullptr,
+                  SolveProgress* progress = nullptr);
 
   const Model& model() const { return model_; }
 
