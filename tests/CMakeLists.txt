@@ -43,7 +43,10 @@ if(MOMENTUM_BUILD_BENCHMARKS)
   momentum_target_defaults(model_bench)
 endif()
 
-# momentumd and the client over DDS, as separate processes.
+# momentumd and the client over DDS, as separate processes; dds_probe is a raw DDS participant.
+add_executable(dds_probe dds/dds_probe.cpp)
+target_link_libraries(dds_probe PRIVATE momentum_transport)
+momentum_target_defaults(dds_probe)
 add_test(NAME dds.daemon_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/daemon_end_to_end.sh
-  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 71)
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 71 $<TARGET_FILE:dds_probe>)
 set_tests_properties(dds.daemon_end_to_end PROPERTIES TIMEOUT 900 LABELS dds)

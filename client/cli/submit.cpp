@@ -82,9 +82,8 @@ int submit(const std::vector<std::string>& args) {
                  p.state == client::JobProgress::State::kRunning ? "running" : "queued", p.daemon_id.c_str(),
                  p.iteration, p.objective, p.infeasibility, p.elapsed, tty ? "   " : "\n");
   });
-  if (cancel_after > 0.0 &&
-      submission.plan.wait_for(std::chrono::milliseconds(static_cast<long>(cancel_after * 1e3))) !=
-          std::future_status::ready) {
+  if (cancel_after > 0.0 && submission.plan.wait_for(std::chrono::milliseconds(
+                                static_cast<long>(cancel_after * 1e3))) != std::future_status::ready) {
     // Not done in time: cancel it; the daemon answers CANCELLED (or with the plan if it finished first).
     client.cancel(submission.request_id);
   }

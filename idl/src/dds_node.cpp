@@ -40,21 +40,42 @@ ChannelSpec spec(Channel channel) {
   throw TransportError("unknown channel");
 }
 
-TopicDataType* newType(Channel channel) {
+// A generated type whose deserialization failures are counted, not thrown into DDS's threads:
+// garbage and truncated samples on our topics are dropped and show up in the count.
+template <class Generated>
+class CheckedType : public Generated {
+ public:
+  explicit CheckedType(std::atomic<uint64_t>* dropped) : dropped_(dropped) {}
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    bool ok = false;
+    try {
+      ok = Generated::deserialize(payload, data);
+    } catch (const std::exception&) {
+      ok = false;
+    }
+    if (!ok) dropped_->fetch_add(1, std::memory_order_relaxed);
+    return ok;
+  }
+
+ private:
+  std::atomic<uint64_t>* dropped_;
+};
+
+TopicDataType* newType(Channel channel, std::atomic<uint64_t>* dropped) {
   namespace m = momentum_msgs::msg::dds_;
   switch (channel) {
     case Channel::kRequest:
-      return new m::PlanRequest_PubSubType();
+      return new CheckedType<m::PlanRequest_PubSubType>(dropped);
     case Channel::kResult:
-      return new m::PlanResult_PubSubType();
+      return new CheckedType<m::PlanResult_PubSubType>(dropped);
     case Channel::kStatus:
-      return new m::PlannerStatus_PubSubType();
+      return new CheckedType<m::PlannerStatus_PubSubType>(dropped);
     case Channel::kCancel:
-      return new m::Cancel_PubSubType();
+      return new CheckedType<m::Cancel_PubSubType>(dropped);
     case Channel::kProgress:
-      return new m::Progress_PubSubType();
+      return new CheckedType<m::Progress_PubSubType>(dropped);
     case Channel::kJointTrajectory:
-      return new trajectory_msgs::msg::dds_::JointTrajectory_PubSubType();
+      return new CheckedType<trajectory_msgs::msg::dds_::JointTrajectory_PubSubType>(dropped);
   }
   throw TransportError("unknown channel");
 }
@@ -97,7 +118,7 @@ DdsNode::~DdsNode() {
 Topic* DdsNode::topic(Channel channel) {
   Topic*& t = topics_[static_cast<size_t>(channel)];
   if (t == nullptr) {
-    TypeSupport type(newType(channel));
+    TypeSupport type(newType(channel, &dropped_[static_cast<size_t>(channel)]));
     type.register_type(participant_);
     t = participant_->create_topic(spec(channel).topic, type.get_type_name(), TOPIC_QOS_DEFAULT);
     if (t == nullptr) throw TransportError(std::string("cannot create the DDS topic ") + spec(channel).topic);
@@ -121,6 +142,10 @@ DataReader* DdsNode::reader(Channel channel, DataReaderListener* listener) {
   DataReader* r = subscriber_->create_datareader(topic(channel), qos, listener);
   if (r == nullptr) throw TransportError(std::string("cannot create a DDS reader on ") + s.topic);
   return r;
+}
+
+uint64_t DdsNode::malformedSamples(Channel channel) const {
+  return dropped_[static_cast<size_t>(channel)].load(std::memory_order_relaxed);
 }
 
 std::string DdsNode::guid() const {

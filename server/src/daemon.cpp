@@ -99,6 +99,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
     const auto now = std::chrono::steady_clock::now();
     if (now >= next_heartbeat) {
       publishStatus(true);
+      logMalformedSamples();
       next_heartbeat += std::chrono::seconds(1);
     }
     if (now >= next_progress) {
@@ -340,6 +341,18 @@ void Daemon::publishRunningProgress() {
   std::lock_guard<std::mutex> lock(held_mutex_);
   for (const auto& [key, job] : held_) {
     if (job.worker >= 0) publishProgress(key, job);
+  }
+}
+
+void Daemon::logMalformedSamples() {
+  for (const auto channel : {transport::Channel::kRequest, transport::Channel::kCancel}) {
+    const uint64_t count = node_->malformedSamples(channel);
+    uint64_t& logged = malformed_logged_[channel == transport::Channel::kRequest ? 0 : 1];
+    if (count > logged) {
+      spdlog::warn("dropped {} malformed sample(s) on {} (could not be deserialized)", count - logged,
+                   transport::topicName(channel));
+      logged = count;
+    }
   }
 }
 

@@ -74,6 +74,7 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   void publishProgress(const std::string& key, const HeldJob& job);
   void publishRunningProgress();
   void publishStatus(bool accepting);
+  void logMalformedSamples();  // once a second at most, from the main loop
 
   const Model& model_;
   DaemonOptions options_;
@@ -94,6 +95,7 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   std::atomic<int> busy_{0};
   std::atomic<uint64_t> done_{0}, failed_{0};
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  uint64_t malformed_logged_[2] = {0, 0};  // requests, cancels
 
   // Jobs queued or running, so that a retried request is not planned twice and a cancel finds its job.
   std::mutex held_mutex_;

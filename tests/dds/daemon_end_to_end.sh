@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # momentumd and clients as separate processes over DDS (loopback UDP, a domain of this test's own):
 # the paper's experiments end to end, bad requests answered while good ones keep succeeding,
-# concurrent clients each receiving their own plan, queue overflow → BUSY, SIGTERM during a job.
-# usage: daemon_end_to_end.sh MOMENTUMD MOMENTUM CONFIG_DIR DOMAIN
+# concurrent clients each receiving their own plan, the ROS 2 JointTrajectory, garbage on the request
+# topic, cancel, queue overflow → BUSY, SIGTERM during a job, two daemons sharing the load, and a
+# daemon killed mid-job whose request the client moves to the other.
+# usage: daemon_end_to_end.sh MOMENTUMD MOMENTUM CONFIG_DIR DOMAIN DDS_PROBE
 set -u
-daemon_bin=$1 cli=$2 config=$3 domain=$4
+daemon_bin=$1 cli=$2 config=$3 domain=$4 probe=$5
+profile=$config/fastdds/loopback.xml
 work=$(mktemp -d)
 failures=0
 pids=()
@@ -36,10 +39,18 @@ sed -e "s#^model: .*#model: \"$config/ballbot/model.pbtxt\"#" \
 start_daemon "$work/momentumd.pbtxt" "$work/daemon.log" --workers 2 --daemon-id e2e-a
 "$cli" status --domain "$domain" > "$work/status" 2>&1
 check "status lists the daemon" "$work/status" "^e2e-a v.*workers 0/2"
+"$probe" trajectory "$domain" "$profile" 600 > "$work/trajectory.out" 2>&1 &
+probe_pid=$!
+for _ in $(seq 100); do grep -q listening "$work/trajectory.out" && break; sleep 0.1; done
+sleep 1  # let the probe's reader be discovered
 for t in reach_single reach_double base_goal; do
   submit "$config/tasks/$t.pbtxt" "$work/$t.out" -o "$work/$t.json"
   check "$t over DDS" "$work/$t.out" "^$t: OK \(Solve_Succeeded\)"
 done
+wait "$probe_pid"
+check "plan published as a ROS 2 JointTrajectory" "$work/trajectory.out" \
+  "^joint_trajectory: 19 joints, 41 points, frame world, first joint ball_x, last point at 4 s 0 ns, 19 positions, 19 efforts"
+check "progress reported while it ran" "$work/reach_double.out" "^running on e2e-a: iteration"
 check "plan file has 41 knots" <(grep -c '"qdd":' "$work/base_goal.json") "^41$"
 printf 'name: "bad"\nknots: 1\ndt: 0.1\n' > "$work/bad.pbtxt"
 submit "$work/bad.pbtxt" "$work/bad.out"
@@ -47,8 +58,19 @@ check "bad request → INVALID_REQUEST" "$work/bad.out" "^bad: INVALID_REQUEST \
 printf 'name: "nan"\nknots: 40\ndt: 0.1\nend_effectors { name: "left" position { x: nan } }\n' > "$work/nan.pbtxt"
 submit "$work/nan.pbtxt" "$work/nan.out"
 check "NaN goal → INVALID_REQUEST" "$work/nan.out" "INVALID_REQUEST \(end_effectors\[0\].position.x is not finite\)"
+"$probe" garbage "$domain" "$profile" > "$work/garbage.out" 2>&1
+"$probe" oversized "$domain" "$profile" > "$work/oversized.out" 2>&1
+check "garbage written to the request topic" "$work/garbage.out" "^garbage samples sent: [1-9]"
+check "oversized request written" "$work/oversized.out" "^oversized request sent: yes"
 submit "$config/tasks/base_goal.pbtxt" "$work/after_bad.out"
-check "still serving after bad requests" "$work/after_bad.out" "^base_goal: OK"
+check "still serving after bad requests and garbage" "$work/after_bad.out" "^base_goal: OK"
+check "garbage dropped with a log line" "$work/daemon.log" "dropped [0-9]+ malformed sample\(s\) on rt/momentum/plan_request"
+check "oversized request rejected" "$work/daemon.log" "id=oversized-1 client=dds_probe status=INVALID_REQUEST reason=\"name is 1048576 characters long"
+
+# Cancel: a running job stops with CANCELLED.
+submit "$config/tasks/reach_double.pbtxt" "$work/cancel.out" --cancel-after 0.4
+check "cancelled job answered CANCELLED" "$work/cancel.out" "^reach_double: CANCELLED"
+check "cancel logged" "$work/daemon.log" "cancel requested while running"
 
 # 2. Concurrent clients each get their own plan.
 clients=()
@@ -86,6 +108,40 @@ check "accepted jobs still planned" "$work/busy_all" "reach_single: OK"
 check "every request answered" <(grep -cE "^reach_single: (OK|BUSY)" "$work/busy_all") "^4$"
 kill -TERM "$daemon_pid"; wait "$daemon_pid"
 
-if [ "$failures" -ne 0 ]; then echo "--- daemon logs"; cat "$work"/daemon.log "$work"/busy.log 2>/dev/null; fi
+# 5. Two daemons share the load: each job planned by exactly one of them.
+start_daemon "$work/momentumd.pbtxt" "$work/b.log" --workers 1 --daemon-id e2e-b; pid_b=$daemon_pid
+start_daemon "$work/momentumd.pbtxt" "$work/c.log" --workers 1 --daemon-id e2e-c; pid_c=$daemon_pid
+for _ in $(seq 100); do "$cli" status --domain "$domain" 2>/dev/null | grep -q e2e-b && "$cli" status --domain "$domain" | grep -q e2e-c && break; done
+clients=()
+for i in 1 2 3 4; do submit "$config/tasks/base_goal.pbtxt" "$work/two_$i.out" & clients+=($!); sleep 0.3; done
+wait "${clients[@]}"
+cat "$work"/two_*.out > "$work/two_all"
+check "two daemons: every job OK" <(grep -c "^base_goal: OK" "$work/two_all") "^4$"
+check "e2e-b planned some" "$work/b.log" "status=OK"
+check "e2e-c planned some" "$work/c.log" "status=OK"
+grep -ho "job id=[^ ]* client=[^ ]* status=OK" "$work/b.log" "$work/c.log" | sort | uniq -d > "$work/twice"
+check "no job planned twice" <(wc -l < "$work/twice") "^0$"
+
+# 6. kill -9 of the daemon running a job: the client moves the request to the other daemon.
+submit "$config/tasks/reach_double.pbtxt" "$work/killed.out" &
+client_pid=$!
+victim=""
+for _ in $(seq 600); do
+  if [ "$(grep -c "started on worker" "$work/b.log")" -gt "$(grep -c "status=" "$work/b.log")" ]; then victim=$pid_b; survivor=$work/c.log; break; fi
+  if [ "$(grep -c "started on worker" "$work/c.log")" -gt "$(grep -c "status=" "$work/c.log")" ]; then victim=$pid_c; survivor=$work/b.log; break; fi
+  sleep 0.05
+done
+if [ -n "$victim" ]; then
+  kill -KILL "$victim"; wait "$victim" 2>/dev/null
+  wait "$client_pid"
+  check "request of the killed daemon planned by the other" "$work/killed.out" "^reach_double: OK"
+  check "the other daemon logged it" "$survivor" "status=OK iterations=[0-9]+ solve_ms=[0-9.]+ queue_ms=.*" 
+else
+  echo "FAIL no daemon started the job to be killed"; failures=$((failures + 1))
+fi
+for p in $pid_b $pid_c; do kill -TERM "$p" 2>/dev/null; done
+wait
+
+if [ "$failures" -ne 0 ]; then echo "--- daemon logs"; cat "$work"/daemon.log "$work"/busy.log "$work"/b.log "$work"/c.log 2>/dev/null; fi
 echo "$failures failure(s)"
 [ "$failures" -eq 0 ]

@@ -53,6 +53,12 @@ TEST(TaskValidation, WrongSizesAndUnknownNames) {
   task = reachSingle();
   task.mutable_end_effectors(0)->set_name("middle");
   expectInvalid(task, "unknown end effector 'middle'");
+  task = reachSingle();
+  task.mutable_end_effectors(0)->set_name(std::string(100000, 'x'));
+  expectInvalid(task, "end_effectors[0].name is longer than 256 characters");
+  task = reachSingle();
+  task.set_name(std::string(1 << 20, 'n'));
+  expectInvalid(task, "name is 1048576 characters long");
 }
 
 TEST(TaskValidation, HorizonAndStep) {

@@ -125,8 +125,7 @@ plan::Plan Planner::plan(const task::Task& task, const std::atomic<bool>* cancel
   return plan(std::get<PlanningProblem>(validated), cancel, progress);
 }
 
-plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>* cancel,
-                         SolveProgress* progress) {
+plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>* cancel, SolveProgress* progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpuSeconds();
   if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots()) {

@@ -45,9 +45,13 @@ VectorX stateVector(const google::protobuf::RepeatedField<double>& values, int n
   return out;
 }
 
+constexpr size_t kMaxNameLength = 256;  // task and frame names, so that messages stay small
+
 PlanningProblem build(const Model& model, const task::Task& task) {
   PlanningProblem p;
   const int n = model.nq();
+  check(task.name().size() <= kMaxNameLength,
+        "name is " + std::to_string(task.name().size()) + " characters long; at most 256 are allowed");
   p.name = task.name();
   check(task.knots() >= kMinIntervals && task.knots() <= kMaxIntervals,
         "knots must be in [2, 1000], got " + std::to_string(task.knots()));
@@ -74,6 +78,7 @@ PlanningProblem build(const Model& model, const task::Task& task) {
     const auto& g = task.end_effectors(i);
     const std::string field = "end_effectors[" + std::to_string(i) + "]";
     EndEffectorObjective o;
+    check(g.name().size() <= kMaxNameLength, field + ".name is longer than 256 characters");
     o.end_effector = model.endEffectorIndex(g.name());
     check(o.end_effector >= 0, field + ": unknown end effector '" + g.name() + "'");
     for (const auto& other : p.end_effectors) {

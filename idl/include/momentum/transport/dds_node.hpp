@@ -12,6 +12,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 
 #include <array>
+#include <atomic>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +42,8 @@ class DdsNode {
   eprosima::fastdds::dds::DataWriter* writer(Channel channel);
   eprosima::fastdds::dds::DataReader* reader(Channel channel, eprosima::fastdds::dds::DataReaderListener* listener);
   std::string guid() const;
+  // Samples on this channel that could not be deserialized (garbage, truncated) and were dropped.
+  uint64_t malformedSamples(Channel channel) const;
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
 
  private:
@@ -49,6 +53,7 @@ class DdsNode {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::array<eprosima::fastdds::dds::Topic*, kChannelCount> topics_{};  // created on first use
+  std::array<std::atomic<uint64_t>, kChannelCount> dropped_{};
 };
 
 }  // namespace momentum::transport

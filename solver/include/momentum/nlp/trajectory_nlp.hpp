@@ -9,10 +9,10 @@
 #include <ctime>
 #include <vector>
 
-#include "momentum/nlp/solve_progress.hpp"
 #include "momentum/nlp/constraints.hpp"
 #include "momentum/nlp/costs.hpp"
 #include "momentum/nlp/knot_evaluator.hpp"
+#include "momentum/nlp/solve_progress.hpp"
 
 namespace momentum {
 

@@ -21,8 +21,7 @@ class Planner {
 
   // Never throws for a bad task or a solver failure: the plan's statistics carry the status.
   // cancel: checked once per iteration; progress: written once per iteration.
-  plan::Plan plan(const task::Task& task, const std::atomic<bool>* cancel = nullptr,
-                  SolveProgress* progress = nullptr);
+  plan::Plan plan(const task::Task& task, const std::atomic<bool>* cancel = nullptr, SolveProgress* progress = nullptr);
   plan::Plan plan(const PlanningProblem& problem, const std::atomic<bool>* cancel = nullptr,
                   SolveProgress* progress = nullptr);
 

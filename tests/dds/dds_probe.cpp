@@ -1,0 +1,198 @@
+// A raw DDS participant for the end-to-end tests, outside the client library:
+//   dds_probe trajectory DOMAIN PROFILE TIMEOUT_S  waits for one JointTrajectory and prints it
+//   dds_probe garbage DOMAIN PROFILE                writes random and truncated samples, and ones
+//                                                  whose lengths lie, on the request topic
+//   dds_probe oversized DOMAIN PROFILE              writes a well-formed request of 4 MB
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <chrono>
+#include <cstring>
+#include <iostream>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "momentum/transport/dds_node.hpp"
+#include "momentum_msgsPubSubTypes.h"
+#include "trajectory_msgsPubSubTypes.h"
+
+using namespace eprosima::fastdds::dds;
+namespace m = momentum_msgs::msg::dds_;
+
+namespace {
+
+// Any bytes, published under the PlanRequest_ type name: what a buggy or hostile writer sends.
+class RawBytesType : public TopicDataType {
+ public:
+  RawBytesType() {
+    setName("momentum_msgs::msg::dds_::PlanRequest_");
+    m_typeSize = 64 * 1024;
+    m_isGetKeyDefined = false;
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    const auto& bytes = *static_cast<std::vector<unsigned char>*>(data);
+    if (bytes.size() > payload->max_size) return false;
+    std::memcpy(payload->data, bytes.data(), bytes.size());
+    payload->length = static_cast<uint32_t>(bytes.size());
+    payload->encapsulation = CDR_LE;
+    return true;
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
+  std::function<uint32_t()> getSerializedSizeProvider(void* data) override {
+    return [data] { return static_cast<uint32_t>(static_cast<std::vector<unsigned char>*>(data)->size()); };
+  }
+  void* createData() override { return new std::vector<unsigned char>(); }
+  void deleteData(void* data) override { delete static_cast<std::vector<unsigned char>*>(data); }
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
+};
+
+DomainParticipant* participant(int domain, const std::string& profile) {
+  auto* factory = DomainParticipantFactory::get_instance();
+  factory->load_XML_profiles_file(profile);
+  DomainParticipantQos qos;
+  factory->get_default_participant_qos(qos);
+  return factory->create_participant(static_cast<DomainId_t>(domain), qos);
+}
+
+// Until the writer has matched a reader, plus a second: a volatile reader drops what a writer
+// sends before the reader's side of the match is made.
+bool waitMatched(DataWriter* writer, int seconds) {
+  for (int i = 0; i < seconds * 50; ++i) {
+    PublicationMatchedStatus s;
+    writer->get_publication_matched_status(s);
+    if (s.current_count > 0) {
+      std::this_thread::sleep_for(std::chrono::seconds(1));
+      return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+DataWriterQos reliableWriter() {
+  DataWriterQos q = DATAWRITER_QOS_DEFAULT;
+  q.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = VOLATILE_DURABILITY_QOS;
+  q.history().kind = KEEP_ALL_HISTORY_QOS;
+  return q;
+}
+
+int garbage(int domain, const std::string& profile) {
+  DomainParticipant* p = participant(domain, profile);
+  TypeSupport raw(new RawBytesType());
+  raw.register_type(p);
+  Topic* topic = p->create_topic("rt/momentum/plan_request", raw.get_type_name(), TOPIC_QOS_DEFAULT);
+  DataWriter* writer = p->create_publisher(PUBLISHER_QOS_DEFAULT)->create_datawriter(topic, reliableWriter());
+  if (!waitMatched(writer, 10)) {
+    std::cerr << "dds_probe: no daemon matched the raw request writer\n";
+    return 2;
+  }
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> byte(0, 255);
+  int sent = 0;
+  // A real request, truncated at every few bytes.
+  m::PlanRequest_ request;
+  request.request_id("garbage-1");
+  request.client_id("dds_probe");
+  request.task().name("truncated");
+  request.task().knots(40);
+  request.task().dt(0.1);
+  request.task().q0(std::vector<double>(19, 0.0));
+  m::PlanRequest_PubSubType typed;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(typed.getSerializedSizeProvider(&request)());
+  typed.serialize(&request, &payload);
+  for (uint32_t cut = 1; cut < payload.length; cut += 7) {
+    std::vector<unsigned char> bytes(payload.data, payload.data + cut);
+    sent += writer->write(&bytes) ? 1 : 0;
+  }
+  // Length fields that claim far more than the sample holds.
+  std::vector<unsigned char> liar(payload.data, payload.data + payload.length);
+  for (size_t i = 4; i + 4 <= liar.size(); i += 4) {
+    auto copy = liar;
+    const uint32_t huge = 0x7fffffffu;
+    std::memcpy(copy.data() + i, &huge, 4);
+    sent += writer->write(&copy) ? 1 : 0;
+  }
+  // Last: a reliable reader never acknowledges a sample too short to carry an encapsulation, and
+  // so takes nothing more from this writer after it.
+  // Random payloads of many sizes.
+  for (int n : {0, 1, 3, 4, 7, 16, 64, 200, 1000, 5000, 60000}) {
+    std::vector<unsigned char> bytes(static_cast<size_t>(n));
+    for (auto& b : bytes) b = static_cast<unsigned char>(byte(rng));
+    sent += writer->write(&bytes) ? 1 : 0;
+  }
+  writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  std::cout << "garbage samples sent: " << sent << "\n";
+  p->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(p);
+  return 0;
+}
+
+// A well-formed request far past the size limits (3 MB of initial state, a 1 MB name).
+int oversized(int domain, const std::string& profile) {
+  DomainParticipant* q = participant(domain, profile);
+  TypeSupport request_type(new m::PlanRequest_PubSubType());
+  request_type.register_type(q);
+  Topic* t = q->create_topic("rt/momentum/plan_request", request_type.get_type_name(), TOPIC_QOS_DEFAULT);
+  DataWriter* big_writer = q->create_publisher(PUBLISHER_QOS_DEFAULT)->create_datawriter(t, reliableWriter());
+  if (!waitMatched(big_writer, 10)) return 2;
+  m::PlanRequest_ big;
+  big.request_id("oversized-1");
+  big.client_id("dds_probe");
+  big.task().name(std::string(1 << 20, 'n'));
+  big.task().knots(40);
+  big.task().dt(0.1);
+  big.task().q0(std::vector<double>(400000, 0.0));
+  const bool big_sent = big_writer->write(&big);
+  big_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(20, 0));
+  std::cout << "oversized request sent: " << (big_sent ? "yes" : "no") << "\n";
+  q->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(q);
+  return 0;
+}
+
+int trajectory(int domain, const std::string& profile, double timeout) {
+  DomainParticipant* p = participant(domain, profile);
+  TypeSupport type(new trajectory_msgs::msg::dds_::JointTrajectory_PubSubType());
+  type.register_type(p);
+  Topic* topic = p->create_topic("rt/momentum/joint_trajectory", type.get_type_name(), TOPIC_QOS_DEFAULT);
+  DataReaderQos qos = DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  DataReader* reader = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)->create_datareader(topic, qos);
+  std::cout << "listening\n" << std::flush;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(timeout * 1e3));
+  trajectory_msgs::msg::dds_::JointTrajectory_ t;
+  SampleInfo info;
+  int rc = 1;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (reader->take_next_sample(&t, &info) == ReturnCode_t::RETCODE_OK && info.valid_data) {
+      const auto& last = t.points().back();
+      std::cout << "joint_trajectory: " << t.joint_names().size() << " joints, " << t.points().size()
+                << " points, frame " << t.header().frame_id() << ", first joint " << t.joint_names().front()
+                << ", last point at " << last.time_from_start().sec() << " s " << last.time_from_start().nanosec()
+                << " ns, " << last.positions().size() << " positions, " << last.effort().size() << " efforts\n";
+      rc = 0;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  p->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(p);
+  if (rc != 0) std::cout << "no joint_trajectory within " << timeout << " s\n";
+  return rc;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.size() >= 3 && args[0] == "garbage") return garbage(std::stoi(args[1]), args[2]);
+  if (args.size() >= 3 && args[0] == "oversized") return oversized(std::stoi(args[1]), args[2]);
+  if (args.size() >= 4 && args[0] == "trajectory") return trajectory(std::stoi(args[1]), args[2], std::stod(args[3]));
+  std::cerr << "usage: dds_probe garbage|oversized DOMAIN PROFILE | trajectory DOMAIN PROFILE TIMEOUT_S\n";
+  return 2;
+}
