@@ -5,6 +5,6 @@ target_link_libraries(momentum_client PUBLIC momentum_transport momentum_proto)
 momentum_target_defaults(momentum_client)
 
 add_executable(momentum cli/main.cpp cli/model_inspect.cpp cli/plan.cpp cli/plan_summary.cpp
-  cli/demo.cpp cli/bench.cpp cli/submit.cpp)
+  cli/demo.cpp cli/bench.cpp cli/submit.cpp cli/load.cpp cli/bench_daemon.cpp)
 target_link_libraries(momentum PRIVATE momentum_solver momentum_client)
 momentum_target_defaults(momentum)

@@ -6,6 +6,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "experiments.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/planner.hpp"
@@ -13,10 +14,7 @@
 namespace momentum::cli {
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
+double median(const std::vector<double>& v) { return quantile(v, 0.5); }
 
 struct Sample {
   std::vector<double> wall, eval, iterations;
@@ -26,14 +24,6 @@ struct Sample {
     iterations.push_back(p.statistics().iterations());
   }
 };
-
-void moveGoal(task::Task& task) {
-  if (task.end_effectors_size() == 0) {
-    task.mutable_base()->set_x(task.base().x() + 0.05);
-    return;
-  }
-  for (auto& e : *task.mutable_end_effectors()) e.mutable_position()->set_x(e.position().x() + 0.05);
-}
 
 }  // namespace
 
@@ -57,9 +47,8 @@ int bench(const std::vector<std::string>& args) {
   const Model model = loadModel(defaultModelConfigPath());
   std::cout << std::fixed << std::setprecision(1);
   std::cout << "experiment      mode  median_ms  iterations  eval_ms  solver_ms  (" << runs << " runs)\n";
-  for (const char* name : {"reach_single", "reach_double", "base_goal"}) {
-    task::Task task;
-    readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
+  for (const auto& name : experimentNames()) {
+    task::Task task = loadExperiment(name);
     if (hessian == "limited-memory") task.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
     if (hessian == "gauss-newton") task.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
     Sample cold, warm;
@@ -67,7 +56,7 @@ int bench(const std::vector<std::string>& args) {
       Planner planner(model, threads);
       cold.add(planner.plan(task));
       task::Task moved = task;
-      moveGoal(moved);
+      shiftGoals(moved, 0.05, 0.0, 0.0);
       moved.mutable_solver()->set_warm_start(true);
       warm.add(planner.plan(moved));
     }

@@ -11,5 +11,7 @@ int demo(const std::vector<std::string>& args);
 int bench(const std::vector<std::string>& args);
 int submit(const std::vector<std::string>& args);
 int status(const std::vector<std::string>& args);
+int load(const std::vector<std::string>& args);
+int benchDaemon(const std::vector<std::string>& args);
 
 }  // namespace momentum::cli

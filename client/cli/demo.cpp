@@ -1,10 +1,15 @@
-// `momentum demo [--out DIR]`: the main job on the built-in default — plans the paper's three
-// experiments on the CMU ballbot and prints their figures; plans go to DIR (default out/).
+// `momentum demo [--out DIR] [--daemon [--domain D] [--profile XML] [--timeout S]]`: the main job on
+// the built-in default — plans the paper's three experiments on the CMU ballbot and prints their
+// figures; plans go to DIR (default out/). With --daemon the plans come from a running momentumd
+// through the client library (all three submitted at once), otherwise from an in-process planner.
 #include <filesystem>
 #include <iostream>
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "connection.hpp"
+#include "experiments.hpp"
+#include "momentum/client/client.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/planner.hpp"
@@ -12,28 +17,56 @@
 
 namespace momentum::cli {
 
+namespace {
+
+std::vector<plan::Plan> planInProcess() {
+  const Model model = loadModel(defaultModelConfigPath());
+  std::cout << "CMU ballbot: " << model.nq() << " DOF, " << model.total_mass << " kg; planning in-process\n";
+  Planner planner(model);
+  std::vector<plan::Plan> plans;
+  for (const auto& name : experimentNames()) plans.push_back(planner.plan(loadExperiment(name)));
+  return plans;
+}
+
+std::vector<plan::Plan> planThroughDaemon(const Connection& c) {
+  client::Client client(c.domain, c.profile);
+  const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
+  if (!client.waitForDaemon(timeout))
+    throw std::runtime_error("no momentumd answered on domain " + std::to_string(c.domain));
+  for (const auto& d : client.daemons()) {
+    std::cout << "momentumd " << d.daemon_id << " v" << d.version << ": " << d.workers << " workers\n";
+  }
+  std::vector<client::Submission> submissions;
+  for (const auto& name : experimentNames()) submissions.push_back(client.submit(loadExperiment(name)));
+  std::vector<plan::Plan> plans;
+  for (auto& s : submissions) plans.push_back(client.wait(s, timeout));
+  return plans;
+}
+
+}  // namespace
+
 int demo(const std::vector<std::string>& args) {
   std::string out_dir = "out";
+  bool daemon = false;
+  Connection c;
   for (size_t i = 0; i < args.size(); ++i) {
+    if (connectionOption(args, i, c)) continue;
     if (args[i] == "--out") {
       out_dir = requireValue(args, i, "--out");
+    } else if (args[i] == "--daemon") {
+      daemon = true;
     } else {
       throw UsageError("demo: unknown argument '" + args[i] + "'");
     }
   }
   std::filesystem::create_directories(out_dir);
-  const Model model = loadModel(defaultModelConfigPath());
-  std::cout << "CMU ballbot: " << model.nq() << " DOF, " << model.total_mass << " kg\n";
-  Planner planner(model);
+  const std::vector<plan::Plan> plans = daemon ? planThroughDaemon(c) : planInProcess();
   int failures = 0;
-  for (const char* name : {"reach_single", "reach_double", "base_goal"}) {
-    task::Task task;
-    readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
-    const plan::Plan plan = planner.plan(task);
-    const std::string path = out_dir + "/" + name + ".json";
-    writeMessage(path, plan);
-    std::cout << planSummary(plan) << "\n  plan: " << path << "\n";
-    if (plan.statistics().status() != plan::OK) ++failures;
+  for (size_t i = 0; i < plans.size(); ++i) {
+    const std::string path = out_dir + "/" + experimentNames()[i] + ".json";
+    writeMessage(path, plans[i]);
+    std::cout << planSummary(plans[i]) << "\n  plan: " << path << "\n";
+    if (plans[i].statistics().status() != plan::OK) ++failures;
   }
   return failures == 0 ? 0 : 3;
 }

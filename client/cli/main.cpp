@@ -16,12 +16,17 @@ constexpr const char* kUsage =
     "  plan TASK_FILE [-o PLAN(.json|.pbtxt|.pb)] [--model CONFIG] [--time-budget CPU_S]\n"
     "       [--hessian exact|gauss-newton|limited-memory]\n"
     "      solve a task in-process and print a one-line summary\n"
-    "  demo [--out DIR]   plan the paper's three experiments on the CMU ballbot\n"
+    "  demo [--out DIR] [--daemon [--domain D] [--profile XML] [--timeout S]]\n"
+    "      plan the paper's three experiments on the CMU ballbot, in-process or through momentumd\n"
     "  bench [--runs N] [--threads 1|2] [--hessian exact|gauss-newton|limited-memory]\n"
     "      cold and warm solve medians of the three experiments\n"
     "  submit TASK_FILE [--domain D] [--profile XML] [--timeout S] [--cancel-after S] [-o PLAN]\n"
     "      send a task to a running momentumd over DDS and wait for its plan\n"
-    "  status [--domain D] [--profile XML]   list the daemons and their load\n";
+    "  status [--domain D] [--profile XML]   list the daemons and their load\n"
+    "  load [--clients K] [--jobs M] [--seed S] [--max-offset M] [--domain D] [--profile XML] [--timeout S]\n"
+    "      K concurrent clients x M jobs against the daemons: throughput, latency, statuses, lost\n"
+    "  bench-daemon [--runs N] [--jobs M] [--domain D] [--profile XML]\n"
+    "      the daemon's overhead over an in-process solve, and warm re-plan throughput\n";
 
 }  // namespace
 
@@ -40,6 +45,8 @@ int main(int argc, char** argv) {
     if (args[0] == "bench") return momentum::cli::bench({args.begin() + 1, args.end()});
     if (args[0] == "submit") return momentum::cli::submit({args.begin() + 1, args.end()});
     if (args[0] == "status") return momentum::cli::status({args.begin() + 1, args.end()});
+    if (args[0] == "load") return momentum::cli::load({args.begin() + 1, args.end()});
+    if (args[0] == "bench-daemon") return momentum::cli::benchDaemon({args.begin() + 1, args.end()});
     std::cerr << "momentum: unknown command '" << args[0] << "'\n" << kUsage;
     return 2;
   } catch (const momentum::cli::UsageError& e) {

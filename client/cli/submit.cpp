@@ -8,38 +8,12 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "connection.hpp"
 #include "momentum/client/client.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "plan_summary.hpp"
 
 namespace momentum::cli {
-namespace {
-
-struct Connection {
-  int domain = 0;
-  std::string profile = std::string(MOMENTUM_CONFIG_DIR) + "/fastdds/loopback.xml";
-  double timeout = 60.0;
-};
-
-bool connectionOption(const std::vector<std::string>& args, size_t& i, Connection& c) {
-  if (args[i] == "--domain") {
-    c.domain = static_cast<int>(parseNumber(requireValue(args, i, "--domain"), "--domain"));
-    if (c.domain < 0 || c.domain > 232) throw UsageError("--domain must be in [0, 232]");
-    return true;
-  }
-  if (args[i] == "--profile") {
-    c.profile = requireValue(args, i, "--profile");
-    return true;
-  }
-  if (args[i] == "--timeout") {
-    c.timeout = parseNumber(requireValue(args, i, "--timeout"), "--timeout");
-    if (c.timeout <= 0.0) throw UsageError("--timeout must be > 0 s");
-    return true;
-  }
-  return false;
-}
-
-}  // namespace
 
 int submit(const std::vector<std::string>& args) {
   Connection c;

@@ -128,6 +128,8 @@ wire::PlanResult_ toWire(const plan::Plan& p) {
   r.status(static_cast<uint8_t>(p.statistics().status()));
   r.message(p.statistics().message());
   r.task_name(p.task_name());
+  r.request_id(p.request_id());
+  r.daemon_id(p.daemon_id());
   r.joint_names({p.joint_names().begin(), p.joint_names().end()});
   r.end_effector_names({p.end_effector_names().begin(), p.end_effector_names().end()});
   r.dt(p.dt());
@@ -187,6 +189,8 @@ wire::PlanResult_ toWire(const plan::Plan& p) {
 plan::Plan fromWire(const wire::PlanResult_& r) {
   plan::Plan p;
   p.set_task_name(r.task_name());
+  p.set_request_id(r.request_id());
+  p.set_daemon_id(r.daemon_id());
   for (const auto& n : r.joint_names()) p.add_joint_names(n);
   for (const auto& n : r.end_effector_names()) p.add_end_effector_names(n);
   p.set_dt(r.dt());

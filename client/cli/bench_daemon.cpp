@@ -1,0 +1,97 @@
+// `momentum bench-daemon [--runs N] [--jobs M] [--domain D] [--profile XML]`: what momentumd adds
+// over an in-process solve, against a running daemon. Overhead = request published → result
+// received, minus the daemon's solve and queue time, over N warm re-plans of reach_single (40 knots,
+// the goal moved ±1 cm each time); then the throughput of M warm re-plans, two per worker in flight.
+#include <algorithm>
+#include <deque>
+#include <iomanip>
+#include <iostream>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "connection.hpp"
+#include "experiments.hpp"
+#include "momentum/client/client.hpp"
+
+namespace momentum::cli {
+
+int benchDaemon(const std::vector<std::string>& args) {
+  Connection c;
+  int runs = 20, jobs = 20;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (connectionOption(args, i, c)) continue;
+    if (args[i] == "--runs") {
+      runs = static_cast<int>(parseNumber(requireValue(args, i, "--runs"), "--runs"));
+      if (runs < 1) throw UsageError("--runs must be >= 1");
+    } else if (args[i] == "--jobs") {
+      jobs = static_cast<int>(parseNumber(requireValue(args, i, "--jobs"), "--jobs"));
+      if (jobs < 1) throw UsageError("--jobs must be >= 1");
+    } else {
+      throw UsageError("bench-daemon: unknown argument '" + args[i] + "'");
+    }
+  }
+  client::Client client(c.domain, c.profile);
+  const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
+  if (!client.waitForDaemon(timeout)) {
+    std::cerr << "momentum: no momentumd answered on domain " << c.domain << "\n";
+    return 4;
+  }
+  task::Task base = loadExperiment("reach_single");
+  base.mutable_solver()->set_warm_start(true);
+  {
+    // Warm every worker up (the first solve of a horizon is cold).
+    std::vector<client::Submission> first;
+    for (const auto& d : client.daemons()) {
+      for (unsigned w = 0; w < d.workers; ++w) first.push_back(client.submit(base));
+    }
+    for (auto& s : first) client.wait(s, timeout);
+  }
+  std::vector<double> overhead, solve, round_trip;
+  int failed = 0;
+  for (int r = 0; r < runs; ++r) {
+    task::Task task = base;
+    shiftGoals(task, r % 2 == 0 ? 0.01 : -0.01, 0.0, 0.0);
+    const auto start = std::chrono::steady_clock::now();
+    auto submission = client.submit(task);
+    const plan::Plan plan = client.wait(submission, timeout);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (plan.statistics().status() != plan::OK) {
+      ++failed;
+      continue;
+    }
+    const double inside = (plan.statistics().wall_time() + plan.statistics().queue_time()) * 1e3;
+    round_trip.push_back(ms);
+    solve.push_back(plan.statistics().wall_time() * 1e3);
+    overhead.push_back(ms - inside);
+  }
+  std::cout << std::fixed << std::setprecision(2);
+  std::cout << "warm re-plans: " << round_trip.size() << " (" << failed << " not OK)\n";
+  std::cout << "round_trip_ms median " << quantile(round_trip, 0.5) << ", solve_ms median " << quantile(solve, 0.5)
+            << "\n";
+  std::cout << "overhead_ms median " << quantile(overhead, 0.5) << ", p95 " << quantile(overhead, 0.95) << "\n";
+
+  // Throughput: M jobs kept 2 per worker in flight (running and next in the queue), below the queue limit.
+  unsigned workers = 0;
+  for (const auto& d : client.daemons()) workers += d.workers;
+  const size_t window = std::max(2u, 2 * workers);
+  std::deque<client::Submission> in_flight;
+  int ok = 0, submitted = 0;
+  const auto start = std::chrono::steady_clock::now();
+  while (submitted < jobs || !in_flight.empty()) {
+    if (submitted < jobs && in_flight.size() < window) {
+      task::Task task = base;
+      shiftGoals(task, 0.002 * (submitted % 10), 0.0, 0.0);
+      in_flight.push_back(client.submit(task));
+      ++submitted;
+      continue;
+    }
+    ok += client.wait(in_flight.front(), timeout).statistics().status() == plan::OK ? 1 : 0;
+    in_flight.pop_front();
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "throughput: " << jobs << " warm re-plans, " << window << " in flight, " << ok << " OK, " << ok / seconds
+            << " plans/s\n";
+  return failed == 0 && ok == jobs ? 0 : 3;
+}
+
+}  // namespace momentum::cli

@@ -1,0 +1,111 @@
+// `momentum load [--clients K] [--jobs M] [--seed S] [--max-offset M] [--domain D] [--profile XML]
+// [--timeout S]`: K concurrent clients, each with its own DDS participant, submit M jobs one after
+// another (the paper's experiments in turn, goals moved by a random offset); prints throughput,
+// latency percentiles, counts per status and lost requests (no reply within the timeout).
+#include <atomic>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "connection.hpp"
+#include "experiments.hpp"
+#include "momentum/client/client.hpp"
+
+namespace momentum::cli {
+
+int load(const std::vector<std::string>& args) {
+  Connection c;
+  c.timeout = 120.0;
+  int clients = 8, jobs = 100;
+  unsigned seed = 1;
+  double max_offset = 0.05;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (connectionOption(args, i, c)) continue;
+    if (args[i] == "--clients") {
+      clients = static_cast<int>(parseNumber(requireValue(args, i, "--clients"), "--clients"));
+      if (clients < 1 || clients > 64) throw UsageError("--clients must be in [1, 64]");
+    } else if (args[i] == "--jobs") {
+      jobs = static_cast<int>(parseNumber(requireValue(args, i, "--jobs"), "--jobs"));
+      if (jobs < 1) throw UsageError("--jobs must be >= 1");
+    } else if (args[i] == "--seed") {
+      seed = static_cast<unsigned>(parseNumber(requireValue(args, i, "--seed"), "--seed"));
+    } else if (args[i] == "--max-offset") {
+      max_offset = parseNumber(requireValue(args, i, "--max-offset"), "--max-offset");
+      if (max_offset < 0.0 || max_offset > 0.3) throw UsageError("--max-offset must be in [0, 0.3] m");
+    } else {
+      throw UsageError("load: unknown argument '" + args[i] + "'");
+    }
+  }
+  std::vector<task::Task> experiments;
+  for (const auto& name : experimentNames()) experiments.push_back(loadExperiment(name));
+  const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
+
+  std::mutex mutex;
+  std::vector<double> latencies_ms;
+  std::map<std::string, int> statuses;
+  std::map<std::string, int> daemons;
+  int lost = 0, mismatched = 0, no_daemon = 0;
+  std::atomic<int> ready{0};
+  std::atomic<bool> go{false};
+  std::vector<std::thread> threads;
+  for (int k = 0; k < clients; ++k) {
+    threads.emplace_back([&, k] {
+      client::Client client(c.domain, c.profile);
+      const bool found = client.waitForDaemon(std::chrono::seconds(30));
+      ++ready;
+      while (!go.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      if (!found) {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++no_daemon;
+        return;
+      }
+      std::mt19937 rng(seed * 7919u + static_cast<unsigned>(k));
+      std::uniform_real_distribution<double> offset(-max_offset, max_offset);
+      for (int j = 0; j < jobs; ++j) {
+        task::Task task = experiments[static_cast<size_t>((k + j) % 3)];
+        shiftGoals(task, offset(rng), offset(rng), offset(rng));
+        task.mutable_solver()->set_warm_start(true);
+        const auto start = std::chrono::steady_clock::now();
+        auto submission = client.submit(task);
+        const plan::Plan plan = client.wait(submission, timeout);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const bool answered = !plan.request_id().empty();
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!answered) {
+          ++lost;
+          continue;
+        }
+        if (plan.request_id() != submission.request_id) ++mismatched;
+        latencies_ms.push_back(ms);
+        ++statuses[plan::Status_Name(plan.statistics().status())];
+        ++daemons[plan.daemon_id()];
+      }
+    });
+  }
+  while (ready.load() < clients) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const auto start = std::chrono::steady_clock::now();
+  go = true;
+  for (auto& t : threads) t.join();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const int answered = static_cast<int>(latencies_ms.size());
+  std::cout << std::fixed << std::setprecision(1);
+  std::cout << "load: " << clients << " clients x " << jobs << " jobs in " << seconds << " s\n";
+  std::cout << "throughput: " << std::setprecision(2) << answered / seconds << " plans/s\n" << std::setprecision(1);
+  std::cout << "latency_ms: p50 " << quantile(latencies_ms, 0.5) << ", p95 " << quantile(latencies_ms, 0.95) << ", p99 "
+            << quantile(latencies_ms, 0.99) << "\n";
+  std::cout << "statuses:";
+  for (const auto& [name, n] : statuses) std::cout << " " << name << "=" << n;
+  std::cout << "\ndaemons:";
+  for (const auto& [name, n] : daemons) std::cout << " " << name << "=" << n;
+  std::cout << "\nanswered: " << answered << "\nlost: " << lost << "\nmismatched: " << mismatched << "\n";
+  if (no_daemon > 0) std::cout << "clients that found no daemon: " << no_daemon << "\n";
+  return lost == 0 && mismatched == 0 && no_daemon == 0 ? 0 : 3;
+}
+
+}  // namespace momentum::cli
