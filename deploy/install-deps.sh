@@ -13,7 +13,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libdart-dev libdart-utils-urdf-dev
   libopenblas0-pthread
-  libfastrtps-dev libfastcdr-dev fastddsgen libspdlog-dev
+  libfastrtps-dev libfastcdr-dev fastddsgen
+  cyclonedds-dev cyclonedds-tools
   clang-format
 )
 

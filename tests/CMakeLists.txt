@@ -34,6 +34,7 @@ add_test(NAME urdf.check_urdf COMMAND ${CHECK_URDF} ${MOMENTUM_CONFIG_DIR}/ballb
 set_tests_properties(urdf.check_urdf PROPERTIES PASS_REGULAR_EXPRESSION "Successfully Parsed XML")
 
 add_subdirectory(cli)
+add_subdirectory(interop)
 
 if(MOMENTUM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
