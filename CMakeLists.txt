@@ -43,6 +43,7 @@ add_subdirectory(solver)
 add_subdirectory(idl)
 add_subdirectory(server)
 add_subdirectory(client)
+add_subdirectory(controller)
 
 if(MOMENTUM_BUILD_TESTS)
   enable_testing()

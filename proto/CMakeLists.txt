@@ -6,6 +6,7 @@ set(MOMENTUM_PROTOS
   momentum/task.proto
   momentum/plan.proto
   momentum/daemon_config.proto
+  momentum/controller_config.proto
 )
 add_library(momentum_proto STATIC ${MOMENTUM_PROTOS})
 protobuf_generate(TARGET momentum_proto LANGUAGE cpp

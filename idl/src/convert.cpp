@@ -56,6 +56,7 @@ wire::TaskSpec_ toWire(const task::Task& task) {
   s.q0(toVector(task.initial_state().q()));
   s.qd0(toVector(task.initial_state().qd()));
   s.qdd0(toVector(task.initial_state().qdd()));
+  s.from_robot(task.initial_state().from_robot());
   for (const auto& g : task.end_effectors()) {
     wire::EndEffectorGoal_ w;
     w.name(g.name());
@@ -92,6 +93,7 @@ task::Task fromWire(const wire::TaskSpec_& s) {
   fill(s.q0(), t.mutable_initial_state()->mutable_q());
   fill(s.qd0(), t.mutable_initial_state()->mutable_qd());
   fill(s.qdd0(), t.mutable_initial_state()->mutable_qdd());
+  t.mutable_initial_state()->set_from_robot(s.from_robot());
   for (const auto& w : s.end_effectors()) {
     auto* g = t.add_end_effectors();
     g->set_name(w.name());

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "momentum_msgsPubSubTypes.h"
+#include "sensor_msgsPubSubTypes.h"
 #include "trajectory_msgsPubSubTypes.h"
 
 namespace momentum::transport {
@@ -36,6 +37,12 @@ ChannelSpec spec(Channel channel) {
       return {"rt/momentum/progress", false, 16, 64};
     case Channel::kJointTrajectory:
       return {"rt/momentum/joint_trajectory", false, 16, 16};
+    case Channel::kJointStates:
+      return {"rt/joint_states", false, 1, 1};
+    case Channel::kTrackingReport:
+      return {"rt/momentum/tracking_report", false, 16, 16};
+    case Channel::kTrackingSummary:
+      return {"rt/momentum/tracking_summary", true, 16, 16};
   }
   throw TransportError("unknown channel");
 }
@@ -76,6 +83,12 @@ TopicDataType* newType(Channel channel, std::atomic<uint64_t>* dropped) {
       return new CheckedType<m::Progress_PubSubType>(dropped);
     case Channel::kJointTrajectory:
       return new CheckedType<trajectory_msgs::msg::dds_::JointTrajectory_PubSubType>(dropped);
+    case Channel::kJointStates:
+      return new CheckedType<sensor_msgs::msg::dds_::JointState_PubSubType>(dropped);
+    case Channel::kTrackingReport:
+      return new CheckedType<m::TrackingReport_PubSubType>(dropped);
+    case Channel::kTrackingSummary:
+      return new CheckedType<m::TrackingSummary_PubSubType>(dropped);
   }
   throw TransportError("unknown channel");
 }

@@ -330,11 +330,17 @@ Model buildModel(const config::ModelConfig& config, const std::string& urdf_xml)
   return model;
 }
 
+std::string modelUrdfPath(const std::string& config_path) {
+  const config::ModelConfig config = readModelConfig(config_path);
+  if (config.urdf().empty()) throw ModelError("model config '" + config_path + "': urdf is not set");
+  std::filesystem::path urdf_path(config.urdf());
+  if (urdf_path.is_relative()) urdf_path = std::filesystem::path(config_path).parent_path() / urdf_path;
+  return urdf_path.string();
+}
+
 Model loadModel(const std::string& config_path) {
   const config::ModelConfig config = readModelConfig(config_path);
-  std::filesystem::path urdf_path(config.urdf());
-  if (config.urdf().empty()) throw ModelError("model config '" + config_path + "': urdf is not set");
-  if (urdf_path.is_relative()) urdf_path = std::filesystem::path(config_path).parent_path() / urdf_path;
+  const std::filesystem::path urdf_path(modelUrdfPath(config_path));
   std::string xml;
   try {
     xml = readFile(urdf_path.string());

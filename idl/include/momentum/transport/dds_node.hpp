@@ -3,6 +3,7 @@
 // each topic needs. Requests, results, cancels, progress and joint trajectories: reliable, volatile
 // (replies are correlated with related_sample_identity and the request id). Planner status:
 // reliable, transient-local, last sample only, so that a new client learns the daemons at once.
+// Joint states: reliable, last sample only (a reader wants the newest state, not a backlog).
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -24,8 +25,18 @@ class TransportError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Channel { kRequest, kResult, kStatus, kCancel, kProgress, kJointTrajectory };
-inline constexpr size_t kChannelCount = 6;
+enum class Channel {
+  kRequest,
+  kResult,
+  kStatus,
+  kCancel,
+  kProgress,
+  kJointTrajectory,
+  kJointStates,  // the robot's state from the controller (sensor_msgs/JointState on rt/joint_states)
+  kTrackingReport,
+  kTrackingSummary,
+};
+inline constexpr size_t kChannelCount = 9;
 
 // The DDS topic name of a channel ("rt/momentum/plan_request", ...).
 const char* topicName(Channel channel);

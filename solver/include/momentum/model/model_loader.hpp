@@ -22,6 +22,8 @@ Model buildModel(const config::ModelConfig& config, const std::string& urdf_xml)
 
 // Reads the config at `path` and the URDF it names (relative to the config's directory).
 Model loadModel(const std::string& config_path);
+// The path of the URDF that the model config at `config_path` names.
+std::string modelUrdfPath(const std::string& config_path);
 
 // The built-in default: the CMU ballbot config shipped in config/ballbot/.
 std::string defaultModelConfigPath();

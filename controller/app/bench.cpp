@@ -1,0 +1,70 @@
+// `momentum-controller bench [--runs N] [options]`: plans each of the paper's experiments, then
+// executes them on the simulator as fast as it goes, timing every controller tick. Prints the
+// tick's median and p99, and the real-time factor of simulator + controller (plant time / wall time).
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+
+#include "commands.hpp"
+#include "dart_plant.hpp"
+#include "momentum/common/text_proto.hpp"
+#include "momentum/controller/tracking_controller.hpp"
+#include "momentum/model/model_loader.hpp"
+#include "momentum/planner/planner.hpp"
+
+namespace momentum::controller::app {
+
+namespace {
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
+}
+}  // namespace
+
+int bench(const std::vector<std::string>& args) {
+  CommonOptions o = defaultOptions(args);
+  int runs = 3;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (commonOption(args, i, o)) continue;
+    if (args[i] == "--runs" && i + 1 < args.size()) {
+      runs = std::max(1, std::stoi(args[++i]));
+    } else {
+      throw std::invalid_argument("bench: unknown argument '" + args[i] + "'");
+    }
+  }
+  const Model model = loadModel(o.config.model());
+  Planner planner(model);
+  std::vector<double> tick_us, factors;
+  const double period = 1.0 / o.config.rate();
+  for (const char* name : {"reach_single", "reach_double", "base_goal"}) {
+    task::Task task;
+    readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
+    const plan::Plan plan = planner.plan(task);
+    const PlanReference reference(plan, model.nq(), model.nu());
+    for (int r = 0; r < runs; ++r) {
+      DartPlant plant(model, modelUrdfPath(o.config.model()), o.config.simulation());
+      TrackingController controller(model, o.config);
+      controller.follow(&reference, 0.0);
+      VectorX u = VectorX::Zero(model.nu());
+      const int ticks = static_cast<int>((reference.duration() + o.config.settle_time()) / period);
+      const auto wall = std::chrono::steady_clock::now();
+      for (int k = 0; k < ticks; ++k) {
+        const auto t0 = std::chrono::steady_clock::now();
+        controller.compute(plant.time(), plant.q(), plant.qd(), u);
+        tick_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+        plant.apply(u, period);
+      }
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+      factors.push_back(plant.time() / seconds);
+    }
+  }
+  std::cout << std::fixed << std::setprecision(1) << "controller tick: median " << quantile(tick_us, 0.5) << " us, p99 "
+            << quantile(tick_us, 0.99) << " us, max " << quantile(tick_us, 1.0) << " us over " << tick_us.size()
+            << " ticks at " << o.config.rate() << " Hz\n"
+            << "simulator + controller: " << quantile(factors, 0.5) << "x real time (median of " << factors.size()
+            << " runs, DART step " << o.config.simulation().step() * 1e3 << " ms)\n";
+  return 0;
+}
+
+}  // namespace momentum::controller::app

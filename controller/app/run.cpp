@@ -1,0 +1,48 @@
+// `momentum-controller run PLAN_FILE`: the plan executed on the simulated robot from its first
+// knot's state, then balancing for the settle time; prints the tracking figures.
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "dart_plant.hpp"
+#include "momentum/common/text_proto.hpp"
+#include "momentum/controller/closed_loop.hpp"
+#include "momentum/model/model_loader.hpp"
+#include "summary_text.hpp"
+
+namespace momentum::controller::app {
+
+int run(const std::vector<std::string>& args) {
+  CommonOptions o = defaultOptions(args);
+  std::string plan_path;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (commonOption(args, i, o)) continue;
+    if (!args[i].empty() && args[i][0] == '-') throw std::invalid_argument("run: unknown option '" + args[i] + "'");
+    if (!plan_path.empty()) throw std::invalid_argument("run: more than one plan file");
+    plan_path = args[i];
+  }
+  if (plan_path.empty()) throw std::invalid_argument("run: no plan file");
+  plan::Plan plan;
+  readMessage(plan_path, &plan);
+  const Model model = loadModel(o.config.model());
+  const PlanReference reference(plan, model.nq(), model.nu());
+  DartPlant plant(model, modelUrdfPath(o.config.model()), o.config.simulation());
+  VectorX q0(model.nq()), qd0(model.nq()), u0(model.nu());
+  reference.sample(0.0, q0, qd0, u0);
+  plant.reset(q0, qd0);
+  TrackingController controller(model, o.config);
+  controller.hold(q0);
+  TrackingMonitor monitor(model, endEffectorLinks(model));
+  ClosedLoopOptions loop;
+  loop.rate = o.config.rate();
+  loop.settle_time = o.config.settle_time();
+  loop.fall_lean = o.config.fall_lean();
+  loop.realtime_factor = o.realtime_factor;
+  loop.report_period = 1.0 / o.config.report_rate();
+  const TrackingSummary s = executePlan(plant, controller, monitor, reference, loop);
+  std::cout << summaryText(plan.task_name(), s) << "\n";
+  return s.fallen ? 3 : 0;
+}
+
+}  // namespace momentum::controller::app

@@ -1,0 +1,306 @@
+// `momentum-controller serve`: executes the plans that momentumd publishes on
+// rt/momentum/joint_trajectory on the simulated robot, each from its receipt (header.stamp zero) or
+// from its stamp; a newer plan preempts the running one (the references blend, nothing jumps);
+// between plans the robot balances in place. Publishes rt/joint_states (sensor_msgs/JointState)
+// and rt/momentum/tracking_report at report_rate, and rt/momentum/tracking_summary per plan.
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "commands.hpp"
+#include "dart_plant.hpp"
+#include "momentum/controller/closed_loop.hpp"
+#include "momentum/model/model_loader.hpp"
+#include "momentum/transport/dds_node.hpp"
+#include "momentum_msgs.h"
+#include "sensor_msgs.h"
+#include "summary_text.hpp"
+#include "trajectory_msgs.h"
+
+namespace momentum::controller::app {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+// A JointTrajectory over the planner's coordinates as a plan (the efforts of the lean angles,
+// which have no actuator, are dropped). Throws std::invalid_argument naming what is wrong.
+plan::Plan planOf(const trajectory_msgs::msg::dds_::JointTrajectory_& t, const Model& model) {
+  const auto names = model.jointNames();
+  if (t.joint_names() != names) {
+    throw std::invalid_argument("joint_names are not the model's 19 coordinates in order (ball_x ... JRA7)");
+  }
+  plan::Plan p;
+  p.set_task_name("joint_trajectory");
+  for (const auto& n : names) p.add_joint_names(n);
+  for (const auto& point : t.points()) {
+    auto* k = p.add_knots();
+    k->set_t(point.time_from_start().sec() + point.time_from_start().nanosec() * 1e-9);
+    for (double v : point.positions()) k->add_q(v);
+    for (double v : point.velocities()) k->add_qd(v);
+    if (point.effort().size() == names.size()) {
+      for (size_t i = 0; i < names.size(); ++i) {
+        if (i != static_cast<size_t>(kLeanX) && i != static_cast<size_t>(kLeanY))
+          k->add_actuator_inputs(point.effort()[i]);
+      }
+    }
+  }
+  return p;
+}
+
+// Receives trajectories on a DDS thread and hands the newest to the control loop.
+class TrajectoryInbox : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit TrajectoryInbox(const Model& model) : model_(model) {}
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    trajectory_msgs::msg::dds_::JointTrajectory_ t;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&t, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      try {
+        auto reference = std::make_unique<PlanReference>(planOf(t, model_), model_.nq(), model_.nu());
+        const double stamp = t.header().stamp().sec() + t.header().stamp().nanosec() * 1e-9;
+        std::lock_guard<std::mutex> lock(mutex_);
+        newest_ = std::move(reference);
+        stamp_ = stamp;
+        ++received_;
+      } catch (const std::exception& e) {
+        spdlog::warn("joint trajectory rejected: {}", e.what());
+      }
+    }
+  }
+  // The newest unclaimed trajectory (nullptr if none) and its stamp (s since the epoch, 0: now).
+  std::unique_ptr<PlanReference> take(double* stamp) {
+    std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+    if (!lock.owns_lock() || !newest_) return nullptr;
+    *stamp = stamp_;
+    return std::move(newest_);
+  }
+
+ private:
+  const Model& model_;
+  std::mutex mutex_;
+  std::unique_ptr<PlanReference> newest_;
+  double stamp_ = 0.0;
+  unsigned long received_ = 0;
+};
+
+// The newest robot state and tracking figures, published from its own thread at report_rate so
+// that the control loop never allocates or blocks on DDS.
+class StatePublisher {
+ public:
+  StatePublisher(transport::DdsNode& node, const Model& model, double rate)
+      : model_(model),
+        names_(model.jointNames()),
+        states_(node.writer(transport::Channel::kJointStates)),
+        reports_(node.writer(transport::Channel::kTrackingReport)),
+        period_(1.0 / rate),
+        q_(VectorX::Zero(model.nq())),
+        qd_(VectorX::Zero(model.nq())),
+        u_(VectorX::Zero(model.nu())) {
+    sample_.end_effector_errors.assign(model.end_effectors.size(), 0.0);
+    thread_ = std::thread([this] { loop(); });
+  }
+  ~StatePublisher() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  // From the control loop: copies into preallocated storage (no allocation).
+  void update(const VectorX& q, const VectorX& qd, const VectorX& u, const TrackingSample& s, bool tracking) {
+    std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+    if (!lock.owns_lock()) return;  // the publisher is reading; the next tick's state will do
+    q_ = q;
+    qd_ = qd;
+    u_ = u;
+    sample_.t = s.t;
+    std::copy(s.end_effector_errors.begin(), s.end_effector_errors.end(), sample_.end_effector_errors.begin());
+    sample_.lean = s.lean;
+    sample_.lean_x = s.lean_x;
+    sample_.lean_y = s.lean_y;
+    sample_.ball_x = s.ball_x;
+    sample_.ball_y = s.ball_y;
+    sample_.linear_momentum = s.linear_momentum;
+    sample_.angular_momentum = s.angular_momentum;
+    tracking_ = tracking;
+    fresh_ = true;
+  }
+
+ private:
+  void loop() {
+    sensor_msgs::msg::dds_::JointState_ state;
+    state.name(names_);
+    state.header().frame_id("world");
+    momentum_msgs::msg::dds_::TrackingReport_ report;
+    for (const auto& e : model_.end_effectors) report.end_effector_names().push_back(e.name);
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!wake_.wait_for(lock, std::chrono::duration<double>(period_), [&] { return stop_; })) {
+      if (!fresh_) continue;
+      fresh_ = false;
+      state.position(std::vector<double>(q_.data(), q_.data() + q_.size()));
+      state.velocity(std::vector<double>(qd_.data(), qd_.data() + qd_.size()));
+      std::vector<double> effort(names_.size(), 0.0);
+      effort[kBallX] = u_[0];
+      effort[kBallY] = u_[1];
+      for (int k = kYaw; k < model_.nq(); ++k) effort[static_cast<size_t>(k)] = u_[k - 2];
+      state.effort(std::move(effort));
+      const auto now = std::chrono::system_clock::now().time_since_epoch();
+      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
+      state.header().stamp().sec(static_cast<int32_t>(ns / 1000000000LL));
+      state.header().stamp().nanosec(static_cast<uint32_t>(ns % 1000000000LL));
+      report.t(sample_.t);
+      report.end_effector_errors(sample_.end_effector_errors);
+      report.lean(sample_.lean);
+      report.lean_x(sample_.lean_x);
+      report.lean_y(sample_.lean_y);
+      report.ball_x(sample_.ball_x);
+      report.ball_y(sample_.ball_y);
+      report.linear_momentum(sample_.linear_momentum);
+      report.angular_momentum(sample_.angular_momentum);
+      const bool tracking = tracking_;
+      lock.unlock();
+      states_->write(&state);
+      if (tracking) reports_->write(&report);
+      lock.lock();
+    }
+  }
+
+  const Model& model_;
+  std::vector<std::string> names_;
+  eprosima::fastdds::dds::DataWriter* states_;
+  eprosima::fastdds::dds::DataWriter* reports_;
+  double period_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stop_ = false, fresh_ = false, tracking_ = false;
+  VectorX q_, qd_, u_;
+  TrackingSample sample_;
+  std::thread thread_;
+};
+
+void publishSummary(eprosima::fastdds::dds::DataWriter* writer, const TrackingSummary& s, bool preempted) {
+  momentum_msgs::msg::dds_::TrackingSummary_ m;
+  m.task_name("joint_trajectory");
+  m.end_effector_names(s.end_effector_names);
+  m.rms_errors(s.rms_error);
+  m.max_errors(s.max_error);
+  m.final_errors(s.final_error);
+  m.max_lean(s.max_lean);
+  m.final_ball_x(s.final_ball_x);
+  m.final_ball_y(s.final_ball_y);
+  m.final_linear_momentum(s.final_linear_momentum);
+  m.final_angular_momentum(s.final_angular_momentum);
+  m.duration(s.duration);
+  m.fallen(s.fallen);
+  m.preempted(preempted);
+  writer->write(&m);
+}
+
+}  // namespace
+
+int serve(const std::vector<std::string>& args) {
+  CommonOptions o = defaultOptions(args);
+  o.realtime_factor = 1.0;
+  double duration = 0.0;  // plant seconds; 0: until SIGTERM / SIGINT
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (commonOption(args, i, o)) continue;
+    if (args[i] == "--duration" && i + 1 < args.size()) {
+      duration = std::stod(args[++i]);
+    } else {
+      throw std::invalid_argument("serve: unknown argument '" + args[i] + "'");
+    }
+  }
+  struct sigaction action {};
+  action.sa_handler = [](int) { g_stop = true; };
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGTERM, &action, nullptr);
+  sigaction(SIGINT, &action, nullptr);
+
+  const Model model = loadModel(o.config.model());
+  DartPlant plant(model, modelUrdfPath(o.config.model()), o.config.simulation());
+  TrackingController controller(model, o.config);
+  controller.hold(model.neutral_pose);
+  TrackingMonitor monitor(model, endEffectorLinks(model));
+  transport::DdsNode node(o.config.domain(), o.config.fastdds_profile());
+  TrajectoryInbox inbox(model);
+  auto* summaries = node.writer(transport::Channel::kTrackingSummary);
+  StatePublisher publisher(node, model, o.config.report_rate());
+  node.reader(transport::Channel::kJointTrajectory, &inbox);
+  spdlog::info("momentum-controller ready: domain {}, {} Hz, simulated plant (DART), real-time factor {}",
+               o.config.domain(), o.config.rate(), o.realtime_factor);
+
+  const double period = 1.0 / o.config.rate();
+  const double report_period = 1.0 / o.config.report_rate();
+  std::unique_ptr<PlanReference> active, previous;
+  double plan_start = 0.0, next_report = 0.0, pending_start = -1.0;
+  std::unique_ptr<PlanReference> pending;
+  VectorX u = VectorX::Zero(model.nu());
+  const auto wall_start = std::chrono::steady_clock::now();
+  int plans = 0, fallen = 0;
+  while (!g_stop.load() && (duration <= 0.0 || plant.time() < duration)) {
+    const double t = plant.time();
+    double stamp = 0.0;
+    if (auto next = inbox.take(&stamp)) {
+      // Start on receipt, or at the stamp (wall clock) when it is later.
+      const double wall_now =
+          std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+      pending_start = t + std::max(0.0, stamp - wall_now) * std::max(o.realtime_factor, 1e-9);
+      pending = std::move(next);
+    }
+    if (pending && t >= pending_start) {
+      if (active) {
+        const TrackingSummary s = monitor.summary(active->endEffectorNames());
+        publishSummary(summaries, s, true);
+        spdlog::info("plan {} preempted after {:.2f} s", plans, t - plan_start);
+      }
+      previous = std::move(active);  // kept alive while the controller blends out of it
+      active = std::move(pending);
+      plan_start = t;
+      controller.follow(active.get(), plan_start);
+      monitor.startPlan();
+      ++plans;
+      spdlog::info("plan {} started: {} knots over {:.2f} s", plans, 0, active->duration());
+    }
+    controller.compute(t, plant.q(), plant.qd(), u);
+    if (t >= next_report) {
+      const double since = active ? t - plan_start : 0.0;
+      const TrackingSample& sample = monitor.observe(plant, controller.referencePosition(), since);
+      const bool during = active && since <= active->duration();
+      if (active) monitor.accumulate(sample, during);
+      publisher.update(plant.q(), plant.qd(), u, sample, active != nullptr);
+      next_report += report_period;
+      if (sample.lean > o.config.fall_lean()) {
+        spdlog::error("the robot fell (lean {:.1f} deg); stopping", sample.lean * 180.0 / M_PI);
+        ++fallen;
+        break;
+      }
+      if (active && since > active->duration() + o.config.settle_time()) {
+        const TrackingSummary s = monitor.summary(active->endEffectorNames());
+        publishSummary(summaries, s, false);
+        spdlog::info("{}", summaryText("plan " + std::to_string(plans), s));
+        controller.hold(active->finalPose());
+        previous = std::move(active);
+      }
+    }
+    plant.apply(u, period);
+    if (o.realtime_factor > 0.0) {
+      std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(plant.time() / o.realtime_factor));
+    }
+  }
+  summaries->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+  spdlog::info("momentum-controller stopped after {:.1f} s: {} plans, {}", plant.time(), plans,
+               fallen ? "fell" : "balanced");
+  return fallen ? 3 : 0;
+}
+
+}  // namespace momentum::controller::app
