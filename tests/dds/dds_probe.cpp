@@ -36,7 +36,7 @@ class RawBytesType : public TopicDataType {
   bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
     const auto& bytes = *static_cast<std::vector<unsigned char>*>(data);
     if (bytes.size() > payload->max_size) return false;
-    std::memcpy(payload->data, bytes.data(), bytes.size());
+    if (!bytes.empty()) std::memcpy(payload->data, bytes.data(), bytes.size());
     payload->length = static_cast<uint32_t>(bytes.size());
     payload->encapsulation = CDR_LE;
     return true;
