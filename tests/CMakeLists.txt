@@ -21,6 +21,7 @@ target_link_libraries(dart_crosscheck_test PRIVATE dart dart-utils-urdf urdfdom:
 
 if(NOT MOMENTUM_SANITIZE)
   momentum_test(no_allocation_test solver/no_allocation_test.cpp)
+  target_link_libraries(no_allocation_test PRIVATE momentum_controller)
 endif()
 momentum_test(task_validation_test planner/task_validation_test.cpp)
 momentum_test(nlp_derivatives_test planner/nlp_derivatives_test.cpp)
@@ -51,3 +52,15 @@ momentum_target_defaults(dds_probe)
 add_test(NAME dds.daemon_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/daemon_end_to_end.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 71 $<TARGET_FILE:dds_probe>)
 set_tests_properties(dds.daemon_end_to_end PROPERTIES TIMEOUT 900 LABELS dds)
+
+# The controller and its simulated plant.
+momentum_test(controller_plant_test controller/plant_test.cpp)
+target_link_libraries(controller_plant_test PRIVATE momentum_sim)
+momentum_test(controller_reference_test controller/plan_reference_test.cpp)
+target_link_libraries(controller_reference_test PRIVATE momentum_controller)
+momentum_test(controller_balance_test controller/balance_test.cpp)
+target_link_libraries(controller_balance_test PRIVATE momentum_sim)
+add_executable(closed_loop_test controller/closed_loop_test.cpp)
+target_link_libraries(closed_loop_test PRIVATE momentum_test_support momentum_sim)
+momentum_target_defaults(closed_loop_test)
+gtest_discover_tests(closed_loop_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 600)

@@ -10,6 +10,7 @@
 #include "momentum/common/text_proto.hpp"
 #include "momentum/planner/planner.hpp"
 #include "momentum/planner/task_validation.hpp"
+#include "sensor_msgs.h"
 
 namespace momentum::server {
 
@@ -75,6 +76,7 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
   }
   for (int i = 0; i < options_.workers; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
   cancel_reader_ = node_->reader(transport::Channel::kCancel, this);
+  joint_state_reader_ = node_->reader(transport::Channel::kJointStates, this);
   request_reader_ = node_->reader(transport::Channel::kRequest, this);
   publishStatus(true);
   spdlog::info("momentumd {} ready: domain {}, {} workers, queue limit {}", options_.daemon_id, options_.domain,
@@ -84,6 +86,7 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
 Daemon::~Daemon() {
   request_reader_->set_listener(nullptr);
   cancel_reader_->set_listener(nullptr);
+  joint_state_reader_->set_listener(nullptr);
   queue_.close();
   for (auto& c : cancel_) c->store(true);
   for (auto& w : workers_) {
@@ -129,6 +132,8 @@ void Daemon::run(const std::atomic<bool>& stop) {
 void Daemon::on_data_available(DataReader* reader) {
   if (reader == cancel_reader_) {
     onCancels(reader);
+  } else if (reader == joint_state_reader_) {
+    onJointStates(reader);
   } else {
     onRequests(reader);
   }
@@ -162,7 +167,17 @@ void Daemon::onRequests(DataReader* reader) {
       replyStatus(request, info.sample_identity, plan::SHUTTING_DOWN, "the daemon is stopping");
       continue;
     }
-    const task::Task task = transport::fromWire(request.task());
+    task::Task task = transport::fromWire(request.task());
+    if (task.initial_state().from_robot()) {
+      const std::string reason = fillRobotState(task);
+      if (!reason.empty()) {
+        spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
+                     request.client_id(), reason);
+        replyStatus(request, info.sample_identity, plan::INVALID_REQUEST, reason);
+        continue;
+      }
+      request.task(transport::toWire(task));  // the worker plans the task as filled in here
+    }
     const auto validated = validateTask(model_, task);
     if (const auto* reason = std::get_if<std::string>(&validated)) {
       spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
@@ -189,6 +204,37 @@ void Daemon::onRequests(DataReader* reader) {
                   "queue full (" + std::to_string(queue_.limit()) + " jobs waiting)");
     }
   }
+}
+
+void Daemon::onJointStates(DataReader* reader) {
+  sensor_msgs::msg::dds_::JointState_ state;
+  SampleInfo info;
+  const auto names = model_.jointNames();
+  while (reader->take_next_sample(&state, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    if (state.name() != names || state.position().size() != names.size() || state.velocity().size() != names.size()) {
+      continue;  // another robot's, or a partial state: not ours to plan from
+    }
+    std::lock_guard<std::mutex> lock(robot_mutex_);
+    robot_q_ = state.position();
+    robot_qd_ = state.velocity();
+    robot_seen_ = std::chrono::steady_clock::now();
+  }
+}
+
+std::string Daemon::fillRobotState(task::Task& task) {
+  std::lock_guard<std::mutex> lock(robot_mutex_);
+  if (robot_q_.empty() || std::chrono::steady_clock::now() - robot_seen_ > std::chrono::seconds(1)) {
+    return "initial_state.from_robot: no robot state on rt/joint_states in the last second";
+  }
+  auto* init = task.mutable_initial_state();
+  init->clear_q();
+  init->clear_qd();
+  init->clear_qdd();
+  for (double v : robot_q_) init->add_q(v);
+  for (double v : robot_qd_) init->add_qd(v);
+  init->set_from_robot(false);
+  return "";
 }
 
 void Daemon::onCancels(DataReader* reader) {

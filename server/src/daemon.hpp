@@ -62,6 +62,10 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   };
 
   void onRequests(eprosima::fastdds::dds::DataReader* reader);
+  void onJointStates(eprosima::fastdds::dds::DataReader* reader);
+  // For a request that starts from the robot: its initial state from the newest joint state.
+  // Returns the reason when there is none to use.
+  std::string fillRobotState(task::Task& task);
   void onCancels(eprosima::fastdds::dds::DataReader* reader);
   void workerLoop(int index);
   // Publishes the cached result of a finished job; false when there is none.
@@ -85,6 +89,12 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataWriter* trajectory_writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* request_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* cancel_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* joint_state_reader_ = nullptr;
+
+  // The robot's newest state from the controller, in the model's coordinate order.
+  std::mutex robot_mutex_;
+  std::vector<double> robot_q_, robot_qd_;
+  std::chrono::steady_clock::time_point robot_seen_;
   std::mutex write_mutex_;
 
   JobQueue<Job> queue_;

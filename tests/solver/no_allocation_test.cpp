@@ -10,6 +10,8 @@
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
 #include "momentum/common/text_proto.hpp"
+#include "momentum/controller/controller_config.hpp"
+#include "momentum/controller/tracking_controller.hpp"
 #include "momentum/nlp/trajectory_nlp.hpp"
 #include "momentum/planner/task_validation.hpp"
 #include "support/random_state.hpp"
@@ -101,6 +103,33 @@ TEST(NoAllocation, IpoptCallbacksOnANewIterate) {
   nlp->eval_h(n, x.data(), false, 1.0, m, lambda.data(), true, nnz_h, nullptr, nullptr, hess.data());
   EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(std::isfinite(f));
+}
+
+TEST(NoAllocation, ControllerTick) {
+  const Model& model = test::ballbot();
+  const controller::ControllerConfig config =
+      controller::readControllerConfig(std::string(MOMENTUM_CONFIG_DIR) + "/controller.pbtxt");
+  // A plan-shaped reference without solving: the neutral pose moving a little per knot.
+  plan::Plan plan;
+  for (int k = 0; k <= 10; ++k) {
+    auto* knot = plan.add_knots();
+    knot->set_t(0.1 * k);
+    for (int i = 0; i < model.nq(); ++i) {
+      knot->add_q(model.neutral_pose[i] + 0.01 * k * (i >= kBaseDofs));
+      knot->add_qd(0.1 * (i >= kBaseDofs));
+    }
+    for (int i = 0; i < model.nu(); ++i) knot->add_actuator_inputs(1.0);
+  }
+  const controller::PlanReference reference(plan, model.nq(), model.nu());
+  controller::TrackingController ctl(model, config);
+  ctl.follow(&reference, 0.0);
+  std::mt19937 rng(3);
+  VectorX u(model.nu());
+  const auto s = test::randomState(model, rng);
+  ctl.compute(0.0, s.q, s.qd, u);  // first tick outside the count
+  AllocationCounter counter;
+  for (int k = 1; k < 700; ++k) ctl.compute(0.002 * k, s.q, s.qd, u);  // through the plan, its end and the hold
+  EXPECT_EQ(counter.count(), 0);
 }
 
 }  // namespace

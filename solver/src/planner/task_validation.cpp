@@ -61,6 +61,8 @@ PlanningProblem build(const Model& model, const task::Task& task) {
   p.dt = task.dt();
 
   const auto& init = task.initial_state();
+  check(!init.from_robot(),
+        "initial_state.from_robot: the robot's state is only known to momentumd (from rt/joint_states)");
   p.q0 = init.q().empty() ? model.neutral_pose : stateVector(init.q(), n, "initial_state.q");
   p.qd0 = stateVector(init.qd(), n, "initial_state.qd");
   p.qdd0 = stateVector(init.qdd(), n, "initial_state.qdd");

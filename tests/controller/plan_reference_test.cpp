@@ -1,0 +1,95 @@
+// The reference trajectory: passes through every knot, its velocity is the derivative of its
+// position, it holds the ends, and malformed plans are refused with the reason.
+#include <gtest/gtest.h>
+
+#include "momentum/controller/plan_reference.hpp"
+#include "support/random_state.hpp"
+
+namespace momentum::controller {
+namespace {
+
+plan::Plan randomPlan(int knots, std::mt19937& rng) {
+  const Model& model = test::ballbot();
+  plan::Plan p;
+  for (int k = 0; k < knots; ++k) {
+    const auto s = test::randomState(model, rng);
+    auto* knot = p.add_knots();
+    knot->set_t(0.1 * k);
+    for (int i = 0; i < model.nq(); ++i) {
+      knot->add_q(s.q[i]);
+      knot->add_qd(s.qd[i]);
+    }
+    for (int i = 0; i < model.nu(); ++i) knot->add_actuator_inputs(s.qdd[i % model.nq()]);
+  }
+  return p;
+}
+
+TEST(PlanReference, PassesThroughTheKnots) {
+  const Model& model = test::ballbot();
+  std::mt19937 rng(5);
+  const plan::Plan p = randomPlan(6, rng);
+  const PlanReference ref(p, model.nq(), model.nu());
+  VectorX q(model.nq()), qd(model.nq()), u(model.nu());
+  for (int k = 0; k < 5; ++k) {  // the last knot is held at rest, checked below
+    ref.sample(p.knots(k).t(), q, qd, u);
+    for (int i = 0; i < model.nq(); ++i) {
+      ASSERT_NEAR(q[i], p.knots(k).q(i), 1e-12);
+      ASSERT_NEAR(qd[i], p.knots(k).qd(i), 1e-12);
+    }
+    for (int i = 0; i < model.nu(); ++i) ASSERT_NEAR(u[i], p.knots(k).actuator_inputs(i), 1e-12);
+  }
+}
+
+TEST(PlanReference, VelocityIsTheDerivativeOfPosition) {
+  const Model& model = test::ballbot();
+  std::mt19937 rng(6);
+  const PlanReference ref(randomPlan(6, rng), model.nq(), model.nu());
+  VectorX qa(model.nq()), qb(model.nq()), q(model.nq()), qd(model.nq()), u(model.nu());
+  for (double t = 0.013; t < 0.49; t += 0.037) {
+    const double h = 1e-6;
+    ref.sample(t - h, qa, qd, u);
+    ref.sample(t + h, qb, qd, u);
+    ref.sample(t, q, qd, u);
+    ASSERT_LE(test::relativeError((qb - qa) / (2 * h), qd), 1e-6) << "t = " << t;
+  }
+}
+
+TEST(PlanReference, HoldsTheEnds) {
+  const Model& model = test::ballbot();
+  std::mt19937 rng(7);
+  const plan::Plan p = randomPlan(4, rng);
+  const PlanReference ref(p, model.nq(), model.nu());
+  VectorX q(model.nq()), qd(model.nq()), u(model.nu());
+  ref.sample(10.0, q, qd, u);
+  EXPECT_EQ(q, ref.finalPose());
+  EXPECT_EQ(qd, VectorX::Zero(model.nq()));
+  ref.sample(-1.0, q, qd, u);
+  EXPECT_NEAR(q[0], p.knots(0).q(0), 0.0);
+  EXPECT_DOUBLE_EQ(ref.duration(), 0.3);
+}
+
+TEST(PlanReference, RefusesMalformedPlans) {
+  const Model& model = test::ballbot();
+  std::mt19937 rng(8);
+  auto expectRefused = [&](const plan::Plan& p, const std::string& fragment) {
+    try {
+      PlanReference ref(p, model.nq(), model.nu());
+      FAIL() << "accepted; expected '" << fragment << "'";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  expectRefused(plan::Plan(), "fewer than 2 knots");
+  plan::Plan p = randomPlan(3, rng);
+  p.mutable_knots(1)->mutable_q()->RemoveLast();
+  expectRefused(p, "knot 1 q has 18 values, expected 19");
+  p = randomPlan(3, rng);
+  p.mutable_knots(2)->set_t(0.05);
+  expectRefused(p, "knot 2: times must increase");
+  p = randomPlan(3, rng);
+  p.mutable_knots(0)->set_qd(3, std::nan(""));
+  expectRefused(p, "knot 0 qd is not finite");
+}
+
+}  // namespace
+}  // namespace momentum::controller
