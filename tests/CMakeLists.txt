@@ -64,3 +64,7 @@ add_executable(closed_loop_test controller/closed_loop_test.cpp)
 target_link_libraries(closed_loop_test PRIVATE momentum_test_support momentum_sim)
 momentum_target_defaults(closed_loop_test)
 gtest_discover_tests(closed_loop_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 600)
+add_test(NAME dds.controller_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/controller/controller_end_to_end.sh
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> $<TARGET_FILE:momentum-controller> $<TARGET_FILE:dds_probe>
+  ${MOMENTUM_CONFIG_DIR} 74)
+set_tests_properties(dds.controller_end_to_end PROPERTIES TIMEOUT 900 LABELS dds)

@@ -231,6 +231,8 @@ int serve(const std::vector<std::string>& args) {
   TrackingController controller(model, o.config);
   controller.hold(model.neutral_pose);
   TrackingMonitor monitor(model, endEffectorLinks(model));
+  std::vector<std::string> ee_names;
+  for (const auto& e : model.end_effectors) ee_names.push_back(e.name);
   transport::DdsNode node(o.config.domain(), o.config.fastdds_profile());
   TrajectoryInbox inbox(model);
   auto* summaries = node.writer(transport::Channel::kTrackingSummary);
@@ -259,7 +261,7 @@ int serve(const std::vector<std::string>& args) {
     }
     if (pending && t >= pending_start) {
       if (active) {
-        const TrackingSummary s = monitor.summary(active->endEffectorNames());
+        const TrackingSummary s = monitor.summary(ee_names);
         publishSummary(summaries, s, true);
         spdlog::info("plan {} preempted after {:.2f} s", plans, t - plan_start);
       }
@@ -269,7 +271,7 @@ int serve(const std::vector<std::string>& args) {
       controller.follow(active.get(), plan_start);
       monitor.startPlan();
       ++plans;
-      spdlog::info("plan {} started: {} knots over {:.2f} s", plans, 0, active->duration());
+      spdlog::info("plan {} started: {} knots over {:.2f} s", plans, active->knots(), active->duration());
     }
     controller.compute(t, plant.q(), plant.qd(), u);
     if (t >= next_report) {
@@ -285,7 +287,7 @@ int serve(const std::vector<std::string>& args) {
         break;
       }
       if (active && since > active->duration() + o.config.settle_time()) {
-        const TrackingSummary s = monitor.summary(active->endEffectorNames());
+        const TrackingSummary s = monitor.summary(ee_names);
         publishSummary(summaries, s, false);
         spdlog::info("{}", summaryText("plan " + std::to_string(plans), s));
         controller.hold(active->finalPose());

@@ -3,6 +3,7 @@
 //   dds_probe garbage DOMAIN PROFILE                writes random and truncated samples, and ones
 //                                                  whose lengths lie, on the request topic
 //   dds_probe oversized DOMAIN PROFILE              writes a well-formed request of 4 MB
+//   dds_probe summaries DOMAIN PROFILE N TIMEOUT_S  prints N tracking summaries of the controller
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -188,10 +189,46 @@ int trajectory(int domain, const std::string& profile, double timeout) {
 
 }  // namespace
 
+// Prints each TrackingSummary_ the controller publishes until `count` have arrived.
+int summaries(int domain, const std::string& profile, int count, double timeout) {
+  DomainParticipant* p = participant(domain, profile);
+  TypeSupport type(new m::TrackingSummary_PubSubType());
+  type.register_type(p);
+  Topic* topic = p->create_topic("rt/momentum/tracking_summary", type.get_type_name(), TOPIC_QOS_DEFAULT);
+  DataReaderQos qos = DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.history().depth = 16;
+  DataReader* reader = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)->create_datareader(topic, qos);
+  std::cout << "listening\n" << std::flush;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(timeout * 1e3));
+  m::TrackingSummary_ s;
+  SampleInfo info;
+  int seen = 0;
+  while (seen < count && std::chrono::steady_clock::now() < deadline) {
+    if (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK && info.valid_data) {
+      ++seen;
+      std::cout << "tracking_summary: " << (s.fallen() ? "fallen" : "balanced") << (s.preempted() ? " preempted" : "")
+                << ", max lean " << s.max_lean() * 180.0 / M_PI << " deg, ball " << s.final_ball_x() << " "
+                << s.final_ball_y() << ", final errors";
+      for (double e : s.final_errors()) std::cout << " " << e * 100 << " cm";
+      std::cout << "\n" << std::flush;
+      continue;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  p->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(p);
+  return seen == count ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() >= 3 && args[0] == "garbage") return garbage(std::stoi(args[1]), args[2]);
   if (args.size() >= 3 && args[0] == "oversized") return oversized(std::stoi(args[1]), args[2]);
+  if (args.size() >= 5 && args[0] == "summaries") {
+    return summaries(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]));
+  }
   if (args.size() >= 4 && args[0] == "trajectory") return trajectory(std::stoi(args[1]), args[2], std::stod(args[3]));
   std::cerr << "usage: dds_probe garbage|oversized DOMAIN PROFILE | trajectory DOMAIN PROFILE TIMEOUT_S\n";
   return 2;

@@ -18,6 +18,7 @@ class PlanReference {
   // Into preallocated vectors of size nq, nq, nu.
   void sample(double t, VectorX& q, VectorX& qd, VectorX& u) const;
   double duration() const { return times_.empty() ? 0.0 : times_.back(); }
+  size_t knots() const { return times_.size(); }
   bool empty() const { return times_.empty(); }
   // Planned end-effector positions at the last knot ({I}, m), in the plan's end-effector order.
   const std::vector<Vector3>& finalEndEffectorPositions() const { return final_ee_; }
