@@ -1,5 +1,5 @@
 # The client library (momentum_client) and the command-line tool `momentum`.
-add_library(momentum_client STATIC src/client.cpp)
+add_library(momentum_client STATIC src/client.cpp src/tracking_listener.cpp)
 target_include_directories(momentum_client PUBLIC include)
 target_link_libraries(momentum_client PUBLIC momentum_transport momentum_proto)
 momentum_target_defaults(momentum_client)

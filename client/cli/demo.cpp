@@ -1,15 +1,21 @@
-// `momentum demo [--out DIR] [--daemon [--domain D] [--profile XML] [--timeout S]]`: the main job on
-// the built-in default — plans the paper's three experiments on the CMU ballbot and prints their
-// figures; plans go to DIR (default out/). With --daemon the plans come from a running momentumd
-// through the client library (all three submitted at once), otherwise from an in-process planner.
+// `momentum demo [--out DIR] [--daemon | --execute] [--domain D] [--profile XML] [--timeout S]`: the
+// main job on the built-in default — plans the paper's three experiments on the CMU ballbot and
+// prints their figures; plans go to DIR (default out/). With --daemon the plans come from a running
+// momentumd through the client library (all three submitted at once); with --execute one at a time,
+// each executed by a running momentum-controller, whose tracking figures are printed too.
+// Otherwise an in-process planner makes them.
+#include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "args.hpp"
 #include "commands.hpp"
 #include "connection.hpp"
 #include "experiments.hpp"
 #include "momentum/client/client.hpp"
+#include "momentum/client/tracking_listener.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/planner.hpp"
@@ -25,6 +31,40 @@ std::vector<plan::Plan> planInProcess() {
   Planner planner(model);
   std::vector<plan::Plan> plans;
   for (const auto& name : experimentNames()) plans.push_back(planner.plan(loadExperiment(name)));
+  return plans;
+}
+
+std::string trackingText(const momentum_msgs::msg::dds_::TrackingSummary_& s) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << "  executed: " << (s.fallen() ? "FALLEN" : "balanced") << ", max lean "
+      << s.max_lean() * 180.0 / M_PI << " deg, ball (" << std::setprecision(3) << s.final_ball_x() << ", "
+      << s.final_ball_y() << ") m";
+  for (size_t i = 0; i < s.final_errors().size(); ++i) {
+    out << std::setprecision(2) << ", " << s.end_effector_names()[i] << " tracking rms " << s.rms_errors()[i] * 100
+        << " cm, final " << s.final_errors()[i] * 100 << " cm";
+  }
+  out << std::setprecision(3) << ", |h| " << s.final_linear_momentum() << " kg m/s after settling";
+  return out.str();
+}
+
+// One experiment at a time: planned by the daemon, executed by the controller, then the next.
+std::vector<plan::Plan> planAndExecute(const Connection& c) {
+  client::Client client(c.domain, c.profile);
+  client::TrackingListener tracking(c.domain, c.profile);
+  const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
+  if (!client.waitForDaemon(timeout))
+    throw std::runtime_error("no momentumd answered on domain " + std::to_string(c.domain));
+  std::vector<plan::Plan> plans;
+  for (const auto& name : experimentNames()) {
+    auto submission = client.submit(loadExperiment(name));
+    plans.push_back(client.wait(submission, timeout));
+    std::cout << planSummary(plans.back()) << "\n";
+    if (plans.back().statistics().status() != plan::OK) continue;
+    const auto executed = tracking.next(timeout);
+    std::cout << (executed ? trackingText(*executed) : "  executed: no tracking summary from momentum-controller")
+              << "\n";
+    if (!executed || executed->fallen()) plans.back().mutable_statistics()->set_status(plan::INTERNAL_ERROR);
+  }
   return plans;
 }
 
@@ -47,7 +87,7 @@ std::vector<plan::Plan> planThroughDaemon(const Connection& c) {
 
 int demo(const std::vector<std::string>& args) {
   std::string out_dir = "out";
-  bool daemon = false;
+  bool daemon = false, execute = false;
   Connection c;
   for (size_t i = 0; i < args.size(); ++i) {
     if (connectionOption(args, i, c)) continue;
@@ -55,17 +95,20 @@ int demo(const std::vector<std::string>& args) {
       out_dir = requireValue(args, i, "--out");
     } else if (args[i] == "--daemon") {
       daemon = true;
+    } else if (args[i] == "--execute") {
+      daemon = execute = true;
     } else {
       throw UsageError("demo: unknown argument '" + args[i] + "'");
     }
   }
   std::filesystem::create_directories(out_dir);
-  const std::vector<plan::Plan> plans = daemon ? planThroughDaemon(c) : planInProcess();
+  const std::vector<plan::Plan> plans = execute ? planAndExecute(c) : daemon ? planThroughDaemon(c) : planInProcess();
   int failures = 0;
   for (size_t i = 0; i < plans.size(); ++i) {
     const std::string path = out_dir + "/" + experimentNames()[i] + ".json";
     writeMessage(path, plans[i]);
-    std::cout << planSummary(plans[i]) << "\n  plan: " << path << "\n";
+    if (!execute) std::cout << planSummary(plans[i]) << "\n";
+    std::cout << "  plan of " << experimentNames()[i] << ": " << path << "\n";
     if (plans[i].statistics().status() != plan::OK) ++failures;
   }
   return failures == 0 ? 0 : 3;

@@ -212,10 +212,13 @@ int serve(const std::vector<std::string>& args) {
   CommonOptions o = defaultOptions(args);
   o.realtime_factor = 1.0;
   double duration = 0.0;  // plant seconds; 0: until SIGTERM / SIGINT
+  bool reset_each_plan = false;
   for (size_t i = 0; i < args.size(); ++i) {
     if (commonOption(args, i, o)) continue;
     if (args[i] == "--duration" && i + 1 < args.size()) {
       duration = std::stod(args[++i]);
+    } else if (args[i] == "--reset-each-plan") {
+      reset_each_plan = true;
     } else {
       throw std::invalid_argument("serve: unknown argument '" + args[i] + "'");
     }
@@ -247,10 +250,11 @@ int serve(const std::vector<std::string>& args) {
   double plan_start = 0.0, next_report = 0.0, pending_start = -1.0;
   std::unique_ptr<PlanReference> pending;
   VectorX u = VectorX::Zero(model.nu());
-  const auto wall_start = std::chrono::steady_clock::now();
+  auto wall_start = std::chrono::steady_clock::now();
   int plans = 0, fallen = 0;
-  while (!g_stop.load() && (duration <= 0.0 || plant.time() < duration)) {
-    const double t = plant.time();
+  double elapsed = 0.0;  // plant seconds over resets
+  while (!g_stop.load() && (duration <= 0.0 || elapsed < duration)) {
+    double t = plant.time();
     double stamp = 0.0;
     if (auto next = inbox.take(&stamp)) {
       // Start on receipt, or at the stamp (wall clock) when it is later.
@@ -268,6 +272,18 @@ int serve(const std::vector<std::string>& args) {
       previous = std::move(active);  // kept alive while the controller blends out of it
       active = std::move(pending);
       plan_start = t;
+      if (reset_each_plan) {
+        // Simulation only: put the robot at rest at the plan's first knot, as each of the paper's
+        // experiments starts (the plant's clock restarts, so the loop's clocks do too).
+        VectorX q0(model.nq()), qd0(model.nq()), u0(model.nu());
+        active->sample(0.0, q0, qd0, u0);
+        plant.reset(q0, VectorX::Zero(model.nq()));
+        controller.reset();
+        controller.hold(q0);
+        plan_start = t = 0.0;
+        next_report = 0.0;
+        wall_start = std::chrono::steady_clock::now();
+      }
       controller.follow(active.get(), plan_start);
       monitor.startPlan();
       ++plans;
@@ -295,12 +311,13 @@ int serve(const std::vector<std::string>& args) {
       }
     }
     plant.apply(u, period);
+    elapsed += period;
     if (o.realtime_factor > 0.0) {
       std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(plant.time() / o.realtime_factor));
     }
   }
   summaries->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
-  spdlog::info("momentum-controller stopped after {:.1f} s: {} plans, {}", plant.time(), plans,
+  spdlog::info("momentum-controller stopped after {:.1f} s: {} plans, {}", elapsed, plans,
                fallen ? "fell" : "balanced");
   return fallen ? 3 : 0;
 }

@@ -62,6 +62,14 @@ void TrackingController::follow(const PlanReference* plan, double start) {
   start_ = start;
 }
 
+void TrackingController::reset() {
+  plan_ = previous_ = nullptr;
+  start_ = previous_start_ = 0.0;
+  switched_at_ = -1e9;
+  integral_[0] = integral_[1] = 0.0;
+  last_t_ = -1.0;
+}
+
 void TrackingController::hold(const VectorX& q) {
   hold_q_ = q;
   previous_ = plan_;

@@ -42,7 +42,7 @@ ChannelSpec spec(Channel channel) {
     case Channel::kTrackingReport:
       return {"rt/momentum/tracking_report", false, 16, 16};
     case Channel::kTrackingSummary:
-      return {"rt/momentum/tracking_summary", true, 16, 16};
+      return {"rt/momentum/tracking_summary", false, 16, 16};
   }
   throw TransportError("unknown channel");
 }

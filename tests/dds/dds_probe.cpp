@@ -197,7 +197,6 @@ int summaries(int domain, const std::string& profile, int count, double timeout)
   Topic* topic = p->create_topic("rt/momentum/tracking_summary", type.get_type_name(), TOPIC_QOS_DEFAULT);
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
   qos.history().depth = 16;
   DataReader* reader = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)->create_datareader(topic, qos);
   std::cout << "listening\n" << std::flush;

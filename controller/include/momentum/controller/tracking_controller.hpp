@@ -23,6 +23,8 @@ class TrackingController {
   void follow(const PlanReference* plan, double start);
   // Balance in place at q (ball position, yaw and arms of q; the lean that balances is found by the loop).
   void hold(const VectorX& q);
+  // Forgets plans, integrals and the clock (after the plant's clock restarts).
+  void reset();
   // The actuator inputs for the measured state at plant time t.
   void compute(double t, const VectorX& q, const VectorX& qd, VectorX& u);
 

@@ -1,0 +1,36 @@
+#include "momentum/client/tracking_listener.hpp"
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+namespace momentum::client {
+
+TrackingListener::TrackingListener(int domain, const std::string& fastdds_profile)
+    : node_(std::make_unique<transport::DdsNode>(domain, fastdds_profile)) {
+  reader_ = node_->reader(transport::Channel::kTrackingSummary, this);
+}
+
+TrackingListener::~TrackingListener() {
+  reader_->set_listener(nullptr);
+  node_.reset();
+}
+
+void TrackingListener::on_data_available(eprosima::fastdds::dds::DataReader* reader) {
+  momentum_msgs::msg::dds_::TrackingSummary_ s;
+  eprosima::fastdds::dds::SampleInfo info;
+  while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    std::lock_guard<std::mutex> lock(mutex_);
+    summaries_.push_back(s);
+    arrived_.notify_all();
+  }
+}
+
+std::optional<momentum_msgs::msg::dds_::TrackingSummary_> TrackingListener::next(std::chrono::milliseconds timeout) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (!arrived_.wait_for(lock, timeout, [&] { return !summaries_.empty(); })) return std::nullopt;
+  auto s = summaries_.front();
+  summaries_.pop_front();
+  return s;
+}
+
+}  // namespace momentum::client
