@@ -270,7 +270,10 @@ void Daemon::onCancels(DataReader* reader) {
 void Daemon::workerLoop(int index) {
   Planner planner(model_, 1);
   const auto slot = static_cast<size_t>(index);
-  while (auto job = queue_.pop()) {
+  std::string family;  // the task name this worker's planner is warm for
+  const auto same_family = [&](const Job& j) { return !family.empty() && j.request.task().name() == family; };
+  while (auto job = queue_.pop(same_family)) {
+    family = job->request.task().name();
     const std::string key = jobKey(job->request);
     bool cancelled = false;
     {

@@ -1,5 +1,6 @@
 #pragma once
 // A bounded FIFO shared by the DDS listener (producer) and the workers (consumers).
+#include <algorithm>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
@@ -23,13 +24,17 @@ class JobQueue {
     return true;
   }
 
-  // Blocks until a job or close(); nullopt once closed and empty... or closed at all when draining.
-  std::optional<Job> pop() {
+  // Blocks until a job or close(); nullopt once closed and empty. Takes the oldest job that
+  // `prefer` accepts (a worker's own goal family, warm in its planner), else the oldest.
+  template <class Prefer>
+  std::optional<Job> pop(Prefer prefer) {
     std::unique_lock<std::mutex> lock(mutex_);
     ready_.wait(lock, [&] { return closed_ || !jobs_.empty(); });
     if (jobs_.empty()) return std::nullopt;
-    Job job = std::move(jobs_.front());
-    jobs_.pop_front();
+    auto it = std::find_if(jobs_.begin(), jobs_.end(), prefer);
+    if (it == jobs_.end()) it = jobs_.begin();
+    Job job = std::move(*it);
+    jobs_.erase(it);
     return job;
   }
 
