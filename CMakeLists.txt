@@ -42,6 +42,7 @@ add_subdirectory(proto)
 add_subdirectory(solver)
 add_subdirectory(idl)
 add_subdirectory(server)
+add_subdirectory(report)
 add_subdirectory(client)
 add_subdirectory(controller)
 

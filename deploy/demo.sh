@@ -2,8 +2,8 @@
 # The main job on the built-in default, the whole system: momentumd (the planner) and
 # momentum-controller (the 500 Hz controller with the DART-simulated CMU ballbot) start on their
 # shipped configs; the paper's three experiments are planned through the client library and each
-# is executed on the simulated robot, printing the plan's figures and the tracking figures (plans in
-# out/). MOMENTUM_DOMAIN picks the DDS domain (default 0); MOMENTUM_REALTIME the simulation's speed
+# is executed on the simulated robot, printing the plan's figures and the tracking figures; the plans
+# and their HTML reports (plots and a 3D replay with the executed motion) go to out/. MOMENTUM_DOMAIN picks the DDS domain (default 0); MOMENTUM_REALTIME the simulation's speed
 # (default 1: real time).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -25,6 +25,12 @@ rc=0
 "$root/build/client/momentum" demo --execute --domain "$domain" "$@" || rc=$?
 stop
 trap - EXIT
+# The reports: each plan with its execution replayed on the simulator (offline, faster than real time).
+for name in reach_single reach_double base_goal; do
+  [ -f "out/$name.json" ] || continue
+  "$root/build/controller/momentum-controller" run "out/$name.json" --log "out/${name}_tracking.json" > /dev/null 2>&1 || rc=3
+  "$root/build/client/momentum" report "out/$name.json" --tracking "out/${name}_tracking.json" -o "out/$name.html" || rc=3
+done
 echo "--- momentumd log"
 cat "$logs/momentumd.log"
 echo "--- momentum-controller log"

@@ -15,8 +15,12 @@ PACKAGES=(
   libopenblas0-pthread
   libfastrtps-dev libfastcdr-dev fastddsgen
   cyclonedds-dev cyclonedds-tools
+  chromium chromium-driver
   clang-format
 )
+
+# The report's browser code needs Node.js and npm; a machine may have its own (not from Debian).
+if ! command -v npm > /dev/null 2>&1; then PACKAGES+=(nodejs npm); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

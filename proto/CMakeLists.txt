@@ -7,6 +7,7 @@ set(MOMENTUM_PROTOS
   momentum/plan.proto
   momentum/daemon_config.proto
   momentum/controller_config.proto
+  momentum/tracking_log.proto
 )
 add_library(momentum_proto STATIC ${MOMENTUM_PROTOS})
 protobuf_generate(TARGET momentum_proto LANGUAGE cpp

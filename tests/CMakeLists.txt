@@ -68,3 +68,15 @@ add_test(NAME dds.controller_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cont
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> $<TARGET_FILE:momentum-controller> $<TARGET_FILE:dds_probe>
   ${MOMENTUM_CONFIG_DIR} 74)
 set_tests_properties(dds.controller_end_to_end PROPERTIES TIMEOUT 900 LABELS dds)
+
+# The plan report in headless Chromium.
+find_program(CHROMIUM chromium)
+find_program(NODE node)
+if(CHROMIUM AND NODE)
+  add_test(NAME report.browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report_test.sh $<TARGET_FILE:momentum>
+    $<TARGET_FILE:momentum-controller> ${MOMENTUM_CONFIG_DIR} ${PROJECT_SOURCE_DIR}/report
+    ${CMAKE_BINARY_DIR}/test-artifacts/report)
+  set_tests_properties(report.browser PROPERTIES TIMEOUT 300)
+else()
+  message(STATUS "chromium or node not found: the report's browser test is skipped")
+endif()

@@ -13,5 +13,6 @@ int submit(const std::vector<std::string>& args);
 int status(const std::vector<std::string>& args);
 int load(const std::vector<std::string>& args);
 int benchDaemon(const std::vector<std::string>& args);
+int report(const std::vector<std::string>& args);
 
 }  // namespace momentum::cli

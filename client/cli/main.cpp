@@ -27,7 +27,9 @@ constexpr const char* kUsage =
     "  load [--clients K] [--jobs M] [--seed S] [--max-offset M] [--domain D] [--profile XML] [--timeout S]\n"
     "      K concurrent clients x M jobs against the daemons: throughput, latency, statuses, lost\n"
     "  bench-daemon [--runs N] [--jobs M] [--domain D] [--profile XML]\n"
-    "      the daemon's overhead over an in-process solve, and warm re-plan throughput\n";
+    "      the daemon's overhead over an in-process solve, and warm re-plan throughput\n"
+    "  report PLAN [--tracking LOG] [--model CONFIG] [-o plan.html]\n"
+    "      one self-contained HTML file: the plan's plots and a 3D replay (with the executed motion)\n";
 
 }  // namespace
 
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
     if (args[0] == "submit") return momentum::cli::submit({args.begin() + 1, args.end()});
     if (args[0] == "status") return momentum::cli::status({args.begin() + 1, args.end()});
     if (args[0] == "load") return momentum::cli::load({args.begin() + 1, args.end()});
+    if (args[0] == "report") return momentum::cli::report({args.begin() + 1, args.end()});
     if (args[0] == "bench-daemon") return momentum::cli::benchDaemon({args.begin() + 1, args.end()});
     std::cerr << "momentum: unknown command '" << args[0] << "'\n" << kUsage;
     return 2;

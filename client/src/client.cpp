@@ -241,15 +241,19 @@ void Client::onResult(DataReader* reader) {
   while (reader->take_next_sample(&r, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data || r.client_id() != client_id_) continue;
     std::promise<plan::Plan> promise;
+    wire::TaskSpec_ task;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       const auto it = pending_.find(r.request_id());
       if (it == pending_.end()) continue;  // answered already (a retry's second reply)
       promise = std::move(it->second.promise);
+      task = it->second.request.task();
       pending_.erase(it);
     }
+    plan::Plan plan = transport::fromWire(r);
+    *plan.mutable_task() = transport::fromWire(task);
     // Last: the waiting thread may destroy this Client as soon as the value is set.
-    promise.set_value(transport::fromWire(r));
+    promise.set_value(std::move(plan));
   }
 }
 

@@ -1,5 +1,5 @@
 // momentum-controller: the 500 Hz tracking controller with its simulated plant (DART).
-//   momentum-controller run PLAN_FILE [options]     execute one plan in the simulator, print the figures
+//   momentum-controller run PLAN_FILE [--log F]     execute one plan in the simulator, print the figures
 //   momentum-controller serve [options]             execute the plans momentumd publishes (DDS)
 //   momentum-controller design-gains [--model M]    the LQR balance gains and arm gains, as config text
 //   momentum-controller bench [options]             controller tick time and the simulation's speed
@@ -13,7 +13,7 @@
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   const std::string usage =
-      "usage: momentum-controller run PLAN_FILE | serve [--duration S] [--reset-each-plan] | design-gains | bench\n"
+      "usage: momentum-controller run PLAN_FILE [--log FILE] | serve [--duration S] [--reset-each-plan] | design-gains | bench\n"
       "       [options]\n"
       "options: --config FILE --plant sim --realtime-factor F --torque-limits --noise POS,VEL\n"
       "         --push START,DURATION,FX,FY,FZ[,LINK] --domain D --profile XML\n";

@@ -122,7 +122,9 @@ plan::Plan Planner::plan(const task::Task& task, const std::atomic<bool>* cancel
     out.mutable_statistics()->set_message(*reason);
     return out;
   }
-  return plan(std::get<PlanningProblem>(validated), cancel, progress);
+  plan::Plan out = plan(std::get<PlanningProblem>(validated), cancel, progress);
+  *out.mutable_task() = task;
+  return out;
 }
 
 plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>* cancel, SolveProgress* progress) {

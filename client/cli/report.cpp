@@ -1,0 +1,269 @@
+// `momentum report PLAN [--tracking LOG] [--model CONFIG] -o plan.html`: one self-contained HTML file
+// (every script and style inlined; it opens with no network) with the plan's plots (end effectors
+// against goals, momentum, ball, lean and yaw, joints against limits, contact force and friction
+// margin, solve statistics) and a three.js replay; a controller tracking log is overlaid.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "momentum/algorithms/kinematics.hpp"
+#include "momentum/common/text_proto.hpp"
+#include "momentum/model/model_loader.hpp"
+#include "momentum/plan.pb.h"
+#include "momentum/tracking_log.pb.h"
+#include "report_scene.hpp"
+
+namespace momentum::cli {
+
+namespace {
+
+// A tiny JSON writer: numbers (non-finite as null), strings, arrays.
+class Json {
+ public:
+  Json() { out_ << std::setprecision(6); }
+  Json& raw(const std::string& s) {
+    out_ << s;
+    return *this;
+  }
+  Json& num(double v) {
+    if (std::isfinite(v)) {
+      out_ << v;
+    } else {
+      out_ << "null";
+    }
+    return *this;
+  }
+  Json& str(const std::string& s) {
+    out_ << '"';
+    for (char c : s) {
+      if (c == '"' || c == '\\') {
+        out_ << '\\' << c;
+      } else if (c == '<') {
+        out_ << "\\u003c";  // never "</script>" inside the page
+      } else if (static_cast<unsigned char>(c) < 0x20) {
+        out_ << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c) << std::dec
+             << std::setfill(' ');
+      } else {
+        out_ << c;
+      }
+    }
+    out_ << '"';
+    return *this;
+  }
+  template <class Range, class F>
+  Json& array(const Range& r, F each) {
+    out_ << '[';
+    bool first = true;
+    for (const auto& x : r) {
+      if (!first) out_ << ',';
+      first = false;
+      each(x);
+    }
+    out_ << ']';
+    return *this;
+  }
+  Json& key(const std::string& k) {
+    str(k);
+    out_ << ':';
+    return *this;
+  }
+  std::string text() const { return out_.str(); }
+
+ private:
+  std::ostringstream out_;
+};
+
+VectorX toVector(const google::protobuf::RepeatedField<double>& r, int n, const std::string& what) {
+  if (r.size() != n)
+    throw std::runtime_error(what + " has " + std::to_string(r.size()) + " values, expected " + std::to_string(n));
+  return Eigen::Map<const VectorX>(r.data(), n);
+}
+
+std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
+  return s;
+}
+
+std::string reportData(const Model& model, const std::string& urdf_xml, const plan::Plan& plan,
+                       const controller::TrackingLog* log) {
+  const int n = model.nq();
+  Data data(model);
+  const auto shapes = visualShapes(model, urdf_xml);
+  std::vector<VectorX> q;
+  for (int k = 0; k < plan.knots_size(); ++k)
+    q.push_back(toVector(plan.knots(k).q(), n, "knot " + std::to_string(k) + " q"));
+  const auto& knots = plan.knots();
+  const double mu = plan.task().friction_coefficient() > 0.0 ? plan.task().friction_coefficient() : 0.8;
+  auto vec3 = [](Json& j, const geometry::Vec3& v) {
+    j.raw("[").num(v.x()).raw(",").num(v.y()).raw(",").num(v.z()).raw("]");
+  };
+  Json j;
+  j.raw("{").key("task").str(plan.task_name()).raw(",");
+  j.key("t").array(knots, [&](const plan::Knot& k) { j.num(k.t()); }).raw(",");
+  j.key("end_effectors").array(plan.end_effector_names(), [&](const std::string& s) { j.str(s); }).raw(",");
+  j.key("goals").array(plan.task().end_effectors(), [&](const task::EndEffectorGoal& g) {
+    j.raw("{").key("name").str(g.name()).raw(",").key("position");
+    vec3(j, g.position());
+    j.raw("}");
+  });
+  j.raw(",").key("base_goal");
+  if (plan.task().has_base()) {
+    j.raw("[").num(plan.task().base().x()).raw(",").num(plan.task().base().y()).raw("]");
+  } else {
+    j.raw("null");
+  }
+  j.raw(",").key("series").raw("{");
+  std::vector<int> ee_indices(static_cast<size_t>(plan.end_effector_names_size()));
+  for (size_t e = 0; e < ee_indices.size(); ++e) ee_indices[e] = static_cast<int>(e);
+  j.key("end_effectors").array(ee_indices, [&](int e) {
+    j.array(knots, [&](const plan::Knot& k) {
+      if (e < k.end_effectors_size()) {
+        vec3(j, k.end_effectors(e).position());
+      } else {
+        j.raw("[null,null,null]");
+      }
+    });
+  });
+  j.raw(",").key("linear_momentum").array(knots, [&](const plan::Knot& k) { vec3(j, k.momentum().linear()); });
+  j.raw(",").key("angular_momentum").array(knots, [&](const plan::Knot& k) { vec3(j, k.momentum().angular()); });
+  j.raw(",").key("contact_force").array(knots, [&](const plan::Knot& k) { vec3(j, k.contact_force()); });
+  j.raw(",").key("friction_margin").array(knots, [&](const plan::Knot& k) {
+    const auto& f = k.contact_force();
+    j.num(mu * f.z() - std::hypot(f.x(), f.y()));
+  });
+  auto coordinate = [&](const char* name, int index, bool velocity) {
+    j.raw(",").key(name).array(knots, [&](const plan::Knot& k) { j.num(velocity ? k.qd(index) : k.q(index)); });
+  };
+  j.raw(",").key("ball").raw("{").key("x").array(knots, [&](const plan::Knot& k) { j.num(k.q(kBallX)); });
+  coordinate("y", kBallY, false);
+  coordinate("vx", kBallX, true);
+  coordinate("vy", kBallY, true);
+  j.raw("}");
+  coordinate("lean_x", kLeanX, false);
+  coordinate("lean_y", kLeanY, false);
+  coordinate("yaw", kYaw, false);
+  j.raw("},");
+  // Arm joints as fractions of their ranges, split at the middle of the arm coordinates.
+  const int per_arm = (n - kBaseDofs) / 2;
+  const std::vector<std::string> arm_names = {"left", "right"};
+  const auto joint_names = model.jointNames();
+  j.key("arms").array(arm_names, [&](const std::string& arm) {
+    const int first = kBaseDofs + (arm == "left" ? 0 : per_arm);
+    std::vector<int> joints(static_cast<size_t>(per_arm));
+    for (int i = 0; i < per_arm; ++i) joints[static_cast<size_t>(i)] = first + i;
+    j.raw("{").key("name").str(arm).raw(",").key("joints").array(joints, [&](int c) {
+      const double lo = model.limits.q_lower[c], hi = model.limits.q_upper[c];
+      j.raw("{")
+          .key("name")
+          .str(joint_names[static_cast<size_t>(c)])
+          .raw(",")
+          .key("fraction")
+          .array(q, [&](const VectorX& v) { j.num((v[c] - lo) / (hi - lo)); });
+      j.raw("}");
+    });
+    j.raw("}");
+  });
+  const auto& s = plan.statistics();
+  j.raw(",").key("statistics").raw("{");
+  j.key("status").str(plan::Status_Name(s.status())).raw(",").key("ipopt status").str(s.ipopt_status()).raw(",");
+  j.key("iterations").num(s.iterations()).raw(",").key("wall time (s)").num(s.wall_time()).raw(",");
+  j.key("CPU time (s)").num(s.cpu_time()).raw(",").key("objective").num(s.objective()).raw(",");
+  j.key("constraint violation").num(s.constraint_violation()).raw(",");
+  j.key("dynamic consistency (N m)").num(s.dynamic_consistency()).raw(",");
+  for (const auto& e : plan.goal_errors().end_effectors()) {
+    j.key(e.name() + " position error (m)").num(e.position_error()).raw(",");
+  }
+  j.key("base position error (m)").num(plan.goal_errors().base_position_error()).raw(",");
+  j.key("max |actuator input| / limit").num(plan.actuator_check().max_ratio()).raw(",");
+  j.key("worst input").str(plan.actuator_check().worst_input());
+  j.raw("},").key("scene").raw("{").key("visuals").array(shapes, [&](const VisualShape& v) {
+    j.raw("{").key("link").str(v.link).raw(",").key("type").str(v.type).raw(",").key("size");
+    j.array(v.size, [&](double x) { j.num(x); }).raw(",").key("rgba").array(v.rgba, [&](double x) { j.num(x); });
+    j.raw("}");
+  });
+  auto frames = [&](const std::vector<VectorX>& configurations) {
+    j.array(configurations, [&](const VectorX& c) {
+      j.array(shapePoses(model, data, shapes, c),
+              [&](const std::array<double, 7>& p) { j.array(p, [&](double x) { j.num(x); }); });
+    });
+  };
+  j.raw(",").key("frames");
+  frames(q);
+  j.raw("},").key("tracking");
+  if (log != nullptr && log->samples_size() > 1) {
+    std::vector<VectorX> executed;
+    for (const auto& sample : log->samples()) executed.push_back(toVector(sample.q(), n, "tracking sample q"));
+    j.raw("{").key("t").array(log->samples(), [&](const controller::TrackingLogSample& x) { j.num(x.t()); });
+    j.raw(",").key("end_effectors").array(model.end_effectors, [&](const EndEffector& e) {
+      j.array(executed, [&](const VectorX& c) {
+        forwardKinematics(model, data, c);
+        const Vector3 p = data.frame_pose[static_cast<size_t>(e.frame)].translation();
+        j.raw("[").num(p.x()).raw(",").num(p.y()).raw(",").num(p.z()).raw("]");
+      });
+    });
+    j.raw(",").key("frames");
+    frames(executed);
+    j.raw("}");
+  } else {
+    j.raw("null");
+  }
+  j.raw("}");
+  return j.text();
+}
+
+}  // namespace
+
+int report(const std::vector<std::string>& args) {
+  std::string plan_path, tracking_path, output, model_path = defaultModelConfigPath();
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "-o" || args[i] == "--output") {
+      output = requireValue(args, i, args[i]);
+    } else if (args[i] == "--tracking") {
+      tracking_path = requireValue(args, i, args[i]);
+    } else if (args[i] == "--model") {
+      model_path = requireValue(args, i, args[i]);
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      throw UsageError("report: unknown option '" + args[i] + "'");
+    } else if (plan_path.empty()) {
+      plan_path = args[i];
+    } else {
+      throw UsageError("report: more than one plan file");
+    }
+  }
+  if (plan_path.empty()) throw UsageError("report: no plan file");
+  if (output.empty()) output = std::filesystem::path(plan_path).replace_extension(".html").string();
+  plan::Plan plan;
+  readMessage(plan_path, &plan);
+  if (plan.knots_size() < 2)
+    throw std::runtime_error(plan_path + ": the plan has no trajectory to report (status " +
+                             plan::Status_Name(plan.statistics().status()) + ")");
+  controller::TrackingLog log;
+  if (!tracking_path.empty()) readMessage(tracking_path, &log);
+  const Model model = loadModel(model_path);
+  const std::string urdf_xml = readFile(modelUrdfPath(model_path));
+  const std::string script = readFile(MOMENTUM_REPORT_VIEWER);
+  std::string page = readFile(std::string(MOMENTUM_REPORT_DIR) + "/src/template.html");
+  std::ostringstream summary;
+  summary << plan::Status_Name(plan.statistics().status()) << ", " << plan.knots_size() << " knots, "
+          << plan.statistics().iterations() << " iterations, " << std::fixed << std::setprecision(0)
+          << plan.statistics().wall_time() * 1e3 << " ms"
+          << (tracking_path.empty() ? "" : "; with the executed motion");
+  std::string title;
+  for (char c : plan.task_name())
+    title += c == '<' ? std::string("&lt;") : c == '&' ? std::string("&amp;") : std::string(1, c);
+  page = replaceAll(page, "@TITLE@", title);
+  page = replaceAll(page, "@SUMMARY@", summary.str());
+  page = replaceAll(page, "@DATA@", reportData(model, urdf_xml, plan, tracking_path.empty() ? nullptr : &log));
+  page = replaceAll(page, "@SCRIPT@", replaceAll(script, "</script", "<\\/script"));
+  std::ofstream(output) << page;
+  std::cout << "report: " << output << "\n";
+  return 0;
+}
+
+}  // namespace momentum::cli
