@@ -60,19 +60,29 @@ std::string toJson(const google::protobuf::Message& message) {
   return out;
 }
 
-void readMessage(const std::string& path, google::protobuf::Message* message) {
-  const std::string contents = readFile(path);
-  if (endsWith(path, ".json")) {
+MessageFormat formatOf(const std::string& path) {
+  if (endsWith(path, ".json")) return MessageFormat::kJson;
+  if (endsWith(path, ".pb") || endsWith(path, ".bin")) return MessageFormat::kBinary;
+  return MessageFormat::kText;
+}
+
+void parseMessage(const std::string& contents, MessageFormat format, const std::string& source,
+                  google::protobuf::Message* message) {
+  if (format == MessageFormat::kJson) {
     google::protobuf::util::JsonParseOptions options;
     const auto status = google::protobuf::util::JsonStringToMessage(contents, message, options);
-    if (!status.ok()) throw FileFormatError(path + ": " + status.ToString());
-  } else if (endsWith(path, ".pb") || endsWith(path, ".bin")) {
+    if (!status.ok()) throw FileFormatError(source + ": " + status.ToString());
+  } else if (format == MessageFormat::kBinary) {
     if (!message->ParseFromString(contents)) {
-      throw FileFormatError(path + ": not a valid binary " + message->GetTypeName());
+      throw FileFormatError(source + ": not a valid binary " + message->GetTypeName());
     }
   } else {
-    parseTextMessage(contents, path, message);
+    parseTextMessage(contents, source, message);
   }
+}
+
+void readMessage(const std::string& path, google::protobuf::Message* message) {
+  parseMessage(readFile(path), formatOf(path), path, message);
 }
 
 void writeMessage(const std::string& path, const google::protobuf::Message& message) {

@@ -21,6 +21,12 @@ void writeFile(const std::string& path, const std::string& contents);
 void readMessage(const std::string& path, google::protobuf::Message* message);
 void writeMessage(const std::string& path, const google::protobuf::Message& message);
 
+enum class MessageFormat { kText, kJson, kBinary };
+MessageFormat formatOf(const std::string& path);
+// Throws FileFormatError naming `source` and the place of the error.
+void parseMessage(const std::string& contents, MessageFormat format, const std::string& source,
+                  google::protobuf::Message* message);
+
 void parseTextMessage(const std::string& text, const std::string& source_name, google::protobuf::Message* message);
 std::string toJson(const google::protobuf::Message& message);
 
