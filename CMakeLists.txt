@@ -12,6 +12,7 @@ endif()
 option(MOMENTUM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MOMENTUM_BUILD_TESTS "Build the tests" ON)
 option(MOMENTUM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(MOMENTUM_FUZZ "Build the libFuzzer targets (clang) with coverage, ASan and UBSan" OFF)
 
 # Warnings as errors for our code only (generated protobuf code is compiled without -Werror).
 set(MOMENTUM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
@@ -20,6 +21,12 @@ if(MOMENTUM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   # Eigen stops trusting glibc's 16-byte malloc alignment under ASan and switches allocators, which
   # breaks matrices allocated inside the (non-ASan) DART library and freed in ours.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+
+if(MOMENTUM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
@@ -49,4 +56,7 @@ add_subdirectory(controller)
 if(MOMENTUM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MOMENTUM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -16,7 +16,7 @@ PACKAGES=(
   libfastrtps-dev libfastcdr-dev fastddsgen
   cyclonedds-dev cyclonedds-tools
   chromium chromium-driver
-  clang-format
+  clang-format clang libclang-rt-dev
 )
 
 # The report's browser code needs Node.js and npm; a machine may have its own (not from Debian).

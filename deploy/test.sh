@@ -14,3 +14,8 @@ echo "== ASan/UBSan build and tests"
 # new_delete_type_mismatch: Debian's libfastrtps 2.9.1 trips it in its own RTPSReader destructor.
 ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build-sanitize" --output-on-failure --parallel "$jobs" --timeout 1800
+
+if command -v clang++ > /dev/null 2>&1; then
+  echo "== libFuzzer targets, 30 s each"
+  "$root/deploy/fuzz.sh" 30
+fi

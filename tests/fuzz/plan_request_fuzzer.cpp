@@ -1,6 +1,7 @@
 // libFuzzer target: any bytes as the CDR payload of a PlanRequest_ sample on
 // rt/momentum/plan_request, through what momentumd does with one: deserialize (a failure drops
 // the sample), convert to the task, validate. Nothing may crash, hang or read out of bounds.
+#include <google/protobuf/stubs/logging.h>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -9,6 +10,12 @@
 #include "momentum/planner/task_validation.hpp"
 #include "momentum/transport/convert.hpp"
 #include "momentum_msgsPubSubTypes.h"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  // Protobuf logs each invalid UTF-8 string it meets; the fuzzer meets millions.
+  google::protobuf::SetLogHandler([](google::protobuf::LogLevel, const char*, int, const std::string&) {});
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const momentum::Model model = momentum::loadModel(momentum::defaultModelConfigPath());

@@ -1,6 +1,7 @@
 // libFuzzer target: any bytes as a task file (text, JSON or binary protobuf, chosen by the first
 // byte), then validated against the ballbot model, as `momentum plan` and momentumd do. Parsing
 // may fail and validation may refuse; nothing may crash, hang or read out of bounds.
+#include <google/protobuf/stubs/logging.h>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -9,6 +10,12 @@
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/task_validation.hpp"
 #include "momentum/task.pb.h"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  // Protobuf logs each invalid UTF-8 string it meets; the fuzzer meets millions.
+  google::protobuf::SetLogHandler([](google::protobuf::LogLevel, const char*, int, const std::string&) {});
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const momentum::Model model = momentum::loadModel(momentum::defaultModelConfigPath());

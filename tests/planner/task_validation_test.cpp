@@ -59,6 +59,12 @@ TEST(TaskValidation, WrongSizesAndUnknownNames) {
   task = reachSingle();
   task.set_name(std::string(1 << 20, 'n'));
   expectInvalid(task, "name is 1048576 characters long");
+  task = reachSingle();
+  task.set_name("caf\xc3");  // a truncated two-byte sequence
+  expectInvalid(task, "name is not valid UTF-8");
+  task = reachSingle();
+  task.set_name("caf\xc3\xa9 \xe2\x82\xac");  // "café €" is fine
+  EXPECT_TRUE(std::holds_alternative<PlanningProblem>(validateTask(test::ballbot(), task)));
 }
 
 TEST(TaskValidation, HorizonAndStep) {

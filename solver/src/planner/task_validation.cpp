@@ -47,11 +47,27 @@ VectorX stateVector(const google::protobuf::RepeatedField<double>& values, int n
 
 constexpr size_t kMaxNameLength = 256;  // task and frame names, so that messages stay small
 
+// Names travel on in protobuf strings, JSON plans and log lines: they must be UTF-8.
+bool validUtf8(const std::string& s) {
+  size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const int extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+    if (extra < 0 || i + static_cast<size_t>(extra) >= s.size() + (extra > 0 ? 0 : 1)) return false;
+    for (int k = 1; k <= extra; ++k) {
+      if ((static_cast<unsigned char>(s[i + static_cast<size_t>(k)]) >> 6) != 0x2) return false;
+    }
+    i += static_cast<size_t>(extra) + 1;
+  }
+  return true;
+}
+
 PlanningProblem build(const Model& model, const task::Task& task) {
   PlanningProblem p;
   const int n = model.nq();
   check(task.name().size() <= kMaxNameLength,
         "name is " + std::to_string(task.name().size()) + " characters long; at most 256 are allowed");
+  check(validUtf8(task.name()), "name is not valid UTF-8");
   p.name = task.name();
   check(task.knots() >= kMinIntervals && task.knots() <= kMaxIntervals,
         "knots must be in [2, 1000], got " + std::to_string(task.knots()));
@@ -81,6 +97,7 @@ PlanningProblem build(const Model& model, const task::Task& task) {
     const std::string field = "end_effectors[" + std::to_string(i) + "]";
     EndEffectorObjective o;
     check(g.name().size() <= kMaxNameLength, field + ".name is longer than 256 characters");
+    check(validUtf8(g.name()), field + ".name is not valid UTF-8");
     o.end_effector = model.endEffectorIndex(g.name());
     check(o.end_effector >= 0, field + ": unknown end effector '" + g.name() + "'");
     for (const auto& other : p.end_effectors) {
