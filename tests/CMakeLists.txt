@@ -80,3 +80,13 @@ if(CHROMIUM AND NODE)
 else()
   message(STATUS "chromium or node not found: the report's browser test is skipped")
 endif()
+
+find_program(FASTDDS_TOOL fastdds)
+if(FASTDDS_TOOL)
+  add_test(NAME dds.discovery_server COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/discovery_server.sh
+    $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 75 11875)
+  set_tests_properties(dds.discovery_server PROPERTIES TIMEOUT 600 LABELS dds)
+endif()
+add_test(NAME dds.load_small COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/load_small.sh
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 76)
+set_tests_properties(dds.load_small PROPERTIES TIMEOUT 900 LABELS dds)

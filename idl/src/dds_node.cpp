@@ -5,6 +5,8 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <mutex>
+#include <set>
 #include <sstream>
 
 #include "momentum_msgsPubSubTypes.h"
@@ -107,8 +109,17 @@ const char* topicName(Channel channel) { return spec(channel).topic; }
 
 DdsNode::DdsNode(int domain, const std::string& profile_file) {
   auto* factory = DomainParticipantFactory::get_instance();
-  if (!profile_file.empty() && factory->load_XML_profiles_file(profile_file) != ReturnCode_t::RETCODE_OK) {
-    throw TransportError("cannot load the Fast DDS profile '" + profile_file + "'");
+  if (!profile_file.empty()) {
+    // Once per process: loading a file again redefines its transports, which Fast DDS refuses.
+    static std::mutex mutex;
+    static std::set<std::string> loaded;
+    std::lock_guard<std::mutex> lock(mutex);
+    if (loaded.count(profile_file) == 0) {
+      if (factory->load_XML_profiles_file(profile_file) != ReturnCode_t::RETCODE_OK) {
+        throw TransportError("cannot load the Fast DDS profile '" + profile_file + "'");
+      }
+      loaded.insert(profile_file);
+    }
   }
   DomainParticipantQos qos;
   factory->get_default_participant_qos(qos);

@@ -96,15 +96,22 @@ Planner::Planner(const Model& model, int threads) : model_(model), threads_(thre
   app_->Initialize();
 }
 
-int Planner::warmStartShift(const PlanningProblem& problem) const {
+const NlpSolution* Planner::warmStartFor(const PlanningProblem& problem) const {
+  for (const auto& w : warm_) {
+    if (w.family == problem.name && w.dt == problem.dt && w.solution.valid) return &w.solution;
+  }
+  return nullptr;
+}
+
+int Planner::warmStartShift(const PlanningProblem& problem, const NlpSolution& previous) const {
   // The knot of the previous plan the new initial state sits on (re-planning along a plan).
   const VariableLayout& layout = nlp_->layout();
   const int nq = model_.nq();
   int best = 0;
   double best_distance = 1e-6;
   for (int k = 0; k < layout.knots(); ++k) {
-    const double d = (Eigen::Map<const VectorX>(last_.x.data() + layout.q(k), nq) - problem.q0).norm() +
-                     (Eigen::Map<const VectorX>(last_.x.data() + layout.qd(k), nq) - problem.qd0).norm();
+    const double d = (Eigen::Map<const VectorX>(previous.x.data() + layout.q(k), nq) - problem.q0).norm() +
+                     (Eigen::Map<const VectorX>(previous.x.data() + layout.qd(k), nq) - problem.qd0).norm();
     if (d < best_distance) {
       best_distance = d;
       best = k;
@@ -132,13 +139,14 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   const double cpu_start = cpuSeconds();
   if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots()) {
     nlp_ = new TrajectoryNlp(model_, problem.intervals, threads_);
-    last_ = NlpSolution{};
+    warm_.clear();
     solved_nlp_ = false;
   }
-  const bool warm = problem.warm_start && last_.valid && nlp_->problem().dt == problem.dt;
+  const NlpSolution* previous = problem.warm_start ? warmStartFor(problem) : nullptr;
+  const bool warm = previous != nullptr;
   nlp_->setProblem(problem);
   if (warm) {
-    nlp_->setWarmStart(last_, warmStartShift(problem));
+    nlp_->setWarmStart(*previous, warmStartShift(problem, *previous));
   } else {
     nlp_->setColdStart();
   }
@@ -188,7 +196,15 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   const NlpSolution& solution = nlp_->solution();
   if (solution.valid && error.empty()) {
     fillPlan(model_, problem, nlp_->layout(), solution.x.data(), &out);
-    last_ = solution;
+    // Newest last; the least recently solved family goes first when there are too many.
+    for (auto it = warm_.begin(); it != warm_.end(); ++it) {
+      if (it->family == problem.name) {
+        warm_.erase(it);
+        break;
+      }
+    }
+    warm_.push_back({problem.name, problem.dt, solution});
+    if (warm_.size() > kWarmFamilies) warm_.erase(warm_.begin());
   } else {
     out.set_task_name(problem.name);
   }

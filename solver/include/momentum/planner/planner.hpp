@@ -6,6 +6,9 @@
 
 #include <atomic>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "momentum/model/model.hpp"
 #include "momentum/nlp/trajectory_nlp.hpp"
@@ -28,13 +31,23 @@ class Planner {
   const Model& model() const { return model_; }
 
  private:
-  int warmStartShift(const PlanningProblem& problem) const;
+  int warmStartShift(const PlanningProblem& problem, const NlpSolution& previous) const;
+  // The last solution of the problem's goal family (its task name), or nullptr.
+  const NlpSolution* warmStartFor(const PlanningProblem& problem) const;
 
   const Model& model_;
   int threads_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   Ipopt::SmartPtr<TrajectoryNlp> nlp_;
-  NlpSolution last_;
+  // The last solution per goal family (task name), newest last; a few families stay warm at once.
+  // A different family's solution is a worse start than a cold one.
+  struct WarmStart {
+    std::string family;
+    double dt = 0.0;
+    NlpSolution solution;
+  };
+  std::vector<WarmStart> warm_;
+  static constexpr size_t kWarmFamilies = 4;
   bool solved_nlp_ = false;  // nlp_ has been through Ipopt once
 };
 

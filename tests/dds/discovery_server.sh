@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# A fleet without multicast: a local Fast DDS Discovery Server, two daemons and a client that find
+# each other only through it; the jobs are shared between the daemons.
+# usage: discovery_server.sh MOMENTUMD MOMENTUM CONFIG_DIR DOMAIN PORT
+set -u
+daemon_bin=$1 cli=$2 config=$3 domain=$4 port=$5
+work=$(mktemp -d)
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done; rm -rf "$work"; }
+trap cleanup EXIT
+failures=0
+check() { if grep -qE "$3" "$2"; then echo "ok   $1"; else echo "FAIL $1: expected /$3/ in:"; cat "$2"; failures=$((failures + 1)); fi; }
+command -v fastdds > /dev/null || { echo "fastdds (Debian fastdds-tools) is missing"; exit 1; }
+
+sed "s#<port>11811</port>#<port>$port</port>#" "$config/fastdds/discovery_client.xml" > "$work/client.xml"
+fastdds discovery -i 0 -l 127.0.0.1 -p "$port" > "$work/server.log" 2>&1 &
+pids+=($!)
+sed -e "s#^model: .*#model: \"$config/ballbot/model.pbtxt\"#" -e "s#^fastdds_profile: .*#fastdds_profile: \"$work/client.xml\"#" \
+    -e "s#^default_time_budget: .*#default_time_budget: 600#" "$config/momentumd.pbtxt" > "$work/momentumd.pbtxt"
+for id in fleet-a fleet-b; do
+  "$daemon_bin" --config "$work/momentumd.pbtxt" --domain "$domain" --workers 1 --daemon-id $id > "$work/$id.log" 2>&1 &
+  pids+=($!)
+done
+for _ in $(seq 50); do
+  "$cli" status --domain "$domain" --profile "$work/client.xml" > "$work/status" 2>&1
+  grep -q fleet-a "$work/status" && grep -q fleet-b "$work/status" && break
+done
+check "the client sees both daemons through the server" "$work/status" "fleet-b"
+clients=()
+for i in 1 2 3 4; do
+  "$cli" submit "$config/tasks/base_goal.pbtxt" --domain "$domain" --profile "$work/client.xml" --timeout 600 > "$work/job_$i" 2>&1 &
+  clients+=($!)
+  sleep 0.3
+done
+wait "${clients[@]}"
+cat "$work"/job_* > "$work/jobs"
+check "every job planned" <(grep -c "^base_goal: OK" "$work/jobs") "^4$"
+check "fleet-a planned some" "$work/fleet-a.log" "status=OK"
+check "fleet-b planned some" "$work/fleet-b.log" "status=OK"
+echo "$failures failure(s)"
+[ "$failures" -eq 0 ]

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# A small version of the load acceptance: K clients x M jobs against one daemon with 2 workers —
+# nothing lost, every reply for its own request, no BUSY while the queue limit is above the offered
+# load; with the limit below it, BUSY replies and still nothing lost.
+# usage: load_small.sh MOMENTUMD MOMENTUM CONFIG_DIR DOMAIN
+set -u
+daemon_bin=$1 cli=$2 config=$3 domain=$4
+# shm.xml: with loopback.xml, only some of many participants in one process (the load's clients)
+# discover the daemon through the unicast initial peers.
+profile=$config/fastdds/shm.xml
+work=$(mktemp -d)
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done; rm -rf "$work"; }
+trap cleanup EXIT
+failures=0
+check() { if grep -qE "$3" "$2"; then echo "ok   $1"; else echo "FAIL $1: expected /$3/ in:"; cat "$2"; failures=$((failures + 1)); fi; }
+sed -e "s#^model: .*#model: \"$config/ballbot/model.pbtxt\"#" -e "s#^fastdds_profile: .*#fastdds_profile: \"$profile\"#" \
+    -e "s#^default_time_budget: .*#default_time_budget: 600#" "$config/momentumd.pbtxt" > "$work/momentumd.pbtxt"
+
+"$daemon_bin" --config "$work/momentumd.pbtxt" --domain "$domain" --workers 2 > "$work/daemon.log" 2>&1 &
+pid=$!; pids+=($pid)
+"$cli" load --clients 4 --jobs 4 --domain "$domain" --profile "$profile" --timeout 600 > "$work/load" 2>&1
+cat "$work/load"
+check "nothing lost" "$work/load" "^lost: 0$"
+check "every reply for its own request" "$work/load" "^mismatched: 0$"
+check "all 16 planned, no BUSY below the queue limit" "$work/load" "^statuses: OK=16$"
+kill -TERM $pid; wait $pid
+
+sed -e 's/^queue_limit: .*/queue_limit: 1/' "$work/momentumd.pbtxt" > "$work/busy.pbtxt"
+"$daemon_bin" --config "$work/busy.pbtxt" --domain "$domain" --workers 1 > "$work/busy.log" 2>&1 &
+pid=$!; pids+=($pid)
+"$cli" load --clients 4 --jobs 2 --domain "$domain" --profile "$profile" --timeout 600 > "$work/busy" 2>&1
+cat "$work/busy"
+check "over the limit: BUSY replies" "$work/busy" "^statuses:.* BUSY=[1-9]"
+check "over the limit: still nothing lost" "$work/busy" "^lost: 0$"
+kill -TERM $pid; wait $pid
+echo "$failures failure(s)"
+[ "$failures" -eq 0 ]
