@@ -16,6 +16,7 @@ Client::Client(int domain, const std::string& fastdds_profile, std::string clien
       client_id_(std::move(client_id)),
       options_(options) {
   if (client_id_.empty()) client_id_ = "client-" + node_->guid();
+  rng_.seed(static_cast<unsigned>(std::hash<std::string>{}(client_id_)) ^ std::random_device{}());
   request_writer_ = node_->writer(transport::Channel::kRequest);
   cancel_writer_ = node_->writer(transport::Channel::kCancel);
   result_reader_ = node_->reader(transport::Channel::kResult, this);
@@ -39,19 +40,23 @@ Client::~Client() {
 }
 
 std::string Client::pickDaemon() const {
-  // Least loaded by waiting plus running jobs per worker.
-  std::string best_id;
+  // Least loaded by waiting plus running jobs per worker; ties (heartbeats come once a second, so
+  // a burst of clients sees the same figures) are broken at random, so they spread.
+  std::vector<std::string> best_ids;
   double best = 1e300;
   const auto now = Clock::now();
   for (const auto& [id, d] : daemons_) {
     if (!d.accepting || now - d.last_seen > options_.daemon_timeout || d.workers == 0) continue;
     const double load = static_cast<double>(d.queue_depth + d.workers_busy) / d.workers;
-    if (load < best) {
+    if (load < best - 1e-9) {
       best = load;
-      best_id = id;
+      best_ids.clear();
     }
+    if (load <= best + 1e-9) best_ids.push_back(id);
   }
-  return best_id;
+  if (best_ids.empty()) return "";
+  std::uniform_int_distribution<size_t> pick(0, best_ids.size() - 1);
+  return best_ids[pick(rng_)];
 }
 
 bool Client::alive(const std::string& daemon_id, Clock::time_point now) const {

@@ -197,6 +197,7 @@ void Daemon::onRequests(DataReader* reader) {
         held_.erase(key);
       }
     }
+    if (queued) publishStatus(true);  // a fresh load figure for the clients choosing a daemon
     if (!queued) {
       spdlog::info("job id={} client={} status=BUSY queue={}", request.request_id(), request.client_id(),
                    queue_.limit());
@@ -295,6 +296,7 @@ void Daemon::workerLoop(int index) {
       continue;
     }
     ++busy_;
+    publishStatus(accepting_);
     const double queue_ms = millisecondsSince(job->received);
     spdlog::info("job id={} client={} started on worker {}", job->request.request_id(), job->request.client_id(),
                  index);
@@ -323,6 +325,7 @@ void Daemon::workerLoop(int index) {
       held_.erase(key);
     }
     --busy_;
+    publishStatus(accepting_);
   }
 }
 

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -114,6 +115,7 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
   std::map<std::string, DaemonInfo> daemons_;
   unsigned long long next_id_ = 1;
   unsigned long long resends_ = 0;
+  mutable std::mt19937 rng_;  // tie-breaks between equally loaded daemons (under mutex_)
   bool stopping_ = false;
   std::condition_variable stop_;
   std::thread resender_;
