@@ -24,6 +24,7 @@ Executed planAndExecute(const std::string& name) {
   const Model& model = test::ballbot();
   task::Task task;
   readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
+  task.mutable_solver()->set_time_budget(600.0);  // CPU seconds: the sanitizer build is ~10x slower
   Planner planner(model);
   Executed e;
   e.plan = planner.plan(task);
