@@ -10,7 +10,9 @@ if [ $# -ge 1 ]; then podman+=(--root "$1/storage" --runroot "$1/run"); fi
 for tool in podman debootstrap runc; do
   command -v "$tool" > /dev/null || { echo "build-image: $tool is missing (apt-get install podman debootstrap runc)" >&2; exit 2; }
 done
-mirror="$(grep -rhoE 'https?://[^ ]+/debian/?' /etc/apt/sources.list /etc/apt/sources.list.d/ 2>/dev/null | head -1)"
+# The mirror apt uses (its URIs: or deb lines, not comments).
+mirror="$(grep -rhE '^(URIs:|deb )' /etc/apt/sources.list /etc/apt/sources.list.d/ 2>/dev/null |
+  grep -oE 'https?://[^ ]+/debian/?( |$)' | head -1 | tr -d ' ' || true)"
 mirror="${mirror:-http://deb.debian.org/debian}"
 if ! "${podman[@]}" image exists localhost/bookworm-base; then
   if [ ! -f "$cache/bookworm-base.tar" ]; then
