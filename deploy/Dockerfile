@@ -8,10 +8,12 @@ FROM ${BASE} AS build
 ENV DEBIAN_FRONTEND=noninteractive
 RUN apt-get update -qq && apt-get install -y -qq --no-install-recommends \
       build-essential cmake ninja-build pkg-config ca-certificates \
-      libeigen3-dev coinor-libipopt-dev liburdfdom-dev libprotobuf-dev protobuf-compiler \
+      libeigen3-dev coinor-libipopt-dev liblapack-dev libblas-dev liburdfdom-dev libprotobuf-dev protobuf-compiler \
       libspdlog-dev libfmt-dev libdart-dev libdart-utils-urdf-dev libopenblas0-pthread \
       libfastrtps-dev libfastcdr-dev fastddsgen nodejs npm libgtest-dev \
     && rm -rf /var/lib/apt/lists/*
+# npm behind a TLS-intercepting proxy: build-image.sh mounts the host's CA bundle here.
+ENV NODE_EXTRA_CA_CERTS=/run/host-ca.crt
 # The binaries look for their default configs where the sources were: /opt/momentum/config.
 COPY . /opt/momentum
 RUN cmake -S /opt/momentum -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DMOMENTUM_BUILD_TESTS=OFF \

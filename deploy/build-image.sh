@@ -25,5 +25,7 @@ if ! "${podman[@]}" image exists localhost/bookworm-base; then
   fi
   "${podman[@]}" import "$cache/bookworm-base.tar" localhost/bookworm-base > /dev/null
 fi
-"${podman[@]}" build --isolation=chroot --pull=never --build-arg BASE=localhost/bookworm-base \
+ca=()
+if [ -f /etc/ssl/certs/ca-certificates.crt ]; then ca=(--volume /etc/ssl/certs/ca-certificates.crt:/run/host-ca.crt:ro); fi
+"${podman[@]}" build --isolation=chroot --pull=never --build-arg BASE=localhost/bookworm-base "${ca[@]}" \
   -f "$root/deploy/Dockerfile" -t localhost/momentum:latest "$root"
