@@ -13,7 +13,8 @@
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   const std::string usage =
-      "usage: momentum-controller run PLAN_FILE [--log FILE] | serve [--duration S] [--reset-each-plan] | design-gains | bench\n"
+      "usage: momentum-controller run PLAN_FILE [--log FILE] | serve [--duration S] [--reset-each-plan] | design-gains "
+      "| bench\n"
       "       [options]\n"
       "options: --config FILE --plant sim --realtime-factor F --torque-limits --noise POS,VEL\n"
       "         --push START,DURATION,FX,FY,FZ[,LINK] --domain D --profile XML\n";
