@@ -63,10 +63,10 @@ int main(int argc, char** argv) {
     fprintf(stderr, "cyclone_client: no participant: %s\n", dds_strretcode(-participant));
     return 2;
   }
-  dds_entity_t request_topic = dds_create_topic(participant, &momentum_msgs_msg_dds__PlanRequest__desc,
-                                                "rt/momentum/plan_request", NULL, NULL);
-  dds_entity_t result_topic = dds_create_topic(participant, &momentum_msgs_msg_dds__PlanResult__desc,
-                                               "rt/momentum/plan_result", NULL, NULL);
+  dds_entity_t request_topic =
+      dds_create_topic(participant, &momentum_msgs_msg_dds__PlanRequest__desc, "rt/momentum/plan_request", NULL, NULL);
+  dds_entity_t result_topic =
+      dds_create_topic(participant, &momentum_msgs_msg_dds__PlanResult__desc, "rt/momentum/plan_result", NULL, NULL);
   dds_entity_t trajectory_topic = dds_create_topic(participant, &trajectory_msgs_msg_dds__JointTrajectory__desc,
                                                    "rt/momentum/joint_trajectory", NULL, NULL);
   dds_entity_t result_reader = reliable_qos_reader(participant, result_topic);
