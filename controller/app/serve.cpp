@@ -123,15 +123,7 @@ class StatePublisher {
     q_ = q;
     qd_ = qd;
     u_ = u;
-    sample_.t = s.t;
-    std::copy(s.end_effector_errors.begin(), s.end_effector_errors.end(), sample_.end_effector_errors.begin());
-    sample_.lean = s.lean;
-    sample_.lean_x = s.lean_x;
-    sample_.lean_y = s.lean_y;
-    sample_.ball_x = s.ball_x;
-    sample_.ball_y = s.ball_y;
-    sample_.linear_momentum = s.linear_momentum;
-    sample_.angular_momentum = s.angular_momentum;
+    sample_ = s;  // same-size vector assignment reuses the storage: no allocation
     tracking_ = tracking;
     fresh_ = true;
   }

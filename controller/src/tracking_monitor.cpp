@@ -50,15 +50,7 @@ const TrackingSample& TrackingMonitor::observe(const Plant& plant, const VectorX
 }
 
 void TrackingMonitor::accumulate(const TrackingSample& s, bool during_plan) {
-  last_.t = s.t;
-  std::copy(s.end_effector_errors.begin(), s.end_effector_errors.end(), last_.end_effector_errors.begin());
-  last_.lean = s.lean;
-  last_.lean_x = s.lean_x;
-  last_.lean_y = s.lean_y;
-  last_.ball_x = s.ball_x;
-  last_.ball_y = s.ball_y;
-  last_.linear_momentum = s.linear_momentum;
-  last_.angular_momentum = s.angular_momentum;
+  last_ = s;  // same-size vector assignment reuses last_'s storage: no allocation
   max_lean_ = std::max(max_lean_, s.lean);
   if (!during_plan) return;
   ++count_;
