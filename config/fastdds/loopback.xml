@@ -7,6 +7,9 @@
       <transport_descriptor>
         <transport_id>loopback_udp</transport_id>
         <type>UDPv4</type>
+        <!-- An initial peer without a port stands for the ports of participant ids 0..N-1 on that
+             host; the default N = 4 leaves a fifth process on the host undiscovered. -->
+        <maxInitialPeersRange>64</maxInitialPeersRange>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>

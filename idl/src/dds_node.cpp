@@ -1,13 +1,15 @@
 #include "momentum/transport/dds_node.hpp"
 
+#include <tinyxml2.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <map>
 #include <mutex>
-#include <set>
 #include <sstream>
+#include <vector>
 
 #include "momentum_msgsPubSubTypes.h"
 #include "sensor_msgsPubSubTypes.h"
@@ -107,22 +109,62 @@ void configure(Qos& q, const ChannelSpec& s, int depth) {
 
 const char* topicName(Channel channel) { return spec(channel).topic; }
 
+namespace {
+
+// The participant profile a Fast DDS XML file means for us: its default one, or its only one.
+// Fast DDS 2.9 does not apply the default profile of a file loaded at run time, so we look it up.
+std::string participantProfileName(const std::string& file) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw TransportError("cannot read the Fast DDS profile '" + file + "': " + doc.ErrorStr());
+  }
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (root == nullptr) throw TransportError("the Fast DDS profile '" + file + "' is empty");
+  const tinyxml2::XMLElement* profiles =
+      root->Name() == std::string("profiles") ? root : root->FirstChildElement("profiles");
+  std::vector<std::string> names;
+  for (auto* p = profiles ? profiles->FirstChildElement("participant") : nullptr; p;
+       p = p->NextSiblingElement("participant")) {
+    const char* name = p->Attribute("profile_name");
+    if (name == nullptr) continue;
+    if (p->BoolAttribute("is_default_profile", false)) return name;
+    names.emplace_back(name);
+  }
+  if (names.size() != 1) {
+    throw TransportError("the Fast DDS profile '" + file +
+                         "' needs one participant profile, or one marked is_default_profile=\"true\"");
+  }
+  return names.front();
+}
+
+}  // namespace
+
+eprosima::fastdds::dds::DomainParticipantQos participantQos(const std::string& profile_file) {
+  auto* factory = DomainParticipantFactory::get_instance();
+  DomainParticipantQos qos;
+  if (profile_file.empty()) {
+    factory->get_default_participant_qos(qos);
+    return qos;
+  }
+  // Once per process: loading a file again redefines its transports, which Fast DDS refuses.
+  static std::mutex mutex;
+  static std::map<std::string, DomainParticipantQos> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = loaded.find(profile_file);
+  if (it == loaded.end()) {
+    const std::string name = participantProfileName(profile_file);
+    if (factory->load_XML_profiles_file(profile_file) != ReturnCode_t::RETCODE_OK ||
+        factory->get_participant_qos_from_profile(name, qos) != ReturnCode_t::RETCODE_OK) {
+      throw TransportError("cannot load the Fast DDS profile '" + profile_file + "'");
+    }
+    it = loaded.emplace(profile_file, qos).first;
+  }
+  return it->second;
+}
+
 DdsNode::DdsNode(int domain, const std::string& profile_file) {
   auto* factory = DomainParticipantFactory::get_instance();
-  if (!profile_file.empty()) {
-    // Once per process: loading a file again redefines its transports, which Fast DDS refuses.
-    static std::mutex mutex;
-    static std::set<std::string> loaded;
-    std::lock_guard<std::mutex> lock(mutex);
-    if (loaded.count(profile_file) == 0) {
-      if (factory->load_XML_profiles_file(profile_file) != ReturnCode_t::RETCODE_OK) {
-        throw TransportError("cannot load the Fast DDS profile '" + profile_file + "'");
-      }
-      loaded.insert(profile_file);
-    }
-  }
-  DomainParticipantQos qos;
-  factory->get_default_participant_qos(qos);
+  DomainParticipantQos qos = participantQos(profile_file);
   qos.name("momentum");
   participant_ = factory->create_participant(static_cast<DomainId_t>(domain), qos);
   if (participant_ == nullptr)

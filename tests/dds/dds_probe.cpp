@@ -52,11 +52,8 @@ class RawBytesType : public TopicDataType {
 };
 
 DomainParticipant* participant(int domain, const std::string& profile) {
-  auto* factory = DomainParticipantFactory::get_instance();
-  factory->load_XML_profiles_file(profile);
-  DomainParticipantQos qos;
-  factory->get_default_participant_qos(qos);
-  return factory->create_participant(static_cast<DomainId_t>(domain), qos);
+  return DomainParticipantFactory::get_instance()->create_participant(static_cast<DomainId_t>(domain),
+                                                                      momentum::transport::participantQos(profile));
 }
 
 // Until the writer has matched a reader, plus a second: a volatile reader drops what a writer

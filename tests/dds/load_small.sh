@@ -5,8 +5,7 @@
 # usage: load_small.sh MOMENTUMD MOMENTUM CONFIG_DIR DOMAIN
 set -u
 daemon_bin=$1 cli=$2 config=$3 domain=$4
-# shm.xml: with loopback.xml, only some of many participants in one process (the load's clients)
-# discover the daemon through the unicast initial peers.
+# shared memory, as shipped (the clients of one load process share the host with the daemon).
 profile=$config/fastdds/shm.xml
 work=$(mktemp -d)
 pids=()

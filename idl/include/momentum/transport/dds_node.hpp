@@ -41,6 +41,11 @@ inline constexpr size_t kChannelCount = 9;
 // The DDS topic name of a channel ("rt/momentum/plan_request", ...).
 const char* topicName(Channel channel);
 
+// The participant QoS of a Fast DDS XML profile file: its participant profile marked
+// is_default_profile, or its only one ("" → Fast DDS's defaults). Throws TransportError naming the
+// file when it is missing, malformed or ambiguous.
+eprosima::fastdds::dds::DomainParticipantQos participantQos(const std::string& profile_file);
+
 class DdsNode {
  public:
   // profile_file: a Fast DDS XML profile whose default participant profile is used ("" = Fast DDS
