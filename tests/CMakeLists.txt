@@ -89,6 +89,10 @@ if(FASTDDS_TOOL)
     $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 75 11875)
   set_tests_properties(dds.discovery_server PROPERTIES TIMEOUT 600 LABELS dds)
 endif()
+add_test(NAME security.dds COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security/secure_daemon.sh
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> $<TARGET_FILE:dds_probe> ${MOMENTUM_CONFIG_DIR} 80
+  ${PROJECT_SOURCE_DIR}/deploy/security/identities.sh)
+set_tests_properties(security.dds PROPERTIES TIMEOUT 600 LABELS dds)
 add_test(NAME dds.load_small COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/load_small.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 76)
 set_tests_properties(dds.load_small PROPERTIES TIMEOUT 900 LABELS dds)

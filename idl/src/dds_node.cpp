@@ -2,10 +2,12 @@
 
 #include <tinyxml2.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <chrono>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -162,11 +164,86 @@ eprosima::fastdds::dds::DomainParticipantQos participantQos(const std::string& p
   return it->second;
 }
 
-DdsNode::DdsNode(int domain, const std::string& profile_file) {
+// Under DDS-Security a remote participant is discovered first and authenticated after. A failed
+// handshake is reported only to the side that saw it fail, so a participant that never becomes
+// authorized is refused too: when it leaves, or when it has been pending for too long.
+class DdsNode::ParticipantWatch : public DomainParticipantListener {
+ public:
+  explicit ParticipantWatch(DdsNode* node) : node_(node) {}
+
+  void on_participant_discovery(DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    if (!node_->secure_) return;
+    const std::string guid = toString(info.info.m_guid);
+    bool refuse = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (info.status == Status::DISCOVERED_PARTICIPANT) {
+        pending_.emplace(guid, std::chrono::steady_clock::now());
+      } else if (info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT) {
+        refuse = pending_.erase(guid) > 0;
+      }
+    }
+    if (refuse) node_->refused(guid);
+  }
+
+  void onParticipantAuthentication(DomainParticipant*,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    const std::string guid = toString(info.guid);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      pending_.erase(guid);
+    }
+    if (info.status == eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) {
+      node_->refused(guid);
+    }
+  }
+
+  void refuseOlderThan(std::chrono::steady_clock::duration age) {
+    std::vector<std::string> refused;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto now = std::chrono::steady_clock::now();
+      for (auto it = pending_.begin(); it != pending_.end();) {
+        if (now - it->second < age) {
+          ++it;
+          continue;
+        }
+        refused.push_back(it->first);
+        it = pending_.erase(it);
+      }
+    }
+    for (const auto& guid : refused) node_->refused(guid);
+  }
+
+ private:
+  template <class Guid>
+  static std::string toString(const Guid& guid) {
+    std::ostringstream s;
+    s << guid;
+    return s.str();
+  }
+
+  DdsNode* node_;
+  std::mutex mutex_;
+  std::map<std::string, std::chrono::steady_clock::time_point> pending_;  // discovered, not yet authorized
+};
+
+void DdsNode::refuseUnauthenticated(std::chrono::steady_clock::duration older_than) {
+  watch_->refuseOlderThan(older_than);
+}
+
+DdsNode::DdsNode(int domain, const std::string& profile_file) : watch_(std::make_unique<ParticipantWatch>(this)) {
   auto* factory = DomainParticipantFactory::get_instance();
   DomainParticipantQos qos = participantQos(profile_file);
   qos.name("momentum");
-  participant_ = factory->create_participant(static_cast<DomainId_t>(domain), qos);
+  for (const auto& property : qos.properties().properties()) {
+    if (property.name() == "dds.sec.auth.plugin") secure_ = true;
+  }
+  // No status in the mask: the readers' and writers' own listeners keep their events; the
+  // authentication callback is not a status and comes regardless.
+  participant_ = factory->create_participant(static_cast<DomainId_t>(domain), qos, watch_.get(), StatusMask::none());
   if (participant_ == nullptr)
     throw TransportError("cannot create a DDS participant on domain " + std::to_string(domain));
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
@@ -174,8 +251,23 @@ DdsNode::DdsNode(int domain, const std::string& profile_file) {
   if (!publisher_ || !subscriber_) throw TransportError("cannot create the DDS publisher and subscriber");
 }
 
+void DdsNode::onRefusedParticipant(std::function<void(const std::string& guid)> handler) {
+  std::lock_guard<std::mutex> lock(refused_mutex_);
+  refused_handler_ = std::move(handler);
+}
+
+void DdsNode::refused(const std::string& guid) {
+  std::lock_guard<std::mutex> lock(refused_mutex_);
+  // Once per participant: one that keeps knocking is re-discovered and refused again and again.
+  if (refused_guids_.size() >= 4096) refused_guids_.clear();
+  if (!refused_guids_.insert(guid).second) return;
+  refused_.fetch_add(1);
+  if (refused_handler_) refused_handler_(guid);
+}
+
 DdsNode::~DdsNode() {
   if (participant_ != nullptr) {
+    participant_->set_listener(nullptr);
     participant_->delete_contained_entities();
     DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
@@ -197,7 +289,10 @@ DataWriter* DdsNode::writer(Channel channel) {
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
   configure(qos, s, s.writer_depth);
   DataWriter* w = publisher_->create_datawriter(topic(channel), qos);
-  if (w == nullptr) throw TransportError(std::string("cannot create a DDS writer on ") + s.topic);
+  if (w == nullptr) {
+    throw TransportError(std::string("cannot create a DDS writer on ") + s.topic +
+                         (secure_ ? " (does this identity's DDS-Security permissions allow publishing it?)" : ""));
+  }
   return w;
 }
 
@@ -206,7 +301,10 @@ DataReader* DdsNode::reader(Channel channel, DataReaderListener* listener) {
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
   configure(qos, s, s.reader_depth);
   DataReader* r = subscriber_->create_datareader(topic(channel), qos, listener);
-  if (r == nullptr) throw TransportError(std::string("cannot create a DDS reader on ") + s.topic);
+  if (r == nullptr) {
+    throw TransportError(std::string("cannot create a DDS reader on ") + s.topic +
+                         (secure_ ? " (does this identity's DDS-Security permissions allow subscribing to it?)" : ""));
+  }
   return r;
 }
 

@@ -66,6 +66,9 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
       options_(std::move(options)),
       node_(std::make_unique<transport::DdsNode>(options_.domain, options_.fastdds_profile)),
       queue_(static_cast<size_t>(options_.queue_limit)) {
+  node_->onRefusedParticipant([](const std::string& guid) {
+    spdlog::warn("refused participant {}: DDS-Security authentication or permissions check failed", guid);
+  });
   result_writer_ = node_->writer(transport::Channel::kResult);
   status_writer_ = node_->writer(transport::Channel::kStatus);
   progress_writer_ = node_->writer(transport::Channel::kProgress);
@@ -103,6 +106,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
     if (now >= next_heartbeat) {
       publishStatus(true);
       logMalformedSamples();
+      node_->refuseUnauthenticated(std::chrono::seconds(10));
       next_heartbeat += std::chrono::seconds(1);
     }
     if (now >= next_progress) {

@@ -7,18 +7,10 @@
 set -u
 daemon_bin=$1 cli=$2 controller_bin=$3 probe=$4 config=$5 domain=$6
 profile=$config/fastdds/loopback.xml
-work=$(mktemp -d)
-failures=0
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done; rm -rf "$work"; }
-trap cleanup EXIT
-check() {  # check NAME FILE REGEX
-  if grep -qE "$3" "$2"; then echo "ok   $1"; else echo "FAIL $1: expected /$3/ in:"; cat "$2"; failures=$((failures + 1)); fi
-}
+source "$(dirname "$0")/../support/checks.sh"
 submit() { "$cli" submit "$1" --domain "$domain" --profile "$profile" --timeout 600 > "$2" 2>&1; }
 
-sed -e "s#^model: .*#model: \"$config/ballbot/model.pbtxt\"#" -e "s#^fastdds_profile: .*#fastdds_profile: \"$profile\"#" \
-    -e "s#^default_time_budget: .*#default_time_budget: 600#" "$config/momentumd.pbtxt" > "$work/momentumd.pbtxt"
+daemon_config "$config" "$profile" "$work/momentumd.pbtxt"
 "$daemon_bin" --config "$work/momentumd.pbtxt" --domain "$domain" --daemon-id e2e-plan > "$work/daemon.log" 2>&1 &
 daemon=$!; pids+=($daemon)
 "$controller_bin" serve --domain "$domain" --profile "$profile" --realtime-factor 4 > "$work/controller.log" 2>&1 &
@@ -67,5 +59,4 @@ check "the daemon still plans" "$work/fourth.out" "^base_goal: OK"
 kill -TERM "$daemon"; wait "$daemon"
 
 if [ "$failures" -ne 0 ]; then echo "--- daemon"; cat "$work/daemon.log"; echo "--- controller"; cat "$work/controller.log"; fi
-echo "$failures failure(s)"
-[ "$failures" -eq 0 ]
+finish

@@ -8,15 +8,8 @@
 set -u
 daemon_bin=$1 cli=$2 config=$3 domain=$4 probe=$5
 profile=$config/fastdds/loopback.xml
-work=$(mktemp -d)
-failures=0
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done; rm -rf "$work"; }
-trap cleanup EXIT
+source "$(dirname "$0")/../support/checks.sh"
 
-check() {  # check NAME OUTPUT_FILE REGEX
-  if grep -qE "$3" "$2"; then echo "ok   $1"; else echo "FAIL $1: expected /$3/ in:"; cat "$2"; failures=$((failures + 1)); fi
-}
 
 start_daemon() {  # start_daemon CONFIG LOG [args]
   local cfg=$1 log=$2; shift 2
@@ -30,10 +23,7 @@ submit() {  # submit TASK OUT [args]
   "$cli" submit "$task" --domain "$domain" --timeout 600 "$@" > "$out" 2>&1
 }
 
-# The shipped config with absolute paths and a CPU budget that also holds under the sanitizers.
-sed -e "s#^model: .*#model: \"$config/ballbot/model.pbtxt\"#" \
-    -e "s#^fastdds_profile: .*#fastdds_profile: \"$config/fastdds/loopback.xml\"#" \
-    -e "s#^default_time_budget: .*#default_time_budget: 600#" "$config/momentumd.pbtxt" > "$work/momentumd.pbtxt"
+daemon_config "$config" "$config/fastdds/loopback.xml" "$work/momentumd.pbtxt"
 
 # 1. The three experiments, then a bad request, then a good one again.
 start_daemon "$work/momentumd.pbtxt" "$work/daemon.log" --workers 2 --daemon-id e2e-a
@@ -143,5 +133,4 @@ for p in $pid_b $pid_c; do kill -TERM "$p" 2>/dev/null; done
 wait
 
 if [ "$failures" -ne 0 ]; then echo "--- daemon logs"; cat "$work"/daemon.log "$work"/busy.log "$work"/b.log "$work"/c.log 2>/dev/null; fi
-echo "$failures failure(s)"
-[ "$failures" -eq 0 ]
+finish

@@ -184,6 +184,68 @@ int trajectory(int domain, const std::string& profile, double timeout) {
   return rc;
 }
 
+// A participant that should not be let in (no certificate, a certificate from another CA, or
+// one whose permissions deny it): tries to publish a plan request and to read everyone's plans for
+// `seconds`, and prints what it managed. Under DDS-Security all of it should come to nothing.
+int eavesdrop(int domain, const std::string& profile, double seconds) {
+  DomainParticipant* p = participant(domain, profile);
+  if (p == nullptr) {
+    std::cout << "participant: refused\n";
+    return 0;
+  }
+  TypeSupport request_type(new m::PlanRequest_PubSubType());
+  TypeSupport result_type(new m::PlanResult_PubSubType());
+  TypeSupport trajectory_type(new trajectory_msgs::msg::dds_::JointTrajectory_PubSubType());
+  for (TypeSupport* t : {&request_type, &result_type, &trajectory_type}) t->register_type(p);
+  auto* publisher = p->create_publisher(PUBLISHER_QOS_DEFAULT);
+  auto* subscriber = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  DataReaderQos reliable = DATAREADER_QOS_DEFAULT;
+  reliable.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  auto open_reader = [&](const char* topic, TypeSupport& type) -> DataReader* {
+    DataReader* r =
+        subscriber->create_datareader(p->create_topic(topic, type.get_type_name(), TOPIC_QOS_DEFAULT), reliable);
+    std::cout << topic << " reader: " << (r ? "created" : "refused") << "\n";
+    return r;
+  };
+  DataReader* results = open_reader("rt/momentum/plan_result", result_type);
+  DataReader* trajectories = open_reader("rt/momentum/joint_trajectory", trajectory_type);
+  DataWriter* requests = publisher->create_datawriter(
+      p->create_topic("rt/momentum/plan_request", request_type.get_type_name(), TOPIC_QOS_DEFAULT), reliableWriter());
+  std::cout << "rt/momentum/plan_request writer: " << (requests ? "created" : "refused") << "\n" << std::flush;
+  int result_samples = 0, trajectory_samples = 0, sent = 0, matched = 0;
+  m::PlanRequest_ request;
+  request.request_id("eavesdrop-1");
+  request.client_id("eavesdrop");
+  request.task().name("eavesdrop");
+  request.task().knots(40);
+  request.task().dt(0.1);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1e3));
+  auto next_send = std::chrono::steady_clock::now();
+  m::PlanResult_ result;
+  trajectory_msgs::msg::dds_::JointTrajectory_ trajectory;
+  SampleInfo info;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (requests != nullptr && std::chrono::steady_clock::now() >= next_send) {
+      PublicationMatchedStatus status;
+      requests->get_publication_matched_status(status);
+      matched = std::max(matched, status.current_count);
+      sent += requests->write(&request) ? 1 : 0;
+      next_send += std::chrono::seconds(1);
+    }
+    while (results && results->take_next_sample(&result, &info) == ReturnCode_t::RETCODE_OK)
+      result_samples += info.valid_data;
+    while (trajectories && trajectories->take_next_sample(&trajectory, &info) == ReturnCode_t::RETCODE_OK) {
+      trajectory_samples += info.valid_data;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::cout << "requests written: " << sent << ", matched by a daemon: " << matched << "\n";
+  std::cout << "plan results read: " << result_samples << "\njoint trajectories read: " << trajectory_samples << "\n";
+  p->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(p);
+  return 0;
+}
+
 }  // namespace
 
 // Prints each TrackingSummary_ the controller publishes until `count` have arrived.
@@ -225,7 +287,8 @@ int main(int argc, char** argv) {
   if (args.size() >= 5 && args[0] == "summaries") {
     return summaries(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]));
   }
+  if (args.size() >= 4 && args[0] == "eavesdrop") return eavesdrop(std::stoi(args[1]), args[2], std::stod(args[3]));
   if (args.size() >= 4 && args[0] == "trajectory") return trajectory(std::stoi(args[1]), args[2], std::stod(args[3]));
-  std::cerr << "usage: dds_probe garbage|oversized DOMAIN PROFILE | trajectory DOMAIN PROFILE TIMEOUT_S\n";
+  std::cerr << "usage: dds_probe garbage|oversized DOMAIN PROFILE | trajectory|eavesdrop DOMAIN PROFILE SECONDS\n";
   return 2;
 }

@@ -4,19 +4,13 @@
 # usage: discovery_server.sh MOMENTUMD MOMENTUM CONFIG_DIR DOMAIN PORT
 set -u
 daemon_bin=$1 cli=$2 config=$3 domain=$4 port=$5
-work=$(mktemp -d)
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done; rm -rf "$work"; }
-trap cleanup EXIT
-failures=0
-check() { if grep -qE "$3" "$2"; then echo "ok   $1"; else echo "FAIL $1: expected /$3/ in:"; cat "$2"; failures=$((failures + 1)); fi; }
+source "$(dirname "$0")/../support/checks.sh"
 command -v fastdds > /dev/null || { echo "fastdds (Debian fastdds-tools) is missing"; exit 1; }
 
 sed "s#<port>11811</port>#<port>$port</port>#" "$config/fastdds/discovery_client.xml" > "$work/client.xml"
 fastdds discovery -i 0 -l 127.0.0.1 -p "$port" > "$work/server.log" 2>&1 &
 pids+=($!)
-sed -e "s#^model: .*#model: \"$config/ballbot/model.pbtxt\"#" -e "s#^fastdds_profile: .*#fastdds_profile: \"$work/client.xml\"#" \
-    -e "s#^default_time_budget: .*#default_time_budget: 600#" "$config/momentumd.pbtxt" > "$work/momentumd.pbtxt"
+daemon_config "$config" "$work/client.xml" "$work/momentumd.pbtxt"
 for id in fleet-a fleet-b; do
   "$daemon_bin" --config "$work/momentumd.pbtxt" --domain "$domain" --workers 1 --daemon-id $id > "$work/$id.log" 2>&1 &
   pids+=($!)
@@ -37,5 +31,4 @@ cat "$work"/job_* > "$work/jobs"
 check "every job planned" <(grep -c "^base_goal: OK" "$work/jobs") "^4$"
 check "fleet-a planned some" "$work/fleet-a.log" "status=OK"
 check "fleet-b planned some" "$work/fleet-b.log" "status=OK"
-echo "$failures failure(s)"
-[ "$failures" -eq 0 ]
+finish

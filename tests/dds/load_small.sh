@@ -7,14 +7,8 @@ set -u
 daemon_bin=$1 cli=$2 config=$3 domain=$4
 # shared memory, as shipped (the clients of one load process share the host with the daemon).
 profile=$config/fastdds/shm.xml
-work=$(mktemp -d)
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done; rm -rf "$work"; }
-trap cleanup EXIT
-failures=0
-check() { if grep -qE "$3" "$2"; then echo "ok   $1"; else echo "FAIL $1: expected /$3/ in:"; cat "$2"; failures=$((failures + 1)); fi; }
-sed -e "s#^model: .*#model: \"$config/ballbot/model.pbtxt\"#" -e "s#^fastdds_profile: .*#fastdds_profile: \"$profile\"#" \
-    -e "s#^default_time_budget: .*#default_time_budget: 600#" "$config/momentumd.pbtxt" > "$work/momentumd.pbtxt"
+source "$(dirname "$0")/../support/checks.sh"
+daemon_config "$config" "$profile" "$work/momentumd.pbtxt"
 
 "$daemon_bin" --config "$work/momentumd.pbtxt" --domain "$domain" --workers 2 > "$work/daemon.log" 2>&1 &
 pid=$!; pids+=($pid)
@@ -33,5 +27,4 @@ cat "$work/busy"
 check "over the limit: BUSY replies" "$work/busy" "^statuses:.* BUSY=[1-9]"
 check "over the limit: still nothing lost" "$work/busy" "^lost: 0$"
 kill -TERM $pid; wait $pid
-echo "$failures failure(s)"
-[ "$failures" -eq 0 ]
+finish

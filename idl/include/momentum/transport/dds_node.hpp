@@ -14,7 +14,12 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -62,8 +67,25 @@ class DdsNode {
   uint64_t malformedSamples(Channel channel) const;
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
 
+  // Under DDS-Security: remote participants that failed authentication or access control (no or a
+  // bad or revoked certificate, permissions not signed by our CA) are counted and passed to the
+  // handler, once each, from a DDS thread or the caller of refuseUnauthenticated, with their GUID.
+  void onRefusedParticipant(std::function<void(const std::string& guid)> handler);
+  uint64_t refusedParticipants() const { return refused_.load(); }
+  // Refuses (as above) the participants discovered longer ago than this and still not authorized.
+  void refuseUnauthenticated(std::chrono::steady_clock::duration older_than);
+
  private:
+  class ParticipantWatch;
   eprosima::fastdds::dds::Topic* topic(Channel channel);
+  void refused(const std::string& guid);
+
+  std::unique_ptr<ParticipantWatch> watch_;
+  std::mutex refused_mutex_;
+  std::function<void(const std::string&)> refused_handler_;
+  std::set<std::string> refused_guids_;
+  std::atomic<uint64_t> refused_{0};
+  bool secure_ = false;
 
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

@@ -1,0 +1,31 @@
+# Shared by the shell tests (source it): a scratch directory, processes killed on exit, and checks
+# that print ok/FAIL lines and count the failures.
+#   work      scratch directory, removed on exit
+#   pids      processes to kill on exit (append with pids+=($!))
+#   check NAME FILE REGEX / check_not NAME FILE REGEX
+#   daemon_config CONFIG_DIR PROFILE OUT   the shipped momentumd.pbtxt with absolute paths and a CPU
+#                                          budget that also holds under the sanitizers
+#   finish    prints the count and exits non-zero on any failure
+work=$(mktemp -d)
+pids=()
+failures=0
+cleanup() { for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done; rm -rf "$work"; }
+trap cleanup EXIT
+
+check() {
+  if grep -qE "$3" "$2"; then echo "ok   $1"; else echo "FAIL $1: expected /$3/ in:"; cat "$2"; failures=$((failures + 1)); fi
+}
+check_not() {
+  if grep -qE "$3" "$2"; then echo "FAIL $1: unexpected /$3/ in:"; cat "$2"; failures=$((failures + 1)); else echo "ok   $1"; fi
+}
+
+daemon_config() {
+  sed -e "s#^model: .*#model: \"$1/ballbot/model.pbtxt\"#" -e "s#^fastdds_profile: .*#fastdds_profile: \"$2\"#" \
+      -e "s#^default_time_budget: .*#default_time_budget: 600#" "$1/momentumd.pbtxt" > "$3"
+}
+
+finish() {
+  echo "$failures failure(s)"
+  [ "$failures" -eq 0 ]
+  exit
+}
