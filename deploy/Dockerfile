@@ -28,7 +28,8 @@ RUN cmake -S /opt/momentum -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DMOMEN
 FROM ${BASE}
 ENV DEBIAN_FRONTEND=noninteractive
 COPY --from=build /out/runtime-packages /tmp/runtime-packages
-RUN apt-get update -qq && apt-get install -y -qq --no-install-recommends $(cat /tmp/runtime-packages) \
+# fastdds-tools: `fastdds discovery`, the Discovery Server of a fleet (deploy/kubernetes/).
+RUN apt-get update -qq && apt-get install -y -qq --no-install-recommends $(cat /tmp/runtime-packages) fastdds-tools \
     && rm -rf /var/lib/apt/lists/* /tmp/runtime-packages \
     && useradd --system --create-home --home-dir /var/lib/momentum momentum
 COPY --from=build /out/bin/ /usr/local/bin/

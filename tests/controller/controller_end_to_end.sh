@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The whole system as separate processes: momentumd plans, momentum-controller executes the
 # plans it publishes on the simulated robot (4x real time) and reports; a task that starts
-# "from the robot" is planned from the controller's rt/joint_states; the controller stopping
-# leaves the daemon serving.
+# "from the robot" is planned from the controller's rt/joint_states; the controller stopping, or
+# killed mid-plan and restarted, leaves the daemon serving.
 # usage: controller_end_to_end.sh MOMENTUMD MOMENTUM CONTROLLER DDS_PROBE CONFIG_DIR DOMAIN
 set -u
 daemon_bin=$1 cli=$2 controller_bin=$3 probe=$4 config=$5 domain=$6
@@ -56,7 +56,44 @@ check "without a controller, from_robot is refused with the reason" "$work/third
   "INVALID_REQUEST \(initial_state.from_robot: no robot state on rt/joint_states in the last second\)"
 submit "$config/tasks/base_goal.pbtxt" "$work/fourth.out"
 check "the daemon still plans" "$work/fourth.out" "^base_goal: OK"
-kill -TERM "$daemon"; wait "$daemon"
 
-if [ "$failures" -ne 0 ]; then echo "--- daemon"; cat "$work/daemon.log"; echo "--- controller"; cat "$work/controller.log"; fi
+# 4. A controller killed (-9) in the middle of executing a plan, then restarted: the daemon plans
+# on throughout, and takes the new controller's state for a plan from the robot.
+start_controller() {  # start_controller LOG REALTIME_FACTOR
+  "$controller_bin" serve --domain "$domain" --profile "$profile" --realtime-factor "$2" > "$1" 2>&1 &
+  controller=$!; pids+=($controller)
+  for _ in $(seq 100); do grep -q ready "$1" && break; sleep 0.1; done
+  sleep 1
+}
+start_controller "$work/controller2.log" 1
+submit "$config/tasks/base_goal.pbtxt" "$work/fifth.out"
+sleep 1  # a second into the 4 s plan, at real time
+kill -KILL "$controller"; wait "$controller" 2> /dev/null
+check "controller 2 was executing when killed" "$work/controller2.log" "plan [0-9]+ started"
+submit "$config/tasks/reach_single.pbtxt" "$work/sixth.out"
+check "the daemon plans after the controller was killed" "$work/sixth.out" "^reach_single: OK"
+"$probe" summaries "$domain" "$profile" 1 600 > "$work/restart.out" 2>&1 &
+probe_pid=$!; pids+=($probe_pid)
+start_controller "$work/controller3.log" 4
+# Until the daemon has matched the new controller's joint-state writer (a second or two; the
+# refusal names the reason), from_robot is refused.
+for _ in $(seq 10); do
+  submit "$work/from_robot.pbtxt" "$work/seventh.out"
+  grep -q "no robot state on rt/joint_states" "$work/seventh.out" || break
+  sleep 1
+done
+check "from_robot planned from the restarted controller's state" "$work/seventh.out" "^from_robot: OK"
+wait "$probe_pid"
+check "the restarted controller executed it, balanced" "$work/restart.out" "^tracking_summary: balanced"
+kill -TERM "$controller"; wait "$controller"
+grep -c "status=" "$work/daemon.log" > "$work/jobs"
+check "the daemon logged every job" "$work/jobs" "^([7-9]|1[0-6])$"
+kill -TERM "$daemon"; wait "$daemon"; rc=$?
+echo "daemon exit $rc" > "$work/daemon_rc"
+check "the daemon exits 0 after it all" "$work/daemon_rc" "^daemon exit 0$"
+
+if [ "$failures" -ne 0 ]; then
+  echo "--- daemon"; cat "$work/daemon.log"
+  for log in "$work"/controller*.log; do echo "--- $(basename "$log")"; cat "$log"; done
+fi
 finish
