@@ -34,7 +34,9 @@ ChannelSpec spec(Channel channel) {
     case Channel::kRequest:
       return {"rt/momentum/plan_request", false, 256, 256};
     case Channel::kResult:
-      return {"rt/momentum/plan_result", false, 256, 256};
+      // The writer keeps its last 32 results for re-delivery (each tens of kB): one lost past
+      // that is asked again by the client and answered from the daemon's result cache.
+      return {"rt/momentum/plan_result", false, 32, 256};
     case Channel::kStatus:
       return {"rt/momentum/planner_status", true, 1, 16};
     case Channel::kCancel:

@@ -57,7 +57,7 @@ DaemonOptions readDaemonConfig(const std::string& path, std::string* model_confi
     spdlog::set_level(level);
   }
   o.daemon_id = c.daemon_id();
-  o.result_cache_size = c.result_cache_size() > 0 ? c.result_cache_size() : 256;
+  o.result_cache_size = c.result_cache_size() > 0 ? c.result_cache_size() : 64;
   return o;
 }
 

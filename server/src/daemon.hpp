@@ -30,7 +30,7 @@ struct DaemonOptions {
   int workers = 2;
   int queue_limit = 16;
   double default_time_budget = 10.0;
-  int result_cache_size = 256;
+  int result_cache_size = 64;
   std::string model_hash;
 };
 
