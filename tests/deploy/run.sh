@@ -11,7 +11,9 @@ store="$work/podman"
 podman=(podman --runtime runc --root "$store/storage" --runroot "$store/run")
 limits=(--ulimit nofile=20000:20000 --ulimit nproc=32768:32768)
 domain=77
-profile="$root/config/fastdds/shm.xml"
+# The host's participants run as root, the containers' as the image's user: shared-memory segments
+# one creates (mode 0644) the other cannot write, so the host side uses UDP on loopback only.
+profile="$root/config/fastdds/loopback.xml"
 failures=0
 cleanup() {
   "${podman[@]}" rm -f -t 2 momentum-e2e-daemon momentum-e2e-controller > /dev/null 2>&1
