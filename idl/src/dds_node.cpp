@@ -263,7 +263,6 @@ void DdsNode::refused(const std::string& guid) {
   // Once per participant: one that keeps knocking is re-discovered and refused again and again.
   if (refused_guids_.size() >= 4096) refused_guids_.clear();
   if (!refused_guids_.insert(guid).second) return;
-  refused_.fetch_add(1);
   if (refused_handler_) refused_handler_(guid);
 }
 

@@ -68,10 +68,9 @@ class DdsNode {
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
 
   // Under DDS-Security: remote participants that failed authentication or access control (no or a
-  // bad or revoked certificate, permissions not signed by our CA) are counted and passed to the
+  // bad or revoked certificate, permissions not signed by our CA) are passed to the
   // handler, once each, from a DDS thread or the caller of refuseUnauthenticated, with their GUID.
   void onRefusedParticipant(std::function<void(const std::string& guid)> handler);
-  uint64_t refusedParticipants() const { return refused_.load(); }
   // Refuses (as above) the participants discovered longer ago than this and still not authorized.
   void refuseUnauthenticated(std::chrono::steady_clock::duration older_than);
 
@@ -84,7 +83,6 @@ class DdsNode {
   std::mutex refused_mutex_;
   std::function<void(const std::string&)> refused_handler_;
   std::set<std::string> refused_guids_;
-  std::atomic<uint64_t> refused_{0};
   bool secure_ = false;
 
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
