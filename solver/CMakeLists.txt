@@ -9,6 +9,7 @@ add_library(momentum_solver
   src/nlp/knot_evaluator.cpp
   src/nlp/costs.cpp
   src/nlp/constraints.cpp
+  src/nlp/scaling.cpp
   src/nlp/trajectory_nlp.cpp
   src/planner/task_validation.cpp
   src/planner/plan_report.cpp

@@ -33,6 +33,9 @@ void expectBalancedAndFeasible(const plan::Plan& plan) {
   EXPECT_LE(h, 1e-6);
   EXPECT_LE(hd, 1e-6);
   EXPECT_LE(plan.goal_errors().final_com_offset(), 0.01);
+  // Cold, with the NLP's own scaling (nlp/scaling.hpp): 20–31 iterations; Ipopt's gradient-based
+  // scaling took 41–46.
+  EXPECT_LE(plan.statistics().iterations(), 35);
   // Friction cone and unilateral contact at every knot.
   for (const auto& k : plan.knots()) {
     const Vector3 f = toVector(k.contact_force());

@@ -1,5 +1,6 @@
 #include "momentum/nlp/constraints.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace momentum {
@@ -22,6 +23,29 @@ void TrajectoryConstraints::bounds(double* lower, double* upper) const {
     upper[i] = 0.0;
   }
   for (int k = 0; k < layout_.knots(); ++k) upper[knotRow(k) + 18] = 2e19;  // friction: ≥ 0
+}
+
+void TrajectoryConstraints::rowScaling(const TypicalMagnitudes& typical, double* scaling) const {
+  std::fill(scaling, scaling + size(), 1.0);
+  const int nq = layout_.nq();
+  for (int k = 0; k < layout_.knots(); ++k) {
+    double* s = scaling + knotRow(k);
+    for (int i = 0; i < 3; ++i) {
+      s[i] = 1.0 / typical.force;      // (9) N
+      s[3 + i] = 1.0 / typical.force;  // (10) linear, N
+      s[6 + i] = 1.0 / typical.force;  // (10) angular, N m: the force at lever arms of about 1 m
+      s[9 + i] = 1.0 / typical.linear_momentum;
+      s[12 + i] = 1.0 / typical.angular_momentum;
+    }
+    s[18] = 1.0 / (typical.force * typical.force);  // friction cone, N²
+  }
+  for (int k = 1; k < layout_.knots(); ++k) {
+    double* s = scaling + knotRow(layout_.knots()) + (k - 1) * intervalRows();
+    for (int i = 0; i < 3; ++i) {
+      s[2 * nq + i] = 1.0 / typical.linear_momentum;  // (14)
+      s[2 * nq + 3 + i] = 1.0 / typical.angular_momentum;
+    }
+  }
 }
 
 void TrajectoryConstraints::values(const double* x, const KnotEvaluator& eval, double* g) const {

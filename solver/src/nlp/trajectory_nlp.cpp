@@ -33,9 +33,12 @@ TrajectoryNlp::TrajectoryNlp(const Model& model, int intervals, int threads)
       evaluator_(model, intervals + 1, threads),
       cost_(model, layout_, PlanningProblem{}),
       constraints_(model, layout_),
-      hessian_work_(2, HessianWorkspace(model)) {
+      hessian_work_(2, HessianWorkspace(model)),
+      typical_(model) {
   buildHessianPattern();
   start_x_.assign(static_cast<size_t>(layout_.size()), 0.0);
+  scaling_x_.assign(static_cast<size_t>(layout_.size()), 0.0);
+  scaling_gradient_.assign(static_cast<size_t>(layout_.size()), 0.0);
   start_z_lower_.assign(static_cast<size_t>(layout_.size()), 0.0);
   start_z_upper_.assign(static_cast<size_t>(layout_.size()), 0.0);
   start_lambda_.assign(static_cast<size_t>(constraints_.size()), 0.0);
@@ -96,21 +99,25 @@ void TrajectoryNlp::setCpuBudget(double seconds) {
   out_of_time_ = false;
 }
 
-void TrajectoryNlp::setColdStart() {
+void TrajectoryNlp::heldStill(double* x) const {
   Data data(model_);
   computeCentroidal(model_, data, problem_.q0, problem_.qd0);
   const int nq = layout_.nq();
   for (int k = 0; k < layout_.knots(); ++k) {
-    double* xk = start_x_.data() + layout_.knot(k);
+    double* xk = x + layout_.knot(k);
     std::fill(xk, xk + layout_.perKnot(), 0.0);
-    Eigen::Map<VectorX>(start_x_.data() + layout_.q(k), nq) = problem_.q0;
-    Eigen::Map<Vector3>(start_x_.data() + layout_.com(k)) = data.com;
-    start_x_[static_cast<size_t>(layout_.force(k) + 2)] = model_.total_mass * model_.gravity;
+    Eigen::Map<VectorX>(x + layout_.q(k), nq) = problem_.q0;
+    Eigen::Map<Vector3>(x + layout_.com(k)) = data.com;
+    x[layout_.force(k) + 2] = model_.total_mass * model_.gravity;
   }
-  Eigen::Map<VectorX>(start_x_.data() + layout_.qd(0), nq) = problem_.qd0;
-  Eigen::Map<VectorX>(start_x_.data() + layout_.qdd(0), nq) = problem_.qdd0;
-  Eigen::Map<Vector3>(start_x_.data() + layout_.comVelocity(0)) = data.momentum.head<3>() / model_.total_mass;
-  Eigen::Map<Vector6>(start_x_.data() + layout_.momentum(0)) = data.momentum;
+  Eigen::Map<VectorX>(x + layout_.qd(0), nq) = problem_.qd0;
+  Eigen::Map<VectorX>(x + layout_.qdd(0), nq) = problem_.qdd0;
+  Eigen::Map<Vector3>(x + layout_.comVelocity(0)) = data.momentum.head<3>() / model_.total_mass;
+  Eigen::Map<Vector6>(x + layout_.momentum(0)) = data.momentum;
+}
+
+void TrajectoryNlp::setColdStart() {
+  heldStill(start_x_.data());
   start_has_multipliers_ = false;
 }
 
@@ -185,6 +192,22 @@ bool TrajectoryNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Num
     x_l[layout_.momentumRate(last) + j] = x_u[layout_.momentumRate(last) + j] = 0.0;
   }
   constraints_.bounds(g_l, g_u);
+  return true;
+}
+
+bool TrajectoryNlp::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n,
+                                           Ipopt::Number* x_scaling, bool& use_g_scaling, Ipopt::Index,
+                                           Ipopt::Number* g_scaling) {
+  use_x_scaling = true;
+  use_g_scaling = true;
+  variableScaling(typical_, layout_, x_scaling);
+  constraints_.rowScaling(typical_, g_scaling);
+  // At the held-still start whether the solve is cold or warm: the objective's scale follows the
+  // task, and a warm start's multipliers keep the scale they were computed in.
+  heldStill(scaling_x_.data());
+  evaluator_.evaluate(layout_, scaling_x_.data());
+  cost_.gradient(scaling_x_.data(), evaluator_, scaling_gradient_.data());
+  obj_scaling = objectiveScaling(scaling_gradient_.data(), x_scaling, n);
   return true;
 }
 

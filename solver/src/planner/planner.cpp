@@ -91,6 +91,8 @@ Planner::Planner(const Model& model, int threads) : model_(model), threads_(thre
   app_->Options()->SetStringValue("sb", "yes");  // no banner
   app_->Options()->SetStringValue("linear_solver", "mumps");
   app_->Options()->SetStringValue("mu_strategy", "adaptive");
+  // Our own variable and row scaling (nlp/scaling.hpp): 20–31 iterations cold instead of 41–46.
+  app_->Options()->SetStringValue("nlp_scaling_method", "user-scaling");
   // QAMD ordering: about 35 % less time per iteration than MUMPS's automatic choice on these KKT systems.
   app_->Options()->SetIntegerValue("mumps_pivot_order", 6);
   app_->Initialize();

@@ -12,6 +12,7 @@
 #include "momentum/model/model.hpp"
 #include "momentum/nlp/knot_evaluator.hpp"
 #include "momentum/nlp/problem.hpp"
+#include "momentum/nlp/scaling.hpp"
 
 namespace momentum {
 
@@ -30,6 +31,8 @@ class TrajectoryConstraints {
   }
 
   void bounds(double* lower, double* upper) const;
+  // Ipopt's g_scaling: 1 / typical size of each row's terms.
+  void rowScaling(const TypicalMagnitudes& typical, double* scaling) const;
   void values(const double* x, const KnotEvaluator& eval, double* g) const;
   void jacobianStructure(int* rows, int* cols) const;
   void jacobianValues(const double* x, const KnotEvaluator& eval, double* values) const;

@@ -57,6 +57,8 @@ class TrajectoryNlp : public Ipopt::TNLP {
                     IndexStyleEnum& index_style) override;
   bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
                        Ipopt::Number* g_u) override;
+  bool get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n, Ipopt::Number* x_scaling,
+                              bool& use_g_scaling, Ipopt::Index m, Ipopt::Number* g_scaling) override;
   bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number* z_L,
                           Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) override;
   bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) override;
@@ -89,6 +91,8 @@ class TrajectoryNlp : public Ipopt::TNLP {
     MatrixX hessian;  // 2 nq × nq: rows (q, q̇), columns q
     std::vector<Residual> residuals;
   };
+  // The initial state held still over the horizon, the contact carrying the weight (the cold start).
+  void heldStill(double* x) const;
   // Hessian blocks of knots [begin, end) (the thread's part of eval_h).
   void hessianBlocks(int begin, int end, int thread);
   // Second derivatives of the kinematic terms of knot k's Lagrangian, added to its Hessian block.
@@ -115,6 +119,8 @@ class TrajectoryNlp : public Ipopt::TNLP {
   const double* h_lambda_ = nullptr;
   double h_obj_factor_ = 0.0;
   double* h_values_ = nullptr;
+  TypicalMagnitudes typical_;
+  std::vector<double> scaling_x_, scaling_gradient_;  // where the objective's scaling is measured
   std::vector<double> start_x_, start_z_lower_, start_z_upper_, start_lambda_;
   bool start_has_multipliers_ = false;
   NlpSolution solution_;
