@@ -17,10 +17,11 @@ namespace {
 double median(const std::vector<double>& v) { return quantile(v, 0.5); }
 
 struct Sample {
-  std::vector<double> wall, eval, iterations;
+  std::vector<double> wall, eval, linear, iterations;
   void add(const plan::Plan& p) {
     wall.push_back(p.statistics().wall_time() * 1e3);
     eval.push_back(p.statistics().function_evaluation_time() * 1e3);
+    linear.push_back(p.statistics().linear_solver_time() * 1e3);
     iterations.push_back(p.statistics().iterations());
   }
 };
@@ -46,7 +47,9 @@ int bench(const std::vector<std::string>& args) {
   }
   const Model model = loadModel(defaultModelConfigPath());
   std::cout << std::fixed << std::setprecision(1);
-  std::cout << "experiment      mode  median_ms  iterations  eval_ms  solver_ms  (" << runs << " runs)\n";
+  // eval: our callbacks; kkt: Ipopt's KKT solves (MUMPS); ipopt: the rest of Ipopt.
+  std::cout << "experiment      mode  median_ms  iterations  eval_ms  kkt_ms  ipopt_ms  (" << runs
+            << " runs, medians)\n";
   for (const auto& name : experimentNames()) {
     task::Task task = loadExperiment(name);
     if (hessian == "limited-memory") task.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
@@ -61,9 +64,10 @@ int bench(const std::vector<std::string>& args) {
       warm.add(planner.plan(moved));
     }
     for (auto [label, s] : {std::pair{"cold", &cold}, std::pair{"warm", &warm}}) {
-      const double wall = median(s->wall), ev = median(s->eval);
+      const double wall = median(s->wall), ev = median(s->eval), kkt = median(s->linear);
       std::cout << std::left << std::setw(16) << name << std::setw(6) << label << std::right << std::setw(9) << wall
-                << std::setw(12) << median(s->iterations) << std::setw(9) << ev << std::setw(11) << wall - ev << "\n";
+                << std::setw(12) << median(s->iterations) << std::setw(9) << ev << std::setw(8) << kkt << std::setw(10)
+                << wall - ev - kkt << "\n";
     }
   }
   return 0;

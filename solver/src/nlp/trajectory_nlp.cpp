@@ -48,7 +48,7 @@ TrajectoryNlp::HessianWorkspace::HessianWorkspace(const Model& model)
     : kinematics(model),
       q(VectorX::Zero(model.nq())),
       plus(static_cast<size_t>(2 * model.nq()), 0.0),
-      minus(static_cast<size_t>(2 * model.nq()), 0.0),
+      at_x(static_cast<size_t>(2 * model.nq()), 0.0),
       hessian(MatrixX::Zero(2 * model.nq(), model.nq())) {}
 
 void TrajectoryNlp::buildHessianPattern() {
@@ -326,22 +326,23 @@ void TrajectoryNlp::kinematicGradient(int k, const KnotKinematics& kk, HessianWo
 }
 
 void TrajectoryNlp::addKinematicHessian(int k, HessianWorkspace& work, double* block) {
-  // Central differences along each q_j of the analytic gradient; the gradient is linear in q̇,
-  // so the q̇-q̇ block is zero and one sweep over q gives the q-q and q̇-q blocks.
+  // Forward differences along each q_j of the analytic gradient, from the knot's kinematics at x
+  // (already evaluated): half the kinematics evaluations of central differences, the same
+  // iteration counts on the paper's experiments. The gradient is linear in q̇, so the q̇-q̇ block is
+  // zero and one sweep over q gives the q-q and q̇-q blocks.
   const int nq = layout_.nq();
-  constexpr double kStep = 1e-5;
+  constexpr double kStep = 1e-7;  // about √ε for joint angles of order one
   const Eigen::Map<const VectorX> qd(h_x_ + layout_.qd(k), nq);
   work.q = Eigen::Map<const VectorX>(h_x_ + layout_.q(k), nq);
+  kinematicGradient(k, evaluator_.knot(k), work, work.at_x.data());
   for (int j = 0; j < nq; ++j) {
     const double q0 = work.q[j];
-    for (int side = 0; side < 2; ++side) {
-      work.q[j] = q0 + (side == 0 ? kStep : -kStep);
-      evaluateKnotKinematics(model_, work.q, qd, work.kinematics);
-      kinematicGradient(k, work.kinematics, work, side == 0 ? work.plus.data() : work.minus.data());
-    }
+    work.q[j] = q0 + kStep;
+    evaluateKnotKinematics(model_, work.q, qd, work.kinematics);
+    kinematicGradient(k, work.kinematics, work, work.plus.data());
     work.q[j] = q0;
     for (int i = 0; i < 2 * nq; ++i) {
-      work.hessian(i, j) = (work.plus[static_cast<size_t>(i)] - work.minus[static_cast<size_t>(i)]) / (2.0 * kStep);
+      work.hessian(i, j) = (work.plus[static_cast<size_t>(i)] - work.at_x[static_cast<size_t>(i)]) / kStep;
     }
   }
   const int q_local = layout_.q(0), qd_local = layout_.qd(0);

@@ -1,5 +1,8 @@
 #include "momentum/planner/planner.hpp"
 
+#include <IpIpoptData.hpp>
+#include <IpTimingStatistics.hpp>
+
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -225,6 +228,9 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   stats->set_constraint_violation(nlp_->constraintViolation());
   stats->set_function_evaluation_time(nlp_->evaluationSeconds());
   stats->set_solver_time(std::max(0.0, stats->wall_time() - nlp_->evaluationSeconds()));
+  if (solved_nlp_ && Ipopt::IsValid(app_->IpoptDataObject())) {
+    stats->set_linear_solver_time(app_->IpoptDataObject()->TimingStats().PDSystemSolverTotal().TotalWallclockTime());
+  }
   stats->set_warm_started(warm);
   stats->set_hessian(problem.hessian == HessianMode::kLimitedMemory ? "limited-memory"
                      : problem.hessian == HessianMode::kGaussNewton ? "gauss-newton"

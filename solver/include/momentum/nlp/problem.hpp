@@ -18,7 +18,7 @@ struct EndEffectorObjective {
 };
 
 // kExact: second derivatives of the whole Lagrangian; those of the kinematic model (COM, A(q) q̇,
-// end-effector poses) by central differences of their analytic gradients, the rest analytic.
+// end-effector poses) by forward differences of their analytic gradients, the rest analytic.
 // kGaussNewton: the kinematic model's curvature left out. kLimitedMemory: Ipopt's L-BFGS.
 enum class HessianMode { kExact, kGaussNewton, kLimitedMemory };
 

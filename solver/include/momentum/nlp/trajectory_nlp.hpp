@@ -87,8 +87,8 @@ class TrajectoryNlp : public Ipopt::TNLP {
     explicit HessianWorkspace(const Model& model);
     KnotKinematics kinematics;
     VectorX q;
-    std::vector<double> plus, minus;
-    MatrixX hessian;  // 2 nq × nq: rows (q, q̇), columns q
+    std::vector<double> plus, at_x;  // the kinematic gradient at q + h e_j and at q
+    MatrixX hessian;                 // 2 nq × nq: rows (q, q̇), columns q
     std::vector<Residual> residuals;
   };
   // The initial state held still over the horizon, the contact carrying the weight (the cold start).
