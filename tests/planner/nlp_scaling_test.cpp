@@ -1,6 +1,7 @@
 // The variable and row scaling Ipopt is given: on the paper's experiments, at the start and along a
 // solved plan, every Jacobian row's largest scaled entry is within [1e-3, 100], where unscaled the
-// friction row alone exceeds 1000; and the objective scaling follows Ipopt's gradient rule.
+// friction row alone exceeds 1000; and the objective scaling follows Ipopt's gradient rule
+// (with 300 for its 100).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -100,8 +101,8 @@ INSTANTIATE_TEST_SUITE_P(Experiments, NlpScaling, ::testing::Values("reach_singl
 TEST(ObjectiveScaling, FollowsIpoptsGradientRuleOnTheScaledVariables) {
   const double x_scaling[] = {1e-3, 1.0};
   const double steep[] = {0.5, 20.0};  // 0.5 / 1e-3 = 500 on the scaled variable
-  EXPECT_NEAR(objectiveScaling(steep, x_scaling, 2), 100.0 / 500.0, 1e-12);
-  const double gentle[] = {0.01, -40.0};
+  EXPECT_NEAR(objectiveScaling(steep, x_scaling, 2), 300.0 / 500.0, 1e-12);
+  const double gentle[] = {0.01, -250.0};
   EXPECT_EQ(objectiveScaling(gentle, x_scaling, 2), 1.0);
 }
 

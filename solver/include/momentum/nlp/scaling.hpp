@@ -21,8 +21,8 @@ struct TypicalMagnitudes {
 // Ipopt's x_scaling: 1 / typical size per variable (1 for angles, lengths and their rates).
 void variableScaling(const TypicalMagnitudes& typical, const VariableLayout& layout, double* x_scaling);
 
-// The objective's scaling as Ipopt's gradient-based rule makes it (largest scaled gradient entry
-// at most 100), on the variable-scaled gradient at the starting point.
+// The objective's scaling by Ipopt's gradient-based rule (largest scaled gradient entry at most
+// 300; Ipopt's default is 100), on the variable-scaled gradient at the given point.
 double objectiveScaling(const double* gradient, const double* x_scaling, int n);
 
 }  // namespace momentum
