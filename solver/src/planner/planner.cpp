@@ -184,7 +184,8 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   std::string error;
   try {
-    // Re-optimizing the same TNLP keeps Ipopt's problem structure and MUMPS's symbolic analysis.
+    // Re-optimizing the same TNLP keeps Ipopt's problem structure (Ipopt 3.11 still redoes MUMPS's
+    // symbolic analysis on every solve: 11-26 ms).
     const Ipopt::SmartPtr<Ipopt::TNLP> tnlp(GetRawPtr(nlp_));
     const std::lock_guard<std::mutex> one_solve_at_a_time(solverMutex());
     nlp_->setCpuBudget(problem.time_budget);  // from here: waiting for the lock costs no budget
