@@ -1,5 +1,6 @@
 // `momentum bench [--runs N] [--threads 1|2] [--hessian ...]`: for each paper experiment at N = 40, dt = 0.1, the cold
-// solve and a warm re-solve after moving the goal 5 cm (base_goal: the ball goal), as medians over runs.
+// solve, a warm re-solve after moving the goal 5 cm (base_goal: the ball goal), and a warm re-plan along the plan
+// (from its state 0.1 s in, same goals: what a robot re-planning online does), as medians over runs.
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
@@ -15,6 +16,18 @@ namespace momentum::cli {
 namespace {
 
 double median(const std::vector<double>& v) { return quantile(v, 0.5); }
+
+// The task re-planned warm from the plan's state at knot k, same goals.
+task::Task fromKnot(const task::Task& task, const plan::Plan& plan, int k) {
+  task::Task next = task;
+  next.mutable_solver()->set_warm_start(true);
+  auto* initial = next.mutable_initial_state();
+  const auto& knot = plan.knots(k);
+  *initial->mutable_q() = knot.q();
+  *initial->mutable_qd() = knot.qd();
+  *initial->mutable_qdd() = knot.qdd();
+  return next;
+}
 
 struct Sample {
   std::vector<double> wall, eval, linear, iterations;
@@ -48,24 +61,29 @@ int bench(const std::vector<std::string>& args) {
   const Model model = loadModel(defaultModelConfigPath());
   std::cout << std::fixed << std::setprecision(1);
   // eval: our callbacks; kkt: Ipopt's KKT solves (MUMPS); ipopt: the rest of Ipopt.
-  std::cout << "experiment      mode  median_ms  iterations  eval_ms  kkt_ms  ipopt_ms  (" << runs
+  std::cout << "experiment      mode   median_ms  iterations  eval_ms  kkt_ms  ipopt_ms  (" << runs
             << " runs, medians)\n";
   for (const auto& name : experimentNames()) {
     task::Task task = loadExperiment(name);
     if (hessian == "limited-memory") task.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
     if (hessian == "gauss-newton") task.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
-    Sample cold, warm;
+    Sample cold, warm, along;
     for (int r = 0; r < runs; ++r) {
       Planner planner(model, threads);
-      cold.add(planner.plan(task));
+      const plan::Plan first = planner.plan(task);
+      cold.add(first);
       task::Task moved = task;
       shiftGoals(moved, 0.05, 0.0, 0.0);
       moved.mutable_solver()->set_warm_start(true);
       warm.add(planner.plan(moved));
+
+      Planner replanner(model, threads);
+      const plan::Plan previous = replanner.plan(task);
+      along.add(replanner.plan(fromKnot(task, previous, 1)));
     }
-    for (auto [label, s] : {std::pair{"cold", &cold}, std::pair{"warm", &warm}}) {
+    for (auto [label, s] : {std::pair{"cold", &cold}, std::pair{"warm", &warm}, std::pair{"along", &along}}) {
       const double wall = median(s->wall), ev = median(s->eval), kkt = median(s->linear);
-      std::cout << std::left << std::setw(16) << name << std::setw(6) << label << std::right << std::setw(9) << wall
+      std::cout << std::left << std::setw(16) << name << std::setw(7) << label << std::right << std::setw(9) << wall
                 << std::setw(12) << median(s->iterations) << std::setw(9) << ev << std::setw(8) << kkt << std::setw(10)
                 << wall - ev - kkt << "\n";
     }

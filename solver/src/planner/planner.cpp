@@ -98,6 +98,9 @@ Planner::Planner(const Model& model, int threads) : model_(model), threads_(thre
   app_->Options()->SetStringValue("nlp_scaling_method", "user-scaling");
   // QAMD ordering: about 35 % less time per iteration than MUMPS's automatic choice on these KKT systems.
   app_->Options()->SetIntegerValue("mumps_pivot_order", 6);
+  // The first Hessian regularization these solves need is 1 (warm) to 100 (cold); Ipopt's search
+  // from 1e-4 up by 100× spent two extra factorizations per solve getting there.
+  app_->Options()->SetNumericValue("first_hessian_perturbation", 1.0);
   app_->Initialize();
 }
 
