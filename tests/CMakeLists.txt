@@ -51,6 +51,8 @@ add_executable(dds_probe dds/dds_probe.cpp)
 target_link_libraries(dds_probe PRIVATE momentum_transport)
 momentum_target_defaults(dds_probe)
 momentum_test(profile_test dds/profile_test.cpp)
+momentum_test(convert_test dds/convert_test.cpp)
+target_link_libraries(convert_test PRIVATE momentum_transport)
 target_link_libraries(profile_test PRIVATE momentum_transport)
 add_test(NAME dds.daemon_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/daemon_end_to_end.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 71 $<TARGET_FILE:dds_probe>)
