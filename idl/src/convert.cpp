@@ -170,6 +170,7 @@ wire::PlanResult_ toWire(const plan::Plan& p) {
   ws.warm_started(s.warm_started());
   ws.dynamic_consistency(s.dynamic_consistency());
   ws.queue_time(s.queue_time());
+  ws.linear_solver_time(s.linear_solver_time());
   const auto& g = p.goal_errors();
   auto& wg = r.goal_errors();
   for (const auto& e : g.end_effectors()) {
@@ -234,6 +235,7 @@ plan::Plan fromWire(const wire::PlanResult_& r) {
   s->set_warm_started(ws.warm_started());
   s->set_dynamic_consistency(ws.dynamic_consistency());
   s->set_queue_time(ws.queue_time());
+  s->set_linear_solver_time(ws.linear_solver_time());
   const auto& wg = r.goal_errors();
   auto* g = p.mutable_goal_errors();
   for (size_t e = 0; e < wg.end_effector_names().size(); ++e) {

@@ -1,6 +1,5 @@
 // A solved plan through the DDS wire type and back: the solve statistics, knots and goal errors
-// arrive as they left, so a client sees what the daemon's planner measured. (linear_solver_time is
-// not on the wire: one more field in SolveStatistics_ broke the Cyclone DDS interoperability test.)
+// arrive as they left, so a client sees what the daemon's planner measured.
 #include <gtest/gtest.h>
 
 #include "momentum/common/text_proto.hpp"
@@ -18,6 +17,7 @@ TEST(PlanOverTheWire, StatisticsKnotsAndGoalErrorsRoundTrip) {
   Planner planner(test::ballbot(), 1);
   const plan::Plan plan = planner.plan(task);
   ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();
+  ASSERT_GT(plan.statistics().linear_solver_time(), 0.0);
 
   const plan::Plan back = transport::fromWire(transport::toWire(plan));
   const auto &a = plan.statistics(), &b = back.statistics();
@@ -30,6 +30,7 @@ TEST(PlanOverTheWire, StatisticsKnotsAndGoalErrorsRoundTrip) {
   EXPECT_EQ(b.constraint_violation(), a.constraint_violation());
   EXPECT_EQ(b.function_evaluation_time(), a.function_evaluation_time());
   EXPECT_EQ(b.solver_time(), a.solver_time());
+  EXPECT_EQ(b.linear_solver_time(), a.linear_solver_time());
   EXPECT_EQ(b.dynamic_consistency(), a.dynamic_consistency());
   ASSERT_EQ(back.knots_size(), plan.knots_size());
   for (int k = 0; k < plan.knots_size(); ++k) {
