@@ -77,6 +77,7 @@ int bench(const std::vector<std::string>& args) {
       moved.mutable_solver()->set_warm_start(true);
       warm.add(planner.plan(moved));
 
+      // A planner of its own: after `moved`, this one's warm start would be the moved plan.
       Planner replanner(model, threads);
       const plan::Plan previous = replanner.plan(task);
       along.add(replanner.plan(fromKnot(task, previous, 1)));

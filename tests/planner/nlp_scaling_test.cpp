@@ -69,6 +69,7 @@ TEST_P(NlpScaling, RowsAreOfOrderOneAtTheStartAndAtTheSolution) {
   std::vector<double> start(static_cast<size_t>(nlp->layout().size()));
   nlp->get_starting_point(static_cast<int>(start.size()), true, start.data(), false, nullptr, nullptr, 0, false,
                           nullptr);
+  // The Jacobian depends on q, q̇, F and r only, so the plan's knots give it at the solution.
   std::vector<double> solution(start.size());
   const VariableLayout& layout = nlp->layout();
   for (int k = 0; k < layout.knots(); ++k) {

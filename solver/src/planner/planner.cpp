@@ -94,7 +94,7 @@ Planner::Planner(const Model& model, int threads) : model_(model), threads_(thre
   app_->Options()->SetStringValue("sb", "yes");  // no banner
   app_->Options()->SetStringValue("linear_solver", "mumps");
   app_->Options()->SetStringValue("mu_strategy", "adaptive");
-  // Our own variable and row scaling (nlp/scaling.hpp): 20–31 iterations cold instead of 41–46.
+  // Our own variable and row scaling (nlp/scaling.hpp): 18–30 iterations cold instead of 41–46.
   app_->Options()->SetStringValue("nlp_scaling_method", "user-scaling");
   // QAMD ordering: about 35 % less time per iteration than MUMPS's automatic choice on these KKT systems.
   app_->Options()->SetIntegerValue("mumps_pivot_order", 6);
@@ -188,7 +188,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   std::string error;
   try {
     // Re-optimizing the same TNLP keeps Ipopt's problem structure (Ipopt 3.11 still redoes MUMPS's
-    // symbolic analysis on every solve: 11-26 ms).
+    // symbolic analysis on every solve: 11-28 ms).
     const Ipopt::SmartPtr<Ipopt::TNLP> tnlp(GetRawPtr(nlp_));
     const std::lock_guard<std::mutex> one_solve_at_a_time(solverMutex());
     nlp_->setCpuBudget(problem.time_budget);  // from here: waiting for the lock costs no budget
