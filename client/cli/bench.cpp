@@ -1,6 +1,8 @@
 // `momentum bench [--runs N] [--threads 1|2] [--hessian ...]`: for each paper experiment at N = 40, dt = 0.1, the cold
 // solve, a warm re-solve after moving the goal 5 cm (base_goal: the ball goal), and a warm re-plan along the plan
 // (from its state 0.1 s in, same goals: what a robot re-planning online does), as medians over runs.
+// `--sweep`: instead, per experiment, eight successive goal moves of 4–10 cm (runs times), each re-planned warm
+// from the last: iterations and milliseconds of each.
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
@@ -29,6 +31,32 @@ task::Task fromKnot(const task::Task& task, const plan::Plan& plan, int k) {
   return next;
 }
 
+// Eight goal moves of 4–10 cm in different directions.
+constexpr double kSweepMoves[8][3] = {{0.05, 0, 0}, {0, 0.05, 0},  {-0.05, 0, 0.03}, {0, -0.08, 0},
+                                      {0.1, 0, 0},  {0, 0, -0.05}, {-0.04, 0.04, 0}, {0.03, -0.03, 0.04}};
+
+void sweep(const Model& model, int runs, int threads) {
+  std::cout << "experiment    cold: iterations ms | warm re-plans: iterations/ms ('!' not OK) | warm total\n";
+  for (const auto& name : experimentNames()) {
+    task::Task task = loadExperiment(name);
+    Planner planner(model, threads);
+    const plan::Plan cold = planner.plan(task);
+    std::cout << std::left << std::setw(14) << name << std::right << cold.statistics().iterations() << " "
+              << std::setprecision(0) << cold.statistics().wall_time() * 1e3 << " |";
+    double iterations = 0.0, ms = 0.0;
+    for (int m = 0; m < 8 * runs; ++m) {
+      shiftGoals(task, kSweepMoves[m % 8][0], kSweepMoves[m % 8][1], kSweepMoves[m % 8][2]);
+      task.mutable_solver()->set_warm_start(true);
+      const auto& s = planner.plan(task).statistics();
+      iterations += s.iterations();
+      ms += s.wall_time() * 1e3;
+      std::cout << " " << s.iterations() << (s.status() == plan::OK ? "" : "!") << "/" << s.wall_time() * 1e3;
+    }
+    std::cout << " | " << iterations << " iterations " << ms << " ms\n";
+  }
+  std::cout << std::setprecision(1);
+}
+
 struct Sample {
   std::vector<double> wall, eval, linear, iterations;
   void add(const plan::Plan& p) {
@@ -45,6 +73,7 @@ int bench(const std::vector<std::string>& args) {
   int runs = 5;
   int threads = 2;
   std::string hessian;
+  bool sweep_goals = false;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--runs") {
       runs = static_cast<int>(parseNumber(requireValue(args, i, "--runs"), "--runs"));
@@ -52,6 +81,8 @@ int bench(const std::vector<std::string>& args) {
     } else if (args[i] == "--threads") {
       threads = static_cast<int>(parseNumber(requireValue(args, i, "--threads"), "--threads"));
       if (threads < 1 || threads > 2) throw UsageError("--threads must be 1 or 2");
+    } else if (args[i] == "--sweep") {
+      sweep_goals = true;
     } else if (args[i] == "--hessian") {
       hessian = requireValue(args, i, "--hessian");
     } else {
@@ -60,6 +91,10 @@ int bench(const std::vector<std::string>& args) {
   }
   const Model model = loadModel(defaultModelConfigPath());
   std::cout << std::fixed << std::setprecision(1);
+  if (sweep_goals) {
+    sweep(model, runs, threads);
+    return 0;
+  }
   // eval: our callbacks; kkt: Ipopt's KKT solves (MUMPS); ipopt: the rest of Ipopt.
   std::cout << "experiment      mode   median_ms  iterations  eval_ms  kkt_ms  ipopt_ms  (" << runs
             << " runs, medians)\n";

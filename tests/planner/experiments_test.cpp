@@ -95,18 +95,31 @@ TEST_F(Experiments, BaseGoalReachesTheGoalByLeaning) {
             << " rad\n";
 }
 
-TEST_F(Experiments, WarmReplanAfterMovingTheGoal) {
-  task::Task task = loadTask("reach_double");
+// The bench's re-plan: each experiment's goal moved 5 cm in x (base_goal: the ball goal).
+void checkWarmReplan(Planner& planner, const std::string& name, int max_iterations) {
+  SCOPED_TRACE(name);
+  task::Task task = loadTask(name);
   const plan::Plan cold = planner.plan(task);
   ASSERT_EQ(cold.statistics().status(), plan::OK);
-  task.mutable_end_effectors(0)->mutable_position()->set_y(task.end_effectors(0).position().y() + 0.05);
-  task.mutable_end_effectors(1)->mutable_position()->set_y(task.end_effectors(1).position().y() + 0.05);
+  for (auto& e : *task.mutable_end_effectors()) e.mutable_position()->set_x(e.position().x() + 0.05);
+  if (task.end_effectors_size() == 0) task.mutable_base()->set_x(task.base().x() + 0.05);
   task.mutable_solver()->set_warm_start(true);
   const plan::Plan warm = planner.plan(task);
-  ASSERT_EQ(warm.statistics().status(), plan::OK) << warm.statistics().message();
-  EXPECT_TRUE(warm.statistics().warm_started());
-  EXPECT_LT(warm.statistics().iterations(), cold.statistics().iterations());
-  EXPECT_LE(warm.statistics().constraint_violation(), 1e-6);
+  expectBalancedAndFeasible(warm);
+  EXPECT_TRUE(warm.statistics().warm_started()) << warm.statistics().message();
+  for (const auto& e : warm.goal_errors().end_effectors()) EXPECT_LE(e.position_error(), 0.01) << e.name();
+  if (task.end_effectors_size() == 0) {
+    EXPECT_LE(warm.goal_errors().base_position_error(), 0.01);
+  }
+  // Regression bounds (iteration counts do not vary from run to run). Without the predictor Hessian
+  // (TrajectoryNlp::predictor_cost_) reach_single takes 6.
+  EXPECT_LE(warm.statistics().iterations(), max_iterations);
+}
+
+TEST_F(Experiments, WarmReplansAfterMovingTheGoal) {
+  checkWarmReplan(planner, "reach_single", 5);
+  checkWarmReplan(planner, "reach_double", 7);
+  checkWarmReplan(planner, "base_goal", 4);
 }
 
 TEST_F(Experiments, OutOfTimeReturnsTheIterateAsTimeout) {

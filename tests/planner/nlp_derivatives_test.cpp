@@ -133,6 +133,44 @@ TEST(NlpDerivatives, ExactHessianMatchesFiniteDifferencesOfTheGradient) {
   checkHessian("reach_single", HessianMode::kExact, true);
 }
 
+std::vector<double> hessianValues(Fixture& f, double sigma) {
+  std::vector<double> values(static_cast<size_t>(f.nnz_h));
+  f.nlp->eval_h(f.n, f.x.data(), true, sigma, f.m, f.lambda.data(), true, f.nnz_h, nullptr, nullptr, values.data());
+  return values;
+}
+
+double maxDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  double worst = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+  return worst;
+}
+
+TEST(NlpDerivatives, AWarmSolvesFirstHessianIsTheOneOfTheProblemItsStartSolved) {
+  Fixture f("reach_double", HessianMode::kExact);
+  const double sigma = 0.7;
+  const std::vector<double> solved_hessian = hessianValues(f, sigma);
+
+  PlanningProblem moved = f.problem;
+  for (auto& e : moved.end_effectors) e.position += Vector3(0.05, 0.0, 0.0);
+  NlpSolution previous;
+  previous.x = f.x;
+  previous.z_lower.assign(f.x.size(), 0.0);
+  previous.z_upper.assign(f.x.size(), 0.0);
+  previous.lambda = f.lambda;
+  previous.valid = true;
+  f.nlp->setProblem(moved);
+  f.nlp->setWarmStart(previous, 0, f.problem);
+  const std::vector<double> first = hessianValues(f, sigma);
+  const std::vector<double> second = hessianValues(f, sigma);
+
+  EXPECT_LE(maxDifference(first, solved_hessian), 1e-9);
+  // The moved goals' own Hessian differs (the residual's curvature term), and is used from then on.
+  EXPECT_GT(maxDifference(second, solved_hessian), 1e-3);
+  f.nlp->setProblem(moved);
+  f.nlp->setColdStart();
+  EXPECT_LE(maxDifference(hessianValues(f, sigma), second), 1e-9);
+}
+
 TEST(NlpDerivatives, GaussNewtonLeavesTheKinematicCurvatureOut) {
   checkHessian("reach_double", HessianMode::kGaussNewton, false);
 }

@@ -32,6 +32,7 @@ TrajectoryNlp::TrajectoryNlp(const Model& model, int intervals, int threads)
       layout_(model.nq(), intervals + 1),
       evaluator_(model, intervals + 1, threads),
       cost_(model, layout_, PlanningProblem{}),
+      predictor_cost_(model, layout_, PlanningProblem{}),
       constraints_(model, layout_),
       hessian_work_(2, HessianWorkspace(model)),
       typical_(model) {
@@ -119,9 +120,13 @@ void TrajectoryNlp::heldStill(double* x) const {
 void TrajectoryNlp::setColdStart() {
   heldStill(start_x_.data());
   start_has_multipliers_ = false;
+  predictor_pending_ = false;
 }
 
-void TrajectoryNlp::setWarmStart(const NlpSolution& previous, int shift) {
+void TrajectoryNlp::setWarmStart(const NlpSolution& previous, int shift, const PlanningProblem& solved) {
+  predictor_cost_.setProblem(solved);
+  for (auto& work : hessian_work_) work.predictor_residuals = predictor_cost_.residuals();
+  predictor_pending_ = true;
   const int n = layout_.knots();
   const int per = layout_.perKnot();
   for (int k = 0; k < n; ++k) {
@@ -281,6 +286,8 @@ bool TrajectoryNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipo
     return true;
   }
   update(x, new_x);
+  h_cost_ = predictor_pending_ ? &predictor_cost_ : &cost_;
+  predictor_pending_ = false;
   h_x_ = x;
   h_lambda_ = lambda;
   h_obj_factor_ = obj_factor;
@@ -298,8 +305,8 @@ void TrajectoryNlp::hessianBlocks(int begin, int end, int thread) {
     std::fill(block, block + hessian_per_knot_, 0.0);
     const int base = layout_.knot(k);
     HessianWorkspace& work = hessian_work_[static_cast<size_t>(thread)];
-    cost_.addGaussNewton(h_x_, evaluator_, k, h_obj_factor_, !exact, work.residuals,
-                         [&](int i, int j, double v) { block[hessianSlot(i, j)] += v; });
+    h_cost_->addGaussNewton(h_x_, evaluator_, k, h_obj_factor_, !exact, hessianResiduals(work),
+                            [&](int i, int j, double v) { block[hessianSlot(i, j)] += v; });
     if (h_lambda_ == nullptr) continue;
     if (exact) addKinematicHessian(k, work, block);
     constraints_.addHessian(h_x_, h_lambda_, k, [&](int i, int j, double v) {
@@ -322,7 +329,7 @@ void TrajectoryNlp::kinematicGradient(int k, const KnotKinematics& kk, HessianWo
     grad[j] = gq;
     grad[nq + j] = gqd;
   }
-  cost_.addKinematicGradient(kk, k, h_obj_factor_, grad, work.residuals);
+  h_cost_->addKinematicGradient(kk, k, h_obj_factor_, grad, hessianResiduals(work));
 }
 
 void TrajectoryNlp::addKinematicHessian(int k, HessianWorkspace& work, double* block) {

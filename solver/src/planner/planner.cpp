@@ -85,28 +85,56 @@ std::mutex& solverMutex() {
   return mutex;
 }
 
+Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  auto options = app->Options();
+  const char* print = std::getenv("MOMENTUM_IPOPT_PRINT_LEVEL");  // for diagnosing solves
+  options->SetIntegerValue("print_level", print ? std::atoi(print) : 0);
+  options->SetStringValue("sb", "yes");  // no banner
+  options->SetStringValue("linear_solver", "mumps");
+  // Our own variable and row scaling (nlp/scaling.hpp): 18–30 iterations cold instead of 41–46.
+  options->SetStringValue("nlp_scaling_method", "user-scaling");
+  // QAMD ordering: about 35 % less time per iteration than MUMPS's automatic choice on these KKT systems.
+  options->SetIntegerValue("mumps_pivot_order", 6);
+  // The first Hessian regularization these solves need is 1 (warm) to 100 (cold); Ipopt's search
+  // from 1e-4 up by 100× spent two extra factorizations per solve getting there.
+  options->SetNumericValue("first_hessian_perturbation", 1.0);
+  return app;
+}
+
 }  // namespace
 
 Planner::Planner(const Model& model, int threads) : model_(model), threads_(threads) {
-  app_ = IpoptApplicationFactory();
-  const char* print = std::getenv("MOMENTUM_IPOPT_PRINT_LEVEL");  // for diagnosing solves
-  app_->Options()->SetIntegerValue("print_level", print ? std::atoi(print) : 0);
-  app_->Options()->SetStringValue("sb", "yes");  // no banner
-  app_->Options()->SetStringValue("linear_solver", "mumps");
-  app_->Options()->SetStringValue("mu_strategy", "adaptive");
-  // Our own variable and row scaling (nlp/scaling.hpp): 18–30 iterations cold instead of 41–46.
-  app_->Options()->SetStringValue("nlp_scaling_method", "user-scaling");
-  // QAMD ordering: about 35 % less time per iteration than MUMPS's automatic choice on these KKT systems.
-  app_->Options()->SetIntegerValue("mumps_pivot_order", 6);
-  // The first Hessian regularization these solves need is 1 (warm) to 100 (cold); Ipopt's search
-  // from 1e-4 up by 100× spent two extra factorizations per solve getting there.
-  app_->Options()->SetNumericValue("first_hessian_perturbation", 1.0);
-  app_->Initialize();
+  cold_.app = makeApplication();
+  cold_.app->Options()->SetStringValue("mu_strategy", "adaptive");
+  cold_.app->Options()->SetNumericValue("mu_init", 0.1);
+  cold_.app->Initialize();
+
+  // Re-plans start at a previous solution, close to the new one: μ stays at 1e-8 (the adaptive
+  // oracle spends two more back-solves per iteration and ends up there too).
+  replan_.app = makeApplication();
+  auto options = replan_.app->Options();
+  options->SetStringValue("mu_strategy", "monotone");
+  options->SetNumericValue("mu_init", 1e-8);
+  options->SetStringValue("warm_start_init_point", "yes");
+  options->SetNumericValue("warm_start_bound_push", 1e-6);
+  options->SetNumericValue("warm_start_bound_frac", 1e-6);
+  options->SetNumericValue("warm_start_slack_bound_push", 1e-6);
+  options->SetNumericValue("warm_start_slack_bound_frac", 1e-6);
+  options->SetNumericValue("warm_start_mult_bound_push", 1e-6);
+  // MUMPS's numerical matching (MC64) costs 15–20 ms of symbolic analysis, redone by Ipopt 3.11 on
+  // every solve; the structural one costs 5 ms and makes each factorization about 2 ms slower, so it
+  // pays for the 3–7 factorizations of a re-plan.
+  options->SetIntegerValue("mumps_permuting_scaling", 1);
+  // One back-solve per step unless its residual says otherwise (Ipopt's default refines once always).
+  options->SetIntegerValue("min_refinement_steps", 0);
+  options->SetNumericValue("residual_ratio_max", 1e-8);
+  replan_.app->Initialize();
 }
 
-const NlpSolution* Planner::warmStartFor(const PlanningProblem& problem) const {
+const Planner::WarmStart* Planner::warmStartFor(const PlanningProblem& problem) const {
   for (const auto& w : warm_) {
-    if (w.family == problem.name && w.dt == problem.dt && w.solution.valid) return &w.solution;
+    if (w.family == problem.name && w.dt == problem.dt && w.solution.valid) return &w;
   }
   return nullptr;
 }
@@ -142,27 +170,9 @@ plan::Plan Planner::plan(const task::Task& task, const std::atomic<bool>* cancel
   return out;
 }
 
-plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>* cancel, SolveProgress* progress) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = cpuSeconds();
-  if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots()) {
-    nlp_ = new TrajectoryNlp(model_, problem.intervals, threads_);
-    warm_.clear();
-    solved_nlp_ = false;
-  }
-  const NlpSolution* previous = problem.warm_start ? warmStartFor(problem) : nullptr;
-  const bool warm = previous != nullptr;
-  nlp_->setProblem(problem);
-  if (warm) {
-    nlp_->setWarmStart(*previous, warmStartShift(problem, *previous));
-  } else {
-    nlp_->setColdStart();
-  }
-  nlp_->setCancelFlag(cancel);
-  nlp_->setProgress(progress);
+Ipopt::ApplicationReturnStatus Planner::solve(Solver& solver, const PlanningProblem& problem, std::string& error) {
   nlp_->resetCounters();
-
-  auto options = app_->Options();
+  auto options = solver.app->Options();
   options->SetStringValue("hessian_approximation",
                           problem.hessian == HessianMode::kLimitedMemory ? "limited-memory" : "exact");
   options->SetNumericValue("tol", problem.tolerance);
@@ -171,33 +181,61 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   options->SetNumericValue("acceptable_constr_viol_tol", 1e-6);
   options->SetNumericValue("max_cpu_time", 1e9);  // the budget is the NLP's own (setCpuBudget)
   options->SetIntegerValue("max_iter", problem.max_iterations);
-  if (warm) {
-    options->SetStringValue("warm_start_init_point", "yes");
-    options->SetNumericValue("warm_start_bound_push", 1e-6);
-    options->SetNumericValue("warm_start_bound_frac", 1e-6);
-    options->SetNumericValue("warm_start_slack_bound_push", 1e-6);
-    options->SetNumericValue("warm_start_slack_bound_frac", 1e-6);
-    options->SetNumericValue("warm_start_mult_bound_push", 1e-6);
-    options->SetNumericValue("mu_init", 1e-4);
-  } else {
-    options->SetStringValue("warm_start_init_point", "no");
-    options->SetNumericValue("mu_init", 0.1);
-  }
-
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
-  std::string error;
   try {
     // Re-optimizing the same TNLP keeps Ipopt's problem structure (Ipopt 3.11 still redoes MUMPS's
-    // symbolic analysis on every solve: 11-28 ms).
+    // symbolic analysis on every solve).
     const Ipopt::SmartPtr<Ipopt::TNLP> tnlp(GetRawPtr(nlp_));
-    const std::lock_guard<std::mutex> one_solve_at_a_time(solverMutex());
-    nlp_->setCpuBudget(problem.time_budget);  // from here: waiting for the lock costs no budget
-    status = solved_nlp_ ? app_->ReOptimizeTNLP(tnlp) : app_->OptimizeTNLP(tnlp);
-    solved_nlp_ = true;
+    status = solver.solved_nlp ? solver.app->ReOptimizeTNLP(tnlp) : solver.app->OptimizeTNLP(tnlp);
+    solver.solved_nlp = true;
   } catch (const std::exception& e) {
     error = e.what();
   } catch (...) {
     error = "unknown exception in the solver";
+  }
+  return status;
+}
+
+plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>* cancel, SolveProgress* progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = cpuSeconds();
+  if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots()) {
+    nlp_ = new TrajectoryNlp(model_, problem.intervals, threads_);
+    warm_.clear();
+    cold_.solved_nlp = replan_.solved_nlp = false;
+  }
+  const WarmStart* previous = problem.warm_start ? warmStartFor(problem) : nullptr;
+  bool warm = previous != nullptr;
+  nlp_->setProblem(problem);
+  if (warm) {
+    nlp_->setWarmStart(previous->solution, warmStartShift(problem, previous->solution), previous->problem);
+  } else {
+    nlp_->setColdStart();
+  }
+  nlp_->setCancelFlag(cancel);
+  nlp_->setProgress(progress);
+
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  std::string error;
+  Solver* solver = warm ? &replan_ : &cold_;
+  std::string fallback;
+  {
+    const std::lock_guard<std::mutex> one_solve_at_a_time(solverMutex());
+    nlp_->setCpuBudget(problem.time_budget);  // from here: waiting for the lock costs no budget
+    status = solve(*solver, problem, error);
+    // Not for a cancel, a used-up budget or iteration cap: those would end a cold solve too.
+    const bool failed =
+        !error.empty() || statusOf(status) == plan::INFEASIBLE || statusOf(status) == plan::INTERNAL_ERROR;
+    if (warm && failed) {
+      // A re-plan that fails from the previous solution gets a cold solve in what is left of its budget.
+      fallback = "re-plan from the previous solution ended " +
+                 (error.empty() ? std::string(ipoptStatusName(status)) : error) + "; solved cold: ";
+      error.clear();
+      warm = false;
+      solver = &cold_;
+      nlp_->setColdStart();
+      status = solve(*solver, problem, error);
+    }
   }
 
   plan::Plan out;
@@ -212,7 +250,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
         break;
       }
     }
-    warm_.push_back({problem.name, problem.dt, solution});
+    warm_.push_back({problem.name, problem.dt, problem, solution});
     if (warm_.size() > kWarmFamilies) warm_.erase(warm_.begin());
   } else {
     out.set_task_name(problem.name);
@@ -221,10 +259,10 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   if (status == Ipopt::User_Requested_Stop && nlp_->ranOutOfTime()) final_status = plan::TIMEOUT;
   stats->set_status(final_status);
   stats->set_ipopt_status(ipoptStatusName(status));
-  stats->set_message(!error.empty() ? error
-                     : final_status == plan::TIMEOUT && nlp_->ranOutOfTime()
-                         ? "CPU-time budget of " + std::to_string(problem.time_budget) + " s used up"
-                         : ipoptStatusName(status));
+  stats->set_message(fallback + (!error.empty() ? error
+                                 : final_status == plan::TIMEOUT && nlp_->ranOutOfTime()
+                                     ? "CPU-time budget of " + std::to_string(problem.time_budget) + " s used up"
+                                     : ipoptStatusName(status)));
   stats->set_iterations(nlp_->iterations());
   stats->set_wall_time(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
   stats->set_cpu_time(cpuSeconds() - cpu_start);
@@ -232,8 +270,9 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   stats->set_constraint_violation(nlp_->constraintViolation());
   stats->set_function_evaluation_time(nlp_->evaluationSeconds());
   stats->set_solver_time(std::max(0.0, stats->wall_time() - nlp_->evaluationSeconds()));
-  if (solved_nlp_ && Ipopt::IsValid(app_->IpoptDataObject())) {
-    stats->set_linear_solver_time(app_->IpoptDataObject()->TimingStats().PDSystemSolverTotal().TotalWallclockTime());
+  if (solver->solved_nlp && Ipopt::IsValid(solver->app->IpoptDataObject())) {
+    stats->set_linear_solver_time(
+        solver->app->IpoptDataObject()->TimingStats().PDSystemSolverTotal().TotalWallclockTime());
   }
   stats->set_warm_started(warm);
   stats->set_hessian(problem.hessian == HessianMode::kLimitedMemory ? "limited-memory"

@@ -30,9 +30,9 @@ class TrajectoryNlp : public Ipopt::TNLP {
   // Sets goals, weights, dt and the initial state; the horizon must match.
   void setProblem(const PlanningProblem& problem);
   // The starting point of the next solve: cold (the initial state held still), or a previous
-  // solution shifted by `shift` knots with its multipliers.
+  // solution of `solved` shifted by `shift` knots with its multipliers. Call after setProblem.
   void setColdStart();
-  void setWarmStart(const NlpSolution& previous, int shift);
+  void setWarmStart(const NlpSolution& previous, int shift, const PlanningProblem& solved);
   void setCancelFlag(const std::atomic<bool>* cancel) { cancel_ = cancel; }
   // Where each iteration is reported (nullptr: nowhere).
   void setProgress(SolveProgress* progress) { progress_ = progress; }
@@ -87,9 +87,10 @@ class TrajectoryNlp : public Ipopt::TNLP {
     explicit HessianWorkspace(const Model& model);
     KnotKinematics kinematics;
     VectorX q;
-    std::vector<double> plus, at_x;  // the kinematic gradient at q + h e_j and at q
-    MatrixX hessian;                 // 2 nq × nq: rows (q, q̇), columns q
-    std::vector<Residual> residuals;
+    std::vector<double> plus, at_x;             // the kinematic gradient at q + h e_j and at q
+    MatrixX hessian;                            // 2 nq × nq: rows (q, q̇), columns q
+    std::vector<Residual> residuals;            // a copy of cost_'s
+    std::vector<Residual> predictor_residuals;  // a copy of predictor_cost_'s
   };
   // The initial state held still over the horizon, the contact carrying the weight (the cold start).
   void heldStill(double* x) const;
@@ -98,6 +99,9 @@ class TrajectoryNlp : public Ipopt::TNLP {
   // Second derivatives of the kinematic terms of knot k's Lagrangian, added to its Hessian block.
   void addKinematicHessian(int k, HessianWorkspace& work, double* block);
   void kinematicGradient(int k, const KnotKinematics& kk, HessianWorkspace& work, double* grad);
+  std::vector<Residual>& hessianResiduals(HessianWorkspace& work) const {
+    return h_cost_ == &cost_ ? work.residuals : work.predictor_residuals;
+  }
   int hessianSlot(int local_i, int local_j) const {
     return hessian_slot_[static_cast<size_t>(local_i * layout_.perKnot() + local_j)];
   }
@@ -107,6 +111,14 @@ class TrajectoryNlp : public Ipopt::TNLP {
   PlanningProblem problem_;
   KnotEvaluator evaluator_;
   TrajectoryCost cost_;
+  // A warm solve's first Hessian is the one of the problem its starting point solved: there that
+  // Hessian is positive definite on the constraints' null space (a strict local minimum), while the
+  // new goals' own makes the KKT matrix's inertia wrong even for a 1 cm goal move. With it, the
+  // first step is the first-order (tangent) predictor of the solution's change with the goals,
+  // taken without regularization.
+  TrajectoryCost predictor_cost_;
+  bool predictor_pending_ = false;
+  const TrajectoryCost* h_cost_ = &cost_;  // the cost the eval_h in progress differentiates
   TrajectoryConstraints constraints_;
 
   std::vector<int> hessian_slot_;                 // local (i, j), i >= j → slot within a knot's block, or −1

@@ -1,5 +1,5 @@
 #pragma once
-// Plans whole-body trajectories for one model. A Planner keeps its Ipopt application, the NLP
+// Plans whole-body trajectories for one model. A Planner keeps its Ipopt applications, the NLP
 // (with its derivative structure) for the last horizon and the last primal-dual solution, so a
 // new task with the same horizon starts warm. One Planner per thread.
 #include <IpIpoptApplication.hpp>
@@ -31,24 +31,34 @@ class Planner {
   const Model& model() const { return model_; }
 
  private:
-  int warmStartShift(const PlanningProblem& problem, const NlpSolution& previous) const;
-  // The last solution of the problem's goal family (its task name), or nullptr.
-  const NlpSolution* warmStartFor(const PlanningProblem& problem) const;
-
-  const Model& model_;
-  int threads_;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
-  Ipopt::SmartPtr<TrajectoryNlp> nlp_;
   // The last solution per goal family (task name), newest last; a few families stay warm at once.
   // A different family's solution is a worse start than a cold one.
   struct WarmStart {
     std::string family;
     double dt = 0.0;
+    PlanningProblem problem;  // the problem `solution` solved
     NlpSolution solution;
   };
+  // One Ipopt application with its options; Ipopt builds its algorithm (the μ strategy among it)
+  // at an application's first solve, so cold solves and re-plans each keep their own.
+  struct Solver {
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+    bool solved_nlp = false;  // has solved the current nlp_ once
+  };
+
+  int warmStartShift(const PlanningProblem& problem, const NlpSolution& previous) const;
+  // The last solution of the problem's goal family (its task name), or nullptr.
+  const WarmStart* warmStartFor(const PlanningProblem& problem) const;
+  // One Ipopt solve of nlp_ as set up; fills the statistics Ipopt knows and returns its status.
+  Ipopt::ApplicationReturnStatus solve(Solver& solver, const PlanningProblem& problem, std::string& error);
+
+  const Model& model_;
+  int threads_;
+  Solver cold_;    // adaptive μ from 0.1
+  Solver replan_;  // monotone μ at 1e-8, from a previous solution
+  Ipopt::SmartPtr<TrajectoryNlp> nlp_;
   std::vector<WarmStart> warm_;
   static constexpr size_t kWarmFamilies = 4;
-  bool solved_nlp_ = false;  // nlp_ has been through Ipopt once
 };
 
 }  // namespace momentum
