@@ -99,6 +99,10 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
   // The first Hessian regularization these solves need is 1 (warm) to 100 (cold); Ipopt's search
   // from 1e-4 up by 100× spent two extra factorizations per solve getting there.
   options->SetNumericValue("first_hessian_perturbation", 1.0);
+  // One back-solve per step unless its residual says otherwise (Ipopt's default refines once
+  // always): 25 % fewer back-solves, the same iterations.
+  options->SetIntegerValue("min_refinement_steps", 0);
+  options->SetNumericValue("residual_ratio_max", 1e-8);
   return app;
 }
 
@@ -110,8 +114,10 @@ Planner::Planner(const Model& model, int threads) : model_(model), threads_(thre
   cold_.app->Options()->SetNumericValue("mu_init", 0.1);
   cold_.app->Initialize();
 
-  // Re-plans start at a previous solution, close to the new one: μ stays at 1e-8 (the adaptive
-  // oracle spends two more back-solves per iteration and ends up there too).
+  // Re-plans start at a previous solution, close to the new one: μ stays at 1e-8, where the cold
+  // solve ended. The adaptive μ oracle costs two more back-solves per iteration getting there; on the
+  // bench's re-plans it takes as many iterations or more (bench --sweep: 39 / 54 / 25 adaptive,
+  // 39 / 57 / 31 monotone, but each monotone iteration is cheaper).
   replan_.app = makeApplication();
   auto options = replan_.app->Options();
   options->SetStringValue("mu_strategy", "monotone");
@@ -126,9 +132,6 @@ Planner::Planner(const Model& model, int threads) : model_(model), threads_(thre
   // every solve; the structural one costs 5 ms and makes each factorization about 2 ms slower, so it
   // pays for the 3–7 factorizations of a re-plan.
   options->SetIntegerValue("mumps_permuting_scaling", 1);
-  // One back-solve per step unless its residual says otherwise (Ipopt's default refines once always).
-  options->SetIntegerValue("min_refinement_steps", 0);
-  options->SetNumericValue("residual_ratio_max", 1e-8);
   replan_.app->Initialize();
 }
 
