@@ -5,10 +5,11 @@
 set -u
 daemon_bin=$1 cli=$2 config=$3 domain=$4 port=$5
 source "$(dirname "$0")/../support/checks.sh"
-command -v fastdds > /dev/null || { echo "fastdds (Debian fastdds-tools) is missing"; exit 1; }
+# The server binary itself: `fastdds discovery` is a Python wrapper whose child outlives a kill.
+command -v fast-discovery-server > /dev/null || { echo "fast-discovery-server (Debian fastdds-tools) is missing"; exit 1; }
 
 sed "s#<port>11811</port>#<port>$port</port>#" "$config/fastdds/discovery_client.xml" > "$work/client.xml"
-fastdds discovery -i 0 -l 127.0.0.1 -p "$port" > "$work/server.log" 2>&1 &
+fast-discovery-server -i 0 -l 127.0.0.1 -p "$port" > "$work/server.log" 2>&1 &
 pids+=($!)
 daemon_config "$config" "$work/client.xml" "$work/momentumd.pbtxt"
 for id in fleet-a fleet-b; do
