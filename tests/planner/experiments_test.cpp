@@ -122,6 +122,26 @@ TEST_F(Experiments, WarmReplansAfterMovingTheGoal) {
   checkWarmReplan(planner, "base_goal", 4);
 }
 
+TEST_F(Experiments, WarmReplansAlongThePlan) {
+  // Re-planned from the plan's own state 0.1 s in, same goals: what a robot re-planning online does.
+  for (const auto& [name, max_iterations] : {std::pair{"reach_single", 6}, {"reach_double", 5}, {"base_goal", 5}}) {
+    SCOPED_TRACE(name);
+    task::Task task = loadTask(name);
+    const plan::Plan first = planner.plan(task);
+    ASSERT_EQ(first.statistics().status(), plan::OK);
+    *task.mutable_initial_state()->mutable_q() = first.knots(1).q();
+    *task.mutable_initial_state()->mutable_qd() = first.knots(1).qd();
+    *task.mutable_initial_state()->mutable_qdd() = first.knots(1).qdd();
+    task.mutable_solver()->set_warm_start(true);
+    const plan::Plan next = planner.plan(task);
+    expectBalancedAndFeasible(next);
+    EXPECT_TRUE(next.statistics().warm_started());
+    for (int j = 0; j < next.knots(0).q_size(); ++j) EXPECT_DOUBLE_EQ(next.knots(0).q(j), first.knots(1).q(j));
+    // Regression bounds: starting from the previous plan shifted by the knot, base_goal took 8.
+    EXPECT_LE(next.statistics().iterations(), max_iterations);
+  }
+}
+
 TEST_F(Experiments, OutOfTimeReturnsTheIterateAsTimeout) {
   task::Task task = loadTask("reach_single");
   task.mutable_solver()->set_max_iterations(3);

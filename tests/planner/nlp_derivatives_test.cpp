@@ -159,7 +159,7 @@ TEST(NlpDerivatives, AWarmSolvesFirstHessianIsTheOneOfTheProblemItsStartSolved) 
   previous.lambda = f.lambda;
   previous.valid = true;
   f.nlp->setProblem(moved);
-  f.nlp->setWarmStart(previous, 0, f.problem);
+  f.nlp->setWarmStart(previous, f.problem);
   const std::vector<double> first = hessianValues(f, sigma);
   const std::vector<double> second = hessianValues(f, sigma);
 

@@ -123,32 +123,14 @@ void TrajectoryNlp::setColdStart() {
   predictor_pending_ = false;
 }
 
-void TrajectoryNlp::setWarmStart(const NlpSolution& previous, int shift, const PlanningProblem& solved) {
+void TrajectoryNlp::setWarmStart(const NlpSolution& previous, const PlanningProblem& solved) {
   predictor_cost_.setProblem(solved);
   for (auto& work : hessian_work_) work.predictor_residuals = predictor_cost_.residuals();
   predictor_pending_ = true;
-  const int n = layout_.knots();
-  const int per = layout_.perKnot();
-  for (int k = 0; k < n; ++k) {
-    const int from = std::min(k + shift, n - 1);
-    const auto src = static_cast<size_t>(layout_.knot(from));
-    const auto dst = static_cast<size_t>(layout_.knot(k));
-    std::copy_n(previous.x.begin() + static_cast<long>(src), per, start_x_.begin() + static_cast<long>(dst));
-    std::copy_n(previous.z_lower.begin() + static_cast<long>(src), per,
-                start_z_lower_.begin() + static_cast<long>(dst));
-    std::copy_n(previous.z_upper.begin() + static_cast<long>(src), per,
-                start_z_upper_.begin() + static_cast<long>(dst));
-    const int rows = TrajectoryConstraints::kKnotRows;
-    std::copy_n(previous.lambda.begin() + constraints_.knotRow(from), rows,
-                start_lambda_.begin() + constraints_.knotRow(k));
-    if (k >= 1) {
-      const int interval_from = std::max(1, from);
-      const int base = constraints_.knotRow(n);
-      const int ir = constraints_.intervalRows();
-      std::copy_n(previous.lambda.begin() + base + (interval_from - 1) * ir, ir,
-                  start_lambda_.begin() + base + (k - 1) * ir);
-    }
-  }
+  start_x_ = previous.x;
+  start_z_lower_ = previous.z_lower;
+  start_z_upper_ = previous.z_upper;
+  start_lambda_ = previous.lambda;
   start_has_multipliers_ = true;
 }
 

@@ -142,23 +142,6 @@ const Planner::WarmStart* Planner::warmStartFor(const PlanningProblem& problem) 
   return nullptr;
 }
 
-int Planner::warmStartShift(const PlanningProblem& problem, const NlpSolution& previous) const {
-  // The knot of the previous plan the new initial state sits on (re-planning along a plan).
-  const VariableLayout& layout = nlp_->layout();
-  const int nq = model_.nq();
-  int best = 0;
-  double best_distance = 1e-6;
-  for (int k = 0; k < layout.knots(); ++k) {
-    const double d = (Eigen::Map<const VectorX>(previous.x.data() + layout.q(k), nq) - problem.q0).norm() +
-                     (Eigen::Map<const VectorX>(previous.x.data() + layout.qd(k), nq) - problem.qd0).norm();
-    if (d < best_distance) {
-      best_distance = d;
-      best = k;
-    }
-  }
-  return best;
-}
-
 plan::Plan Planner::plan(const task::Task& task, const std::atomic<bool>* cancel, SolveProgress* progress) {
   auto validated = validateTask(model_, task);
   if (auto* reason = std::get_if<std::string>(&validated)) {
@@ -211,7 +194,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   bool warm = previous != nullptr;
   nlp_->setProblem(problem);
   if (warm) {
-    nlp_->setWarmStart(previous->solution, warmStartShift(problem, previous->solution), previous->problem);
+    nlp_->setWarmStart(previous->solution, previous->problem);
   } else {
     nlp_->setColdStart();
   }

@@ -30,9 +30,14 @@ class TrajectoryNlp : public Ipopt::TNLP {
   // Sets goals, weights, dt and the initial state; the horizon must match.
   void setProblem(const PlanningProblem& problem);
   // The starting point of the next solve: cold (the initial state held still), or a previous
-  // solution of `solved` shifted by `shift` knots with its multipliers. Call after setProblem.
+  // solution of `solved` with its multipliers, knot for knot. Not shifted in time when the initial
+  // state has moved along that solution: on the paper's experiments re-planned 0.1–3 s along,
+  // unshifted starts took fewer iterations in 13 of 18 cases and base_goal shifted 2–4× as many
+  // (the horizon keeps its length, so the new plan arrives at its end, as the old one did). Then
+  // the starting point is a KKT point of `solved`, and the predictor Hessian applies to any change.
+  // Call after setProblem.
   void setColdStart();
-  void setWarmStart(const NlpSolution& previous, int shift, const PlanningProblem& solved);
+  void setWarmStart(const NlpSolution& previous, const PlanningProblem& solved);
   void setCancelFlag(const std::atomic<bool>* cancel) { cancel_ = cancel; }
   // Where each iteration is reported (nullptr: nowhere).
   void setProgress(SolveProgress* progress) { progress_ = progress; }

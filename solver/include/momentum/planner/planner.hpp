@@ -46,7 +46,6 @@ class Planner {
     bool solved_nlp = false;  // has solved the current nlp_ once
   };
 
-  int warmStartShift(const PlanningProblem& problem, const NlpSolution& previous) const;
   // The last solution of the problem's goal family (its task name), or nullptr.
   const WarmStart* warmStartFor(const PlanningProblem& problem) const;
   // One Ipopt solve of nlp_ as set up; fills the statistics Ipopt knows and returns its status.
