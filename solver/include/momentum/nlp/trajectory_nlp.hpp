@@ -32,7 +32,7 @@ class TrajectoryNlp : public Ipopt::TNLP {
   // The starting point of the next solve: cold (the initial state held still), or a previous
   // solution of `solved` with its multipliers, knot for knot. Not shifted in time when the initial
   // state has moved along that solution: on the paper's experiments re-planned 0.1–3 s along,
-  // unshifted starts took fewer iterations in 13 of 18 cases and base_goal shifted 2–4× as many
+  // unshifted starts took fewer iterations in 14 of 21 cases and base_goal shifted 2–3.3× as many
   // (the horizon keeps its length, so the new plan arrives at its end, as the old one did). Then
   // the starting point is a KKT point of `solved`, and the predictor Hessian applies to any change.
   // Call after setProblem.
