@@ -95,14 +95,32 @@ TEST(NoAllocation, IpoptCallbacksOnANewIterate) {
   std::uniform_real_distribution<double> jitter(-0.01, 0.01);
   for (double& v : x) v += jitter(rng);
   double f = 0.0;
-  AllocationCounter counter;
-  nlp->eval_f(n, x.data(), true, f);
-  nlp->eval_grad_f(n, x.data(), false, grad.data());
-  nlp->eval_g(n, x.data(), false, m, g.data());
-  nlp->eval_jac_g(n, x.data(), false, m, nnz_jac, nullptr, nullptr, jac.data());
-  nlp->eval_h(n, x.data(), false, 1.0, m, lambda.data(), true, nnz_h, nullptr, nullptr, hess.data());
-  EXPECT_EQ(counter.count(), 0);
+  {
+    AllocationCounter counter;
+    nlp->eval_f(n, x.data(), true, f);
+    nlp->eval_grad_f(n, x.data(), false, grad.data());
+    nlp->eval_g(n, x.data(), false, m, g.data());
+    nlp->eval_jac_g(n, x.data(), false, m, nnz_jac, nullptr, nullptr, jac.data());
+    nlp->eval_h(n, x.data(), false, 1.0, m, lambda.data(), true, nnz_h, nullptr, nullptr, hess.data());
+    EXPECT_EQ(counter.count(), 0);
+  }
   EXPECT_TRUE(std::isfinite(f));
+
+  // A warm solve's first Hessian, of the problem its start solved (the predictor), allocates no more.
+  NlpSolution previous;
+  previous.x = x;
+  previous.z_lower.assign(x.size(), 0.0);
+  previous.z_upper.assign(x.size(), 0.0);
+  previous.lambda = lambda;
+  previous.valid = true;
+  PlanningProblem moved = problem;
+  moved.end_effectors[0].position.x() += 0.05;
+  nlp->setProblem(moved);
+  nlp->setWarmStart(previous, problem);
+  AllocationCounter warm_counter;
+  nlp->eval_h(n, x.data(), true, 1.0, m, lambda.data(), true, nnz_h, nullptr, nullptr, hess.data());
+  nlp->eval_h(n, x.data(), false, 1.0, m, lambda.data(), true, nnz_h, nullptr, nullptr, hess.data());
+  EXPECT_EQ(warm_counter.count(), 0);
 }
 
 TEST(NoAllocation, ControllerTick) {
