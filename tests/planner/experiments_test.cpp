@@ -95,6 +95,17 @@ TEST_F(Experiments, BaseGoalReachesTheGoalByLeaning) {
             << " rad\n";
 }
 
+// A warm re-plan ends at an optimum at least as good as a cold solve's of the same task, not at a
+// worse local one its start led it to.
+void expectNoWorseThanCold(task::Task task, const plan::Plan& warm) {
+  Planner fresh(test::ballbot());
+  task.mutable_solver()->set_warm_start(false);
+  const plan::Plan cold = fresh.plan(task);
+  ASSERT_EQ(cold.statistics().status(), plan::OK);
+  EXPECT_LE(warm.statistics().objective(), cold.statistics().objective() * (1.0 + 1e-6))
+      << "cold " << cold.statistics().objective();
+}
+
 // The bench's re-plan: each experiment's goal moved 5 cm in x (base_goal: the ball goal).
 void checkWarmReplan(Planner& planner, const std::string& name, int max_iterations) {
   SCOPED_TRACE(name);
@@ -114,6 +125,7 @@ void checkWarmReplan(Planner& planner, const std::string& name, int max_iteratio
   // Regression bounds (iteration counts do not vary from run to run). Without the predictor Hessian
   // (TrajectoryNlp::predictor_cost_) reach_single takes 6.
   EXPECT_LE(warm.statistics().iterations(), max_iterations);
+  expectNoWorseThanCold(task, warm);
 }
 
 TEST_F(Experiments, WarmReplansAfterMovingTheGoal) {
@@ -139,6 +151,7 @@ TEST_F(Experiments, WarmReplansAlongThePlan) {
     for (int j = 0; j < next.knots(0).q_size(); ++j) EXPECT_DOUBLE_EQ(next.knots(0).q(j), first.knots(1).q(j));
     // Regression bounds: starting from the previous plan shifted by the knot, base_goal took 8.
     EXPECT_LE(next.statistics().iterations(), max_iterations);
+    expectNoWorseThanCold(task, next);
   }
 }
 
