@@ -114,10 +114,10 @@ Planner::Planner(const Model& model, int threads) : model_(model), threads_(thre
   cold_.app->Options()->SetNumericValue("mu_init", 0.1);
   cold_.app->Initialize();
 
-  // Re-plans start at a previous solution, close to the new one: μ stays at 1e-8, where the cold
-  // solve ended. The adaptive μ oracle costs two more back-solves per iteration getting there; on the
-  // bench's re-plans it takes as many iterations or more (bench --sweep: 39 / 54 / 25 adaptive,
-  // 39 / 57 / 31 monotone, but each monotone iteration is cheaper).
+  // Re-plans start at a previous solution, close to the new one: μ stays at 1e-8 (cold solves end
+  // at 1e-9 to 1e-11; of 1e-7 to 1e-11, 1e-8 took the fewest iterations over bench --sweep). The
+  // adaptive μ oracle costs two more back-solves per iteration; over the sweep it takes 39 / 54 / 25
+  // iterations against monotone's 39 / 57 / 31, but each monotone iteration is cheaper.
   replan_.app = makeApplication();
   auto options = replan_.app->Options();
   options->SetStringValue("mu_strategy", "monotone");
