@@ -1,5 +1,6 @@
 // A solved plan through the DDS wire type and back: the solve statistics, knots and goal errors
 // arrive as they left, so a client sees what the daemon's planner measured.
+#include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
 
 #include "momentum/common/text_proto.hpp"
@@ -20,18 +21,12 @@ TEST(PlanOverTheWire, StatisticsKnotsAndGoalErrorsRoundTrip) {
   ASSERT_GT(plan.statistics().linear_solver_time(), 0.0);
 
   const plan::Plan back = transport::fromWire(transport::toWire(plan));
-  const auto &a = plan.statistics(), &b = back.statistics();
-  EXPECT_EQ(b.status(), a.status());
-  EXPECT_EQ(b.ipopt_status(), a.ipopt_status());
-  EXPECT_EQ(b.iterations(), a.iterations());
-  EXPECT_EQ(b.wall_time(), a.wall_time());
-  EXPECT_EQ(b.cpu_time(), a.cpu_time());
-  EXPECT_EQ(b.objective(), a.objective());
-  EXPECT_EQ(b.constraint_violation(), a.constraint_violation());
-  EXPECT_EQ(b.function_evaluation_time(), a.function_evaluation_time());
-  EXPECT_EQ(b.solver_time(), a.solver_time());
-  EXPECT_EQ(b.linear_solver_time(), a.linear_solver_time());
-  EXPECT_EQ(b.dynamic_consistency(), a.dynamic_consistency());
+  // Every statistic crosses the wire but the Hessian mode's name (the request carries the mode).
+  google::protobuf::util::MessageDifferencer same;
+  same.IgnoreField(plan::SolveStatistics::descriptor()->FindFieldByName("hessian"));
+  std::string difference;
+  same.ReportDifferencesToString(&difference);
+  EXPECT_TRUE(same.Compare(plan.statistics(), back.statistics())) << difference;
   ASSERT_EQ(back.knots_size(), plan.knots_size());
   for (int k = 0; k < plan.knots_size(); ++k) {
     for (int j = 0; j < plan.knots(k).q_size(); ++j) EXPECT_EQ(back.knots(k).q(j), plan.knots(k).q(j));

@@ -103,6 +103,10 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
   // always): 25 % fewer back-solves, the same iterations.
   options->SetIntegerValue("min_refinement_steps", 0);
   options->SetNumericValue("residual_ratio_max", 1e-8);
+  options->SetNumericValue("constr_viol_tol", 1e-7);
+  options->SetNumericValue("acceptable_tol", 1e-4);
+  options->SetNumericValue("acceptable_constr_viol_tol", 1e-6);
+  options->SetNumericValue("max_cpu_time", 1e9);  // the budget is the NLP's own (setCpuBudget)
   return app;
 }
 
@@ -162,10 +166,6 @@ Ipopt::ApplicationReturnStatus Planner::solve(Solver& solver, const PlanningProb
   options->SetStringValue("hessian_approximation",
                           problem.hessian == HessianMode::kLimitedMemory ? "limited-memory" : "exact");
   options->SetNumericValue("tol", problem.tolerance);
-  options->SetNumericValue("constr_viol_tol", 1e-7);
-  options->SetNumericValue("acceptable_tol", 1e-4);
-  options->SetNumericValue("acceptable_constr_viol_tol", 1e-6);
-  options->SetNumericValue("max_cpu_time", 1e9);  // the budget is the NLP's own (setCpuBudget)
   options->SetIntegerValue("max_iter", problem.max_iterations);
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   try {
