@@ -7,10 +7,29 @@ add_library(momentum_solver
   src/algorithms/centroidal.cpp
   src/algorithms/dynamics.cpp
   src/nlp/knot_evaluator.cpp
-  src/nlp/costs.cpp
-  src/nlp/constraints.cpp
   src/nlp/scaling.cpp
-  src/nlp/trajectory_nlp.cpp
+  src/nlp/cost_term.cpp
+  src/nlp/cost_terms.cpp
+  src/nlp/cost_sum.cpp
+  src/nlp/costs/end_effector_position.cpp
+  src/nlp/costs/end_effector_orientation.cpp
+  src/nlp/costs/base_position.cpp
+  src/nlp/costs/momentum_rate.cpp
+  src/nlp/costs/com_over_contact.cpp
+  src/nlp/costs/joint_acceleration.cpp
+  src/nlp/constraint_term.cpp
+  src/nlp/constraint_set.cpp
+  src/nlp/constraints/com_dynamics.cpp
+  src/nlp/constraints/centroidal_dynamics.cpp
+  src/nlp/constraints/linear_momentum.cpp
+  src/nlp/constraints/angular_momentum.cpp
+  src/nlp/constraints/com_position.cpp
+  src/nlp/constraints/friction_cone.cpp
+  src/nlp/constraints/backward_euler.cpp
+  src/nlp/constraints/com_trapezoid.cpp
+  src/nlp/lagrangian_hessian.cpp
+  src/nlp/trajectory_problem.cpp
+  src/nlp/ipopt_adapter.cpp
   src/planner/task_validation.cpp
   src/planner/plan_report.cpp
   src/planner/planner.cpp

@@ -123,7 +123,7 @@ void checkWarmReplan(Planner& planner, const std::string& name, int max_iteratio
     EXPECT_LE(warm.goal_errors().base_position_error(), 0.01);
   }
   // Regression bounds (iteration counts do not vary from run to run). Without the predictor Hessian
-  // (TrajectoryNlp::predictor_cost_) reach_single takes 6.
+  // (IpoptAdapter::predictor_cost_) reach_single takes 6.
   EXPECT_LE(warm.statistics().iterations(), max_iterations);
   expectNoWorseThanCold(task, warm);
 }

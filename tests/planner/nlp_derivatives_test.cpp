@@ -7,7 +7,7 @@
 #include <random>
 
 #include "momentum/common/text_proto.hpp"
-#include "momentum/nlp/trajectory_nlp.hpp"
+#include "momentum/nlp/ipopt_adapter.hpp"
 #include "momentum/planner/task_validation.hpp"
 #include "support/random_state.hpp"
 
@@ -21,7 +21,7 @@ struct Fixture {
     task.set_knots(3);
     problem = std::get<PlanningProblem>(validateTask(test::ballbot(), task));
     problem.hessian = mode;
-    nlp = new TrajectoryNlp(test::ballbot(), problem.intervals, 2);
+    nlp = new IpoptAdapter(test::ballbot(), problem.intervals, 2);
     nlp->setProblem(problem);
     nlp->setColdStart();
     Ipopt::TNLP::IndexStyleEnum style;
@@ -50,7 +50,7 @@ struct Fixture {
   }
 
   PlanningProblem problem;
-  Ipopt::SmartPtr<TrajectoryNlp> nlp;
+  Ipopt::SmartPtr<IpoptAdapter> nlp;
   Ipopt::Index n = 0, m = 0, nnz_jac = 0, nnz_h = 0;
   std::vector<double> x, lambda;
 };

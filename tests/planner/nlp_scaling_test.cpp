@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "momentum/common/text_proto.hpp"
+#include "momentum/nlp/ipopt_adapter.hpp"
 #include "momentum/nlp/scaling.hpp"
-#include "momentum/nlp/trajectory_nlp.hpp"
 #include "momentum/planner/planner.hpp"
 #include "momentum/planner/task_validation.hpp"
 #include "support/random_state.hpp"
@@ -22,7 +22,7 @@ struct RowSpread {
 };
 
 // Each row's largest |∂g_i/∂x_j| · s_g,i / s_x,j at x.
-RowSpread rowSpread(TrajectoryNlp& nlp, const std::vector<double>& x, bool scaled) {
+RowSpread rowSpread(IpoptAdapter& nlp, const std::vector<double>& x, bool scaled) {
   Ipopt::Index n = 0, m = 0, nnz = 0, nnz_h = 0;
   Ipopt::TNLP::IndexStyleEnum style;
   nlp.get_nlp_info(n, m, nnz, nnz_h, style);
@@ -63,7 +63,7 @@ TEST_P(NlpScaling, RowsAreOfOrderOneAtTheStartAndAtTheSolution) {
   const plan::Plan plan = planner.plan(problem);
   ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();
 
-  Ipopt::SmartPtr<TrajectoryNlp> nlp = new TrajectoryNlp(test::ballbot(), problem.intervals, 1);
+  Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(test::ballbot(), problem.intervals, 1);
   nlp->setProblem(problem);
   nlp->setColdStart();
   std::vector<double> start(static_cast<size_t>(nlp->layout().size()));

@@ -12,7 +12,7 @@
 #include "momentum/common/text_proto.hpp"
 #include "momentum/controller/controller_config.hpp"
 #include "momentum/controller/tracking_controller.hpp"
-#include "momentum/nlp/trajectory_nlp.hpp"
+#include "momentum/nlp/ipopt_adapter.hpp"
 #include "momentum/planner/task_validation.hpp"
 #include "support/random_state.hpp"
 
@@ -82,7 +82,7 @@ TEST(NoAllocation, IpoptCallbacksOnANewIterate) {
   task::Task task;
   readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/reach_double.pbtxt", &task);
   const auto problem = std::get<PlanningProblem>(validateTask(model, task));
-  Ipopt::SmartPtr<TrajectoryNlp> nlp = new TrajectoryNlp(model, problem.intervals, 2);
+  Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(model, problem.intervals, 2);
   nlp->setProblem(problem);
   nlp->setColdStart();
   Ipopt::Index n = 0, m = 0, nnz_jac = 0, nnz_h = 0;

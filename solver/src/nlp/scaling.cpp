@@ -13,18 +13,20 @@ TypicalMagnitudes::TypicalMagnitudes(const Model& model)
       angular_momentum_rate(10.0),
       contact_torque(10.0) {}
 
-void variableScaling(const TypicalMagnitudes& typical, const VariableLayout& layout, double* x_scaling) {
-  std::fill(x_scaling, x_scaling + layout.size(), 1.0);
-  for (int k = 0; k < layout.knots(); ++k) {
-    for (int j = 0; j < 3; ++j) {
-      x_scaling[layout.force(k) + j] = 1.0 / typical.force;
-      x_scaling[layout.momentum(k) + j] = 1.0 / typical.linear_momentum;
-      x_scaling[layout.momentum(k) + 3 + j] = 1.0 / typical.angular_momentum;
-      x_scaling[layout.momentumRate(k) + j] = 1.0 / typical.linear_momentum_rate;
-      x_scaling[layout.momentumRate(k) + 3 + j] = 1.0 / typical.angular_momentum_rate;
-    }
-    x_scaling[layout.torqueZ(k)] = 1.0 / typical.contact_torque;
+void knotVariableScaling(const TypicalMagnitudes& typical, const VariableLayout& layout, double* s) {
+  std::fill(s, s + layout.perKnot(), 1.0);
+  for (int j = 0; j < 3; ++j) {
+    s[layout.force(0) + j] = 1.0 / typical.force;
+    s[layout.momentum(0) + j] = 1.0 / typical.linear_momentum;
+    s[layout.momentum(0) + 3 + j] = 1.0 / typical.angular_momentum;
+    s[layout.momentumRate(0) + j] = 1.0 / typical.linear_momentum_rate;
+    s[layout.momentumRate(0) + 3 + j] = 1.0 / typical.angular_momentum_rate;
   }
+  s[layout.torqueZ(0)] = 1.0 / typical.contact_torque;
+}
+
+void variableScaling(const TypicalMagnitudes& typical, const VariableLayout& layout, double* x_scaling) {
+  for (int k = 0; k < layout.knots(); ++k) knotVariableScaling(typical, layout, x_scaling + layout.knot(k));
 }
 
 double objectiveScaling(const double* gradient, const double* x_scaling, int n) {

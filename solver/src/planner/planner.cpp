@@ -186,7 +186,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpuSeconds();
   if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots()) {
-    nlp_ = new TrajectoryNlp(model_, problem.intervals, threads_);
+    nlp_ = new IpoptAdapter(model_, problem.intervals, threads_);
     warm_.clear();
     cold_.solved_nlp = replan_.solved_nlp = false;
   }

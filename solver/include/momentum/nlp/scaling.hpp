@@ -20,6 +20,8 @@ struct TypicalMagnitudes {
 
 // Ipopt's x_scaling: 1 / typical size per variable (1 for angles, lengths and their rates).
 void variableScaling(const TypicalMagnitudes& typical, const VariableLayout& layout, double* x_scaling);
+// The same for the variables of one knot (VariableLayout::perKnot() entries).
+void knotVariableScaling(const TypicalMagnitudes& typical, const VariableLayout& layout, double* knot_scaling);
 
 // The objective's scaling by Ipopt's gradient-based rule (largest scaled gradient entry at most
 // 300; Ipopt's default is 100), on the variable-scaled gradient at the given point.

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "momentum/model/model.hpp"
-#include "momentum/nlp/trajectory_nlp.hpp"
+#include "momentum/nlp/ipopt_adapter.hpp"
 #include "momentum/plan.pb.h"
 #include "momentum/task.pb.h"
 
@@ -55,7 +55,7 @@ class Planner {
   int threads_;
   Solver cold_;    // adaptive μ from 0.1
   Solver replan_;  // monotone μ at 1e-8, from a previous solution
-  Ipopt::SmartPtr<TrajectoryNlp> nlp_;
+  Ipopt::SmartPtr<IpoptAdapter> nlp_;
   std::vector<WarmStart> warm_;
   static constexpr size_t kWarmFamilies = 4;
 };

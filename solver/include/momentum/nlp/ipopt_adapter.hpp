@@ -1,18 +1,17 @@
 #pragma once
-// The trajectory optimization as an Ipopt TNLP: variables (variable_layout.hpp), cost (costs.hpp)
-// and constraints (constraints.hpp), with the structure of every derivative fixed per horizon so
-// that one instance is re-solved warm for task after task.
+// Ipopt's view of a TrajectoryProblem (Crocoddyl's Ipopt interface adapts a shooting problem the
+// same way): it knows no cost or constraint term, only the problem's vectors and sparse matrices.
+// It also holds what belongs to one solve run: the starting point (cold, or a previous solution
+// with its multipliers), the predictor Hessian's turn, the CPU budget, cancel and progress, the
+// evaluation time, and the solution Ipopt hands back.
 #include <IpTNLP.hpp>
 
 #include <atomic>
-#include <chrono>
 #include <ctime>
 #include <vector>
 
-#include "momentum/nlp/constraints.hpp"
-#include "momentum/nlp/costs.hpp"
-#include "momentum/nlp/knot_evaluator.hpp"
 #include "momentum/nlp/solve_progress.hpp"
+#include "momentum/nlp/trajectory_problem.hpp"
 
 namespace momentum {
 
@@ -23,18 +22,25 @@ struct NlpSolution {
   bool valid = false;
 };
 
-class TrajectoryNlp : public Ipopt::TNLP {
+class IpoptAdapter : public Ipopt::TNLP {
  public:
-  TrajectoryNlp(const Model& model, int intervals, int threads);
+  IpoptAdapter(const Model& model, int intervals, int threads);
 
+  TrajectoryProblem& problem() { return problem_; }
+  const TrajectoryProblem& problem() const { return problem_; }
+  const VariableLayout& layout() const { return problem_.layout(); }
   // Sets goals, weights, dt and the initial state; the horizon must match.
-  void setProblem(const PlanningProblem& problem);
+  void setProblem(const PlanningProblem& problem) { problem_.setProblem(problem); }
   // The starting point of the next solve: cold (the initial state held still), or a previous
   // solution of `solved` with its multipliers, knot for knot. Not shifted in time when the initial
   // state has moved along that solution: on the paper's experiments re-planned 0.1–3 s along,
   // unshifted starts took fewer iterations in 14 of 21 cases and base_goal shifted 2–3.3× as many
   // (the horizon keeps its length, so the new plan arrives at its end, as the old one did). Then
-  // the starting point is a KKT point of `solved`, and the predictor Hessian applies to any change.
+  // the starting point is a KKT point of `solved`, and the predictor Hessian applies to any change:
+  // a warm solve's first Hessian is the one of the problem its starting point solved. There it is
+  // positive definite on the constraints' null space (a strict local minimum), while the new goals'
+  // own makes the KKT matrix's inertia wrong even for a 1 cm goal move; with it, the first step is
+  // the first-order (tangent) predictor of the solution's change, taken without regularization.
   // Call after setProblem.
   void setColdStart();
   void setWarmStart(const NlpSolution& previous, const PlanningProblem& solved);
@@ -47,8 +53,6 @@ class TrajectoryNlp : public Ipopt::TNLP {
   bool ranOutOfTime() const { return out_of_time_; }
 
   const NlpSolution& solution() const { return solution_; }
-  const VariableLayout& layout() const { return layout_; }
-  const PlanningProblem& problem() const { return problem_; }
   double evaluationSeconds() const { return evaluation_seconds_; }
   int iterations() const { return iterations_; }
   double constraintViolation() const { return violation_; }
@@ -86,58 +90,9 @@ class TrajectoryNlp : public Ipopt::TNLP {
 
  private:
   void update(const double* x, bool new_x);
-  void buildHessianPattern();
-  // What one thread needs to difference the kinematic gradient.
-  struct HessianWorkspace {
-    explicit HessianWorkspace(const Model& model);
-    KnotKinematics kinematics;
-    VectorX q;
-    std::vector<double> plus, at_x;             // the kinematic gradient at q + h e_j and at q
-    MatrixX hessian;                            // 2 nq × nq: rows (q, q̇), columns q
-    std::vector<Residual> residuals;            // a copy of cost_'s
-    std::vector<Residual> predictor_residuals;  // a copy of predictor_cost_'s
-  };
-  // The initial state held still over the horizon, the contact carrying the weight (the cold start).
-  void heldStill(double* x) const;
-  // Hessian blocks of knots [begin, end) (the thread's part of eval_h).
-  void hessianBlocks(int begin, int end, int thread);
-  // Second derivatives of the kinematic terms of knot k's Lagrangian, added to its Hessian block.
-  void addKinematicHessian(int k, HessianWorkspace& work, double* block);
-  void kinematicGradient(int k, const KnotKinematics& kk, HessianWorkspace& work, double* grad);
-  std::vector<Residual>& hessianResiduals(HessianWorkspace& work) const {
-    return h_cost_ == &cost_ ? work.residuals : work.predictor_residuals;
-  }
-  int hessianSlot(int local_i, int local_j) const {
-    return hessian_slot_[static_cast<size_t>(local_i * layout_.perKnot() + local_j)];
-  }
 
-  const Model& model_;
-  VariableLayout layout_;
-  PlanningProblem problem_;
-  KnotEvaluator evaluator_;
-  TrajectoryCost cost_;
-  // A warm solve's first Hessian is the one of the problem its starting point solved: there that
-  // Hessian is positive definite on the constraints' null space (a strict local minimum), while the
-  // new goals' own makes the KKT matrix's inertia wrong even for a 1 cm goal move. With it, the
-  // first step is the first-order (tangent) predictor of the solution's change with the goals,
-  // taken without regularization.
-  TrajectoryCost predictor_cost_;
+  TrajectoryProblem problem_;
   bool predictor_pending_ = false;
-  const TrajectoryCost* h_cost_ = &cost_;  // the cost the eval_h in progress differentiates
-  TrajectoryConstraints constraints_;
-
-  std::vector<int> hessian_slot_;                 // local (i, j), i >= j → slot within a knot's block, or −1
-  std::vector<int> hessian_rows_, hessian_cols_;  // local
-  int hessian_per_knot_ = 0;
-
-  std::vector<HessianWorkspace> hessian_work_;  // one per thread
-  // The arguments of the eval_h call in progress, read by both threads.
-  const double* h_x_ = nullptr;
-  const double* h_lambda_ = nullptr;
-  double h_obj_factor_ = 0.0;
-  double* h_values_ = nullptr;
-  TypicalMagnitudes typical_;
-  std::vector<double> scaling_x_, scaling_gradient_;  // where the objective's scaling is measured
   std::vector<double> start_x_, start_z_lower_, start_z_upper_, start_lambda_;
   bool start_has_multipliers_ = false;
   NlpSolution solution_;

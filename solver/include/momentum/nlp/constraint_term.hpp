@@ -1,0 +1,54 @@
+#pragma once
+// One constraint of the trajectory optimization (paper eq. 9-17, the friction cone), owning one
+// block of rows at every knot or on every interval (TOWR's constraint classes). Terms are shared
+// read-only by every thread; what they compute goes straight into the caller's arrays.
+#include "momentum/nlp/entry_sink.hpp"
+#include "momentum/nlp/problem.hpp"
+#include "momentum/nlp/row_layout.hpp"
+#include "momentum/nlp/scaling.hpp"
+#include "momentum/nlp/term_context.hpp"
+
+namespace momentum {
+
+class ConstraintTerm {
+ public:
+  virtual ~ConstraintTerm() = default;
+  ConstraintTerm() = default;
+  ConstraintTerm(const ConstraintTerm&) = delete;
+  ConstraintTerm& operator=(const ConstraintTerm&) = delete;
+
+  virtual const char* name() const = 0;
+  virtual int rows() const = 0;  // per knot, or per interval
+  // One block per interval k = 1..N (coupling knots k − 1 and k) instead of per knot.
+  virtual bool perInterval() const { return false; }
+  virtual void setProblem(const PlanningProblem&) {}
+
+  // Bounds of the term's rows; equalities (0, 0) unless overridden.
+  virtual void bounds(double* lower, double* upper) const;
+  // Ipopt's g_scaling of the term's rows: 1 / the typical size of their terms; 1 unless overridden.
+  virtual void rowScaling(const TypicalMagnitudes& typical, double* scaling) const;
+
+  // The rows at knot (or interval) k, written to g[0 .. rows()).
+  virtual void calc(const TermContext& c, int k, double* g) const = 0;
+  // Their Jacobian: emit(row within the term, global column, value), the same entries in the same
+  // order at every iterate.
+  virtual void calcDiff(const TermContext& c, int k, EntrySink emit) const = 0;
+
+  // λ-weighted second derivatives of the rows' part that is nonlinear in the variables alone,
+  // through add(global_i, global_j, value), i >= j; `lambda` holds this term's rows at k.
+  virtual void addHessian(const TermContext&, int, const double* /*lambda*/, EntrySink) const {}
+
+  // Rows through the kinematic model (com(q), A(q) q̇): Σ_i λ_i ∇g_i over knot k's (q, q̇), at
+  // kinematics `kk`, added to grad[0 .. 2 nq). It must be linear in q̇ (the exact Hessian differences
+  // it along q only).
+  virtual bool kinematic() const { return false; }
+  virtual void addKinematicGradient(const KnotKinematics&, const double* /*lambda*/, double* /*grad*/) const {}
+
+  const RowBlock& block() const { return block_; }
+  void setBlock(const RowBlock& block) { block_ = block; }
+
+ private:
+  RowBlock block_;
+};
+
+}  // namespace momentum

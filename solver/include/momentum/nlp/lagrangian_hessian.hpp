@@ -1,0 +1,69 @@
+#pragma once
+// The Hessian of the Lagrangian σ f + λᵀ g, block diagonal by knot (every row that couples two
+// knots is linear). Its sparsity is collected from the terms: every entry any cost term (with
+// every term a task can have) and constraint term can write, plus the (q, q) and (q̇, q) blocks the
+// kinematic curvature fills. A write outside it is refused and counted, never put in another slot.
+//
+// Modes (problem.hpp): kExact differences the analytic gradient of the kinematic terms (costs and
+// constraints through com(q), A(q) q̇ and the end-effector poses) along q, forward from the knot's
+// kinematics at x, and adds the rest analytically; kGaussNewton leaves the kinematic curvature out.
+#include <vector>
+
+#include "momentum/nlp/constraint_set.hpp"
+#include "momentum/nlp/cost_sum.hpp"
+
+namespace momentum {
+
+class LagrangianHessian {
+ public:
+  LagrangianHessian(const Model& model, const VariableLayout& layout, const ConstraintSet& constraints,
+                    KnotEvaluator& eval);
+
+  int nonZeros() const { return per_knot_ * layout_.knots(); }
+  void structure(int* rows, int* cols) const;
+  // The per-thread data of `cost` (call when its terms change).
+  void setCost(const CostSum& cost, bool predictor);
+  // σ ∇²f + Σ λ_i ∇²g_i at x (the knots' kinematics already evaluated at x), with f = `cost` (the
+  // problem's own, or the predictor's). lambda = nullptr: the cost alone. False if a term wrote an
+  // entry outside the sparsity (the values are then incomplete).
+  bool values(const double* x, double sigma, const double* lambda, const CostSum& cost, bool predictor,
+              HessianMode mode, double* values);
+  // Slot within a knot's block of local entry (i, j), i >= j, or -1 outside the sparsity.
+  int slot(int i, int j) const { return slot_[static_cast<size_t>(i * layout_.perKnot() + j)]; }
+
+ private:
+  struct Workspace {
+    explicit Workspace(const Model& model);
+    KnotKinematics kinematics;
+    VectorX q;
+    std::vector<double> plus, at_x;  // the kinematic gradient over (q, q̇) at q + h e_j and at q
+    MatrixX hessian;                 // 2 nq × nq: rows (q, q̇), columns q
+    CostSum::Data cost, predictor;   // the two costs' term data
+    int outside = 0;                 // entries refused in this eval_h
+  };
+  void add(int i, int j);
+  void blocks(int begin, int end, int thread);
+  void kinematicGradient(int k, const KnotKinematics& kk, Workspace& work, double* grad) const;
+  void addKinematicHessian(int k, Workspace& work, double* block) const;
+  CostSum::Data& costData(Workspace& work) const { return predictor_ ? work.predictor : work.cost; }
+
+  const Model& model_;
+  const VariableLayout& layout_;
+  const ConstraintSet& constraints_;
+  KnotEvaluator& eval_;
+  std::vector<int> slot_;         // local (i, j), i >= j → slot within a knot's block, or −1
+  std::vector<int> rows_, cols_;  // local, per slot
+  int per_knot_ = 0;
+  std::vector<Workspace> work_;  // one per thread
+
+  // The arguments of the values() call in progress, read by both threads.
+  const double* x_ = nullptr;
+  const double* lambda_ = nullptr;
+  double sigma_ = 0.0;
+  const CostSum* cost_ = nullptr;
+  bool predictor_ = false;
+  HessianMode mode_ = HessianMode::kExact;
+  double* values_ = nullptr;
+};
+
+}  // namespace momentum

@@ -1,0 +1,145 @@
+#include "momentum/nlp/lagrangian_hessian.hpp"
+
+#include <algorithm>
+
+#include "momentum/nlp/cost_terms.hpp"
+
+namespace momentum {
+
+LagrangianHessian::Workspace::Workspace(const Model& model)
+    : kinematics(model),
+      q(VectorX::Zero(model.nq())),
+      plus(static_cast<size_t>(2 * model.nq()), 0.0),
+      at_x(static_cast<size_t>(2 * model.nq()), 0.0),
+      hessian(MatrixX::Zero(2 * model.nq(), model.nq())) {}
+
+LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& layout, const ConstraintSet& constraints,
+                                     KnotEvaluator& eval)
+    : model_(model), layout_(layout), constraints_(constraints), eval_(eval), work_(2, Workspace(model)) {
+  const int n = layout.perKnot();
+  slot_.assign(static_cast<size_t>(n * n), -1);
+  // The kinematic curvature: (q, q) and (q̇, q), where the kinematic gradients live.
+  const int q = layout.q(0), qd = layout.qd(0);
+  for (int i = 0; i < layout.nq(); ++i) {
+    for (int j = 0; j <= i; ++j) add(q + i, q + j);
+    for (int j = 0; j < layout.nq(); ++j) add(qd + i, q + j);
+  }
+  // Every cost term's Gauss-Newton entries, and the constraint terms' own curvature, collected
+  // from the terms at knot 0 (the same entries at every knot).
+  CostSum every(layout);
+  every.setTerms(makeEveryCostTerm(model, layout), 1.0);
+  CostSum::Data data = every.createData();
+  const std::vector<double> x(static_cast<size_t>(layout.size()), 0.0);
+  const std::vector<double> lambda(static_cast<size_t>(constraints.rows().knotRows()), 1.0);
+  every.addGaussNewton(x.data(), eval, 0, 1.0, true, data, [&](int i, int j, double) { add(i, j); });
+  const TermContext c{model, layout, x.data(), eval};
+  for (const auto& term : constraints.terms()) {
+    if (term->perInterval()) continue;  // linear: no curvature
+    term->addHessian(c, 0, lambda.data() + term->block().offset, [&](int i, int j, double) { add(i, j); });
+  }
+}
+
+void LagrangianHessian::add(int i, int j) {
+  if (i < j) std::swap(i, j);
+  int& s = slot_[static_cast<size_t>(i * layout_.perKnot() + j)];
+  if (s < 0) {
+    s = per_knot_++;
+    rows_.push_back(i);
+    cols_.push_back(j);
+  }
+}
+
+void LagrangianHessian::structure(int* rows, int* cols) const {
+  for (int k = 0; k < layout_.knots(); ++k) {
+    const int base = layout_.knot(k);
+    for (int s = 0; s < per_knot_; ++s) {
+      rows[k * per_knot_ + s] = base + rows_[static_cast<size_t>(s)];
+      cols[k * per_knot_ + s] = base + cols_[static_cast<size_t>(s)];
+    }
+  }
+}
+
+void LagrangianHessian::setCost(const CostSum& cost, bool predictor) {
+  for (auto& work : work_) (predictor ? work.predictor : work.cost) = cost.createData();
+}
+
+bool LagrangianHessian::values(const double* x, double sigma, const double* lambda, const CostSum& cost, bool predictor,
+                               HessianMode mode, double* values) {
+  x_ = x;
+  lambda_ = lambda;
+  sigma_ = sigma;
+  cost_ = &cost;
+  predictor_ = predictor;
+  mode_ = mode;
+  values_ = values;
+  for (auto& work : work_) work.outside = 0;
+  eval_.parallelFor([](void* self, int begin, int end,
+                       int thread) { static_cast<LagrangianHessian*>(self)->blocks(begin, end, thread); },
+                    this);
+  return work_[0].outside == 0 && work_[1].outside == 0;
+}
+
+void LagrangianHessian::blocks(int begin, int end, int thread) {
+  const bool exact = mode_ == HessianMode::kExact;
+  Workspace& work = work_[static_cast<size_t>(thread)];
+  for (int k = begin; k < end; ++k) {
+    double* block = values_ + k * per_knot_;
+    std::fill(block, block + per_knot_, 0.0);
+    const int base = layout_.knot(k);
+    auto add_local = [&](int i, int j, double v) {
+      const int s = i >= 0 && j >= 0 && i < layout_.perKnot() && j < layout_.perKnot() ? slot(i, j) : -1;
+      if (s < 0) {
+        ++work.outside;
+        return;
+      }
+      block[s] += v;
+    };
+    cost_->addGaussNewton(x_, eval_, k, sigma_, !exact, costData(work), add_local);
+    if (lambda_ == nullptr) continue;
+    if (exact) addKinematicHessian(k, work, block);
+    const TermContext c{model_, layout_, x_, eval_};
+    for (const auto& term : constraints_.terms()) {
+      if (term->perInterval()) continue;
+      term->addHessian(c, k, lambda_ + constraints_.rows().row(term->block(), k),
+                       [&](int i, int j, double v) { add_local(std::max(i, j) - base, std::min(i, j) - base, v); });
+    }
+  }
+}
+
+void LagrangianHessian::kinematicGradient(int k, const KnotKinematics& kk, Workspace& work, double* grad) const {
+  // ∇ over (q, q̇) of the kinematic constraint rows' λᵀ g and of σ · the kinematic cost terms.
+  std::fill(grad, grad + 2 * layout_.nq(), 0.0);
+  for (const auto& term : constraints_.terms()) {
+    if (term->kinematic()) term->addKinematicGradient(kk, lambda_ + constraints_.rows().row(term->block(), k), grad);
+  }
+  cost_->addKinematicGradient(x_, kk, k, sigma_, costData(work), grad);
+}
+
+void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* block) const {
+  // Forward differences along each q_j of the analytic gradient, from the knot's kinematics at x
+  // (already evaluated): half the kinematics evaluations of central differences, the same
+  // iteration counts on the paper's experiments. The gradient is linear in q̇, so the q̇-q̇ block is
+  // zero and one sweep over q gives the q-q and q̇-q blocks.
+  const int nq = layout_.nq();
+  constexpr double kStep = 1e-7;  // about √ε for joint angles of order one
+  const Eigen::Map<const VectorX> qd(x_ + layout_.qd(k), nq);
+  work.q = Eigen::Map<const VectorX>(x_ + layout_.q(k), nq);
+  kinematicGradient(k, eval_.knot(k), work, work.at_x.data());
+  for (int j = 0; j < nq; ++j) {
+    const double q0 = work.q[j];
+    work.q[j] = q0 + kStep;
+    evaluateKnotKinematics(model_, work.q, qd, work.kinematics);
+    kinematicGradient(k, work.kinematics, work, work.plus.data());
+    work.q[j] = q0;
+    for (int i = 0; i < 2 * nq; ++i) {
+      work.hessian(i, j) = (work.plus[static_cast<size_t>(i)] - work.at_x[static_cast<size_t>(i)]) / kStep;
+    }
+  }
+  const int q = layout_.q(0), qdot = layout_.qd(0);
+  for (int i = 0; i < nq; ++i) {
+    for (int j = 0; j <= i; ++j) block[slot(q + i, q + j)] += 0.5 * (work.hessian(i, j) + work.hessian(j, i));
+    for (int j = 0; j < nq; ++j) block[slot(qdot + i, q + j)] += work.hessian(nq + i, j);
+  }
+}
+
+}  // namespace momentum
