@@ -13,6 +13,6 @@ add_library(momentum_proto STATIC ${MOMENTUM_PROTOS})
 protobuf_generate(TARGET momentum_proto LANGUAGE cpp
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
-target_include_directories(momentum_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(momentum_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(momentum_proto PUBLIC protobuf::libprotobuf)
 set_target_properties(momentum_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -15,6 +15,7 @@
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/plan.pb.h"
+#include "momentum/planner/task_validation.hpp"
 #include "momentum/tracking_log.pb.h"
 #include "report_scene.hpp"
 
@@ -99,7 +100,7 @@ std::string reportData(const Model& model, const std::string& urdf_xml, const pl
   for (int k = 0; k < plan.knots_size(); ++k)
     q.push_back(toVector(plan.knots(k).q(), n, "knot " + std::to_string(k) + " q"));
   const auto& knots = plan.knots();
-  const double mu = plan.task().friction_coefficient() > 0.0 ? plan.task().friction_coefficient() : 0.8;
+  const double mu = applyTaskDefaults(plan.task()).friction_coefficient();
   auto vec3 = [](Json& j, const geometry::Vec3& v) {
     j.raw("[").num(v.x()).raw(",").num(v.y()).raw(",").num(v.z()).raw("]");
   };

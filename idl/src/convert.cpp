@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "momentum/task_fields.hpp"
+
 namespace momentum::transport {
 namespace {
 
@@ -51,7 +53,7 @@ void fill(const std::vector<double>& v, Repeated* out) {
 wire::TaskSpec_ toWire(const task::Task& task) {
   wire::TaskSpec_ s;
   s.name(task.name());
-  s.knots(task.knots());
+  s.intervals(task::horizonIntervals(task));
   s.dt(task.dt());
   s.q0(toVector(task.initial_state().q()));
   s.qd0(toVector(task.initial_state().qd()));
@@ -88,7 +90,7 @@ wire::TaskSpec_ toWire(const task::Task& task) {
 task::Task fromWire(const wire::TaskSpec_& s) {
   task::Task t;
   t.set_name(s.name());
-  t.set_knots(s.knots());
+  t.set_intervals(s.intervals());
   t.set_dt(s.dt());
   fill(s.q0(), t.mutable_initial_state()->mutable_q());
   fill(s.qd0(), t.mutable_initial_state()->mutable_qd());

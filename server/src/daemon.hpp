@@ -17,6 +17,7 @@
 #include "job_queue.hpp"
 #include "momentum/daemon_config.pb.h"
 #include "momentum/model/model.hpp"
+#include "momentum/nlp/problem.hpp"
 #include "momentum/nlp/solve_progress.hpp"
 #include "momentum/transport/convert.hpp"
 #include "momentum/transport/dds_node.hpp"
@@ -29,7 +30,7 @@ struct DaemonOptions {
   std::string fastdds_profile;
   int workers = 2;
   int queue_limit = 16;
-  double default_time_budget = 10.0;
+  double default_time_budget = TaskDefaults::time_budget;  // for tasks that give none
   int result_cache_size = 64;
   std::string model_hash;
 };

@@ -26,7 +26,7 @@ add_test(NAME cli.plan_malformed_task COMMAND ${cli} plan ${CMAKE_CURRENT_BINARY
 set_tests_properties(cli.plan_malformed_task PROPERTIES PASS_REGULAR_EXPRESSION "bad_syntax.pbtxt:2:")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_horizon.pbtxt "name: \"x\"\nknots: 1\ndt: 0.1\n")
 add_test(NAME cli.plan_invalid_horizon COMMAND ${cli} plan ${CMAKE_CURRENT_BINARY_DIR}/bad_horizon.pbtxt)
-set_tests_properties(cli.plan_invalid_horizon PROPERTIES PASS_REGULAR_EXPRESSION "INVALID_REQUEST \\(knots must be in \\[2, 1000\\], got 1\\)")
+set_tests_properties(cli.plan_invalid_horizon PROPERTIES PASS_REGULAR_EXPRESSION "INVALID_REQUEST \\(intervals must be in \\[2, 1000\\], got 1\\)")
 add_test(NAME cli.plan_invalid_exit COMMAND ${cli} plan ${CMAKE_CURRENT_BINARY_DIR}/bad_horizon.pbtxt)
 set_tests_properties(cli.plan_invalid_exit PROPERTIES WILL_FAIL ON)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_goal.json "{\"name\": \"x\", \"knots\": 40, \"dt\": 0.1, \"end_effectors\": [{\"name\": \"tail\"}]}")

@@ -30,7 +30,7 @@ check "executed and balanced, within 3 cm of the plan" "$work/summaries.out" \
 # 2. From where the robot is now: back to the neutral arms with the ball 0.3 m further on.
 cat > "$work/from_robot.pbtxt" <<TASK
 name: "from_robot"
-knots: 40
+intervals: 40
 dt: 0.1
 initial_state { from_robot: true }
 base { x: 0.3 y: 0.5 weight_x: 100 weight_y: 100 }

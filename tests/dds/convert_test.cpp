@@ -6,6 +6,7 @@
 #include "momentum/common/text_proto.hpp"
 #include "momentum/planner/planner.hpp"
 #include "momentum/transport/convert.hpp"
+#include "support/fill_every_field.hpp"
 #include "support/random_state.hpp"
 
 namespace momentum {
@@ -14,7 +15,7 @@ namespace {
 TEST(PlanOverTheWire, StatisticsKnotsAndGoalErrorsRoundTrip) {
   task::Task task;
   readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/base_goal.pbtxt", &task);
-  task.set_knots(8);
+  task.set_intervals(8);
   Planner planner(test::ballbot(), 1);
   const plan::Plan plan = planner.plan(task);
   ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();
@@ -32,6 +33,40 @@ TEST(PlanOverTheWire, StatisticsKnotsAndGoalErrorsRoundTrip) {
     for (int j = 0; j < plan.knots(k).q_size(); ++j) EXPECT_EQ(back.knots(k).q(j), plan.knots(k).q(j));
   }
   EXPECT_EQ(back.goal_errors().base_position_error(), plan.goal_errors().base_position_error());
+}
+
+std::string differences(const google::protobuf::Message& a, const google::protobuf::Message& b,
+                        const std::set<std::string>& ignored = {}) {
+  google::protobuf::util::MessageDifferencer same;
+  for (const auto& name : ignored) {
+    same.IgnoreField(google::protobuf::DescriptorPool::generated_pool()->FindFieldByName(name));
+  }
+  std::string out;
+  same.ReportDifferencesToString(&out);
+  return same.Compare(a, b) ? "" : out;
+}
+
+// Every field of the task crosses the wire, found by reflection: a new field of task.proto that
+// convert.cpp leaves out fails here.
+TEST(TaskOverTheWire, EveryFieldRoundTrips) {
+  task::Task task;
+  test::fillEveryField(&task);
+  task.mutable_solver()->set_hessian(task::SolverOptions::EXACT);
+  const task::Task back = transport::fromWire(transport::toWire(task));
+  EXPECT_EQ(differences(task, back), "");
+}
+
+// Every field of a plan crosses the wire but those that do not travel on purpose (named here).
+TEST(PlanOverTheWire, EveryFieldRoundTrips) {
+  const std::set<std::string> not_on_the_wire = {
+      "momentum.plan.Plan.task",                // the client holds the task it sent
+      "momentum.plan.SolveStatistics.hessian",  // the request carries the mode
+  };
+  plan::Plan plan;
+  test::fillEveryField(&plan, not_on_the_wire);
+  plan.mutable_statistics()->set_status(plan::OK);
+  const plan::Plan back = transport::fromWire(transport::toWire(plan));
+  EXPECT_EQ(differences(plan, back), "");
 }
 
 }  // namespace

@@ -42,10 +42,10 @@ check "plan published as a ROS 2 JointTrajectory" "$work/trajectory.out" \
   "^joint_trajectory: 19 joints, 41 points, frame world, first joint ball_x, last point at 4 s 0 ns, 19 positions, 19 efforts"
 check "progress reported while it ran" "$work/reach_double.out" "^running on e2e-a: iteration"
 check "plan file has 41 knots" <(grep -c '"qdd":' "$work/base_goal.json") "^41$"
-printf 'name: "bad"\nknots: 1\ndt: 0.1\n' > "$work/bad.pbtxt"
+printf 'name: "bad"\nintervals: 1\ndt: 0.1\n' > "$work/bad.pbtxt"
 submit "$work/bad.pbtxt" "$work/bad.out"
-check "bad request → INVALID_REQUEST" "$work/bad.out" "^bad: INVALID_REQUEST \(knots must be in \[2, 1000\], got 1\)"
-printf 'name: "nan"\nknots: 40\ndt: 0.1\nend_effectors { name: "left" position { x: nan } }\n' > "$work/nan.pbtxt"
+check "bad request → INVALID_REQUEST" "$work/bad.out" "^bad: INVALID_REQUEST \(intervals must be in \[2, 1000\], got 1\)"
+printf 'name: "nan"\nintervals: 40\ndt: 0.1\nend_effectors { name: "left" position { x: nan } }\n' > "$work/nan.pbtxt"
 submit "$work/nan.pbtxt" "$work/nan.out"
 check "NaN goal → INVALID_REQUEST" "$work/nan.out" "INVALID_REQUEST \(end_effectors\[0\].position.x is not finite\)"
 "$probe" garbage "$domain" "$profile" > "$work/garbage.out" 2>&1

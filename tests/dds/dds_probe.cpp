@@ -97,7 +97,7 @@ int garbage(int domain, const std::string& profile) {
   request.request_id("garbage-1");
   request.client_id("dds_probe");
   request.task().name("truncated");
-  request.task().knots(40);
+  request.task().intervals(40);
   request.task().dt(0.1);
   request.task().q0(std::vector<double>(19, 0.0));
   m::PlanRequest_PubSubType typed;
@@ -142,7 +142,7 @@ int oversized(int domain, const std::string& profile) {
   big.request_id("oversized-1");
   big.client_id("dds_probe");
   big.task().name(std::string(1 << 20, 'n'));
-  big.task().knots(40);
+  big.task().intervals(40);
   big.task().dt(0.1);
   big.task().q0(std::vector<double>(400000, 0.0));
   const bool big_sent = big_writer->write(&big);
@@ -217,7 +217,7 @@ int eavesdrop(int domain, const std::string& profile, double seconds) {
   request.request_id("eavesdrop-1");
   request.client_id("eavesdrop");
   request.task().name("eavesdrop");
-  request.task().knots(40);
+  request.task().intervals(40);
   request.task().dt(0.1);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1e3));
   auto next_send = std::chrono::steady_clock::now();

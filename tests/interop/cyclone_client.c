@@ -30,7 +30,7 @@ static void fill_request(momentum_msgs_msg_dds__PlanRequest_* r) {
   r->target_daemon_id = "";
   momentum_msgs_msg_dds__TaskSpec_* t = &r->task;
   t->name = "reach_single";
-  t->knots = 40;
+  t->intervals = 40;
   t->dt = 0.1;
   memset(&goal, 0, sizeof(goal));
   goal.name = "right";

@@ -166,7 +166,7 @@ TEST_F(Experiments, OutOfTimeReturnsTheIterateAsTimeout) {
 TEST_F(Experiments, TheTimeBudgetCountsPerSolve) {
   // A long-lived planner (the daemon's) solves job after job; each gets its whole budget.
   task::Task task = loadTask("base_goal");
-  task.set_knots(5);
+  task.set_intervals(5);
   task.mutable_solver()->set_time_budget(1.0);
   for (int i = 0; i < 50; ++i) {
     task.mutable_base()->set_x(0.2 + 0.01 * i);
@@ -174,7 +174,7 @@ TEST_F(Experiments, TheTimeBudgetCountsPerSolve) {
     ASSERT_EQ(plan.statistics().status(), plan::OK) << "solve " << i << ": " << plan.statistics().message();
   }
   task.mutable_solver()->set_time_budget(0.001);
-  task.set_knots(40);
+  task.set_intervals(40);
   const plan::Plan out_of_time = planner.plan(task);
   EXPECT_EQ(out_of_time.statistics().status(), plan::TIMEOUT);
   EXPECT_NE(out_of_time.statistics().message().find("CPU-time budget"), std::string::npos);
@@ -214,7 +214,7 @@ TEST(ConcurrentPlanners, TwoThreadsPlanAtOnce) {
 
 TEST_F(Experiments, PlansRoundTripThroughJsonTextAndBinary) {
   task::Task task = loadTask("base_goal");
-  task.set_knots(10);
+  task.set_intervals(10);
   const plan::Plan plan = planner.plan(task);
   for (const std::string ext : {".json", ".pbtxt", ".pb"}) {
     const std::string path = ::testing::TempDir() + "/plan" + ext;

@@ -18,7 +18,7 @@ struct Fixture {
   explicit Fixture(const std::string& task_name, HessianMode mode) {
     task::Task task;
     readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + task_name + ".pbtxt", &task);
-    task.set_knots(3);
+    task.set_intervals(3);
     problem = std::get<PlanningProblem>(validateTask(test::ballbot(), task));
     problem.hessian = mode;
     nlp = new IpoptAdapter(test::ballbot(), problem.intervals, 2);

@@ -57,7 +57,7 @@ class NlpScaling : public ::testing::TestWithParam<const char*> {};
 TEST_P(NlpScaling, RowsAreOfOrderOneAtTheStartAndAtTheSolution) {
   task::Task task;
   readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + GetParam() + ".pbtxt", &task);
-  task.set_knots(10);
+  task.set_intervals(10);
   const PlanningProblem problem = std::get<PlanningProblem>(validateTask(test::ballbot(), task));
   Planner planner(test::ballbot(), 1);
   const plan::Plan plan = planner.plan(problem);

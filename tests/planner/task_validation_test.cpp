@@ -1,4 +1,5 @@
 // Bad tasks get INVALID_REQUEST with a reason naming the field, never a crash.
+#include <google/protobuf/text_format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,15 +70,45 @@ TEST(TaskValidation, WrongSizesAndUnknownNames) {
 
 TEST(TaskValidation, HorizonAndStep) {
   auto task = reachSingle();
-  task.set_knots(1);
-  expectInvalid(task, "knots must be in [2, 1000], got 1");
-  task.set_knots(1001);
+  task.set_intervals(1);
+  expectInvalid(task, "intervals must be in [2, 1000], got 1");
+  task.set_intervals(1001);
   expectInvalid(task, "got 1001");
   task = reachSingle();
   task.set_dt(0.0);
   expectInvalid(task, "dt must be in (0, 10]");
   task.set_dt(-0.1);
   expectInvalid(task, "dt must be in (0, 10]");
+}
+
+TEST(TaskValidation, TheDeprecatedKnotsFieldIsReadAsIntervalsWithAWarning) {
+  auto task = reachSingle();
+  task.clear_intervals();
+  ASSERT_TRUE(google::protobuf::TextFormat::MergeFromString("knots: 12", &task));  // as an old task file has it
+  const auto problem = std::get<PlanningProblem>(validateTask(test::ballbot(), task));
+  EXPECT_EQ(problem.intervals, 12);
+  ASSERT_EQ(problem.warnings.size(), 1u);
+  EXPECT_NE(problem.warnings[0].find("'knots' is deprecated"), std::string::npos) << problem.warnings[0];
+  task.set_intervals(12);  // both, the same: fine, and no warning
+  EXPECT_TRUE(std::get<PlanningProblem>(validateTask(test::ballbot(), task)).warnings.empty());
+  task.set_intervals(13);
+  expectInvalid(task, "intervals (13) and its deprecated name knots (12) disagree");
+}
+
+TEST(TaskValidation, UnsetOptionalFieldsTakeTheDefaults) {
+  task::Task task;
+  task.set_intervals(10);
+  task.set_dt(0.1);
+  const auto problem = std::get<PlanningProblem>(validateTask(test::ballbot(), task));
+  EXPECT_EQ(problem.friction_coefficient, TaskDefaults::friction_coefficient);
+  EXPECT_EQ(problem.terminal_weight, TaskDefaults::terminal_weight);
+  EXPECT_EQ(problem.time_budget, TaskDefaults::time_budget);
+  EXPECT_EQ(problem.max_iterations, TaskDefaults::max_iterations);
+  EXPECT_EQ(problem.tolerance, TaskDefaults::tolerance);
+  EXPECT_EQ(problem.joint_acceleration_weight, VectorX::Constant(19, TaskDefaults::joint_acceleration_weight));
+  const task::Task filled = applyTaskDefaults(task);
+  EXPECT_EQ(filled.friction_coefficient(), TaskDefaults::friction_coefficient);
+  EXPECT_EQ(filled.solver().time_budget(), TaskDefaults::time_budget);
 }
 
 TEST(TaskValidation, WeightsAndInitialState) {

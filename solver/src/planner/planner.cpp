@@ -245,10 +245,14 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   if (status == Ipopt::User_Requested_Stop && nlp_->ranOutOfTime()) final_status = plan::TIMEOUT;
   stats->set_status(final_status);
   stats->set_ipopt_status(ipoptStatusName(status));
-  stats->set_message(fallback + (!error.empty() ? error
-                                 : final_status == plan::TIMEOUT && nlp_->ranOutOfTime()
-                                     ? "CPU-time budget of " + std::to_string(problem.time_budget) + " s used up"
-                                     : ipoptStatusName(status)));
+  std::string warnings;
+  for (const auto& w : problem.warnings) warnings += "; warning: " + w;
+  stats->set_message(fallback +
+                     (!error.empty() ? error
+                      : final_status == plan::TIMEOUT && nlp_->ranOutOfTime()
+                          ? "CPU-time budget of " + std::to_string(problem.time_budget) + " s used up"
+                          : ipoptStatusName(status)) +
+                     warnings);
   stats->set_iterations(nlp_->iterations());
   stats->set_wall_time(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
   stats->set_cpu_time(cpuSeconds() - cpu_start);

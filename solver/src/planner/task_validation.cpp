@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "momentum/task_fields.hpp"
+
 namespace momentum {
 namespace {
 
@@ -62,16 +64,21 @@ bool validUtf8(const std::string& s) {
   return true;
 }
 
-PlanningProblem build(const Model& model, const task::Task& task) {
+PlanningProblem build(const Model& model, const task::Task& given) {
   PlanningProblem p;
+  const int knots = task::deprecatedKnots(given);
+  check(given.intervals() == 0 || knots == 0 || given.intervals() == knots,
+        "intervals (" + std::to_string(given.intervals()) + ") and its deprecated name knots (" +
+            std::to_string(knots) + ") disagree");
+  const task::Task task = applyTaskDefaults(given, &p.warnings);
   const int n = model.nq();
   check(task.name().size() <= kMaxNameLength,
         "name is " + std::to_string(task.name().size()) + " characters long; at most 256 are allowed");
   check(validUtf8(task.name()), "name is not valid UTF-8");
   p.name = task.name();
-  check(task.knots() >= kMinIntervals && task.knots() <= kMaxIntervals,
-        "knots must be in [2, 1000], got " + std::to_string(task.knots()));
-  p.intervals = task.knots();
+  check(task.intervals() >= kMinIntervals && task.intervals() <= kMaxIntervals,
+        "intervals must be in [2, 1000], got " + std::to_string(task.intervals()));
+  p.intervals = task.intervals();
   checkFinite(task.dt(), "dt");
   check(task.dt() > 0.0 && task.dt() <= 10.0, "dt must be in (0, 10] s, got " + std::to_string(task.dt()));
   p.dt = task.dt();
@@ -134,7 +141,7 @@ PlanningProblem build(const Model& model, const task::Task& task) {
   const auto& qw = task.joint_acceleration_weight();
   check(qw.size() == 0 || qw.size() == 1 || qw.size() == n,
         "joint_acceleration_weight needs 1 or " + std::to_string(n) + " values, got " + std::to_string(qw.size()));
-  p.joint_acceleration_weight = VectorX::Constant(n, qw.empty() ? 1.0 : qw[0]);
+  p.joint_acceleration_weight = VectorX::Constant(n, qw[0]);
   for (int i = 0; i < qw.size(); ++i) checkWeight(qw[i], "joint_acceleration_weight[" + std::to_string(i) + "]");
   if (qw.size() == n) {
     for (int i = 0; i < n; ++i) p.joint_acceleration_weight[i] = qw[i];
@@ -143,10 +150,10 @@ PlanningProblem build(const Model& model, const task::Task& task) {
   checkFinite(task.friction_coefficient(), "friction_coefficient");
   check(task.friction_coefficient() >= 0.0 && task.friction_coefficient() <= 10.0,
         "friction_coefficient must be in [0, 10]");
-  p.friction_coefficient = task.friction_coefficient() == 0.0 ? 0.8 : task.friction_coefficient();
+  p.friction_coefficient = task.friction_coefficient();
 
   checkWeight(task.terminal_weight(), "terminal_weight");
-  p.terminal_weight = task.terminal_weight() == 0.0 ? 1.0 : task.terminal_weight();
+  p.terminal_weight = task.terminal_weight();
 
   const auto& s = task.solver();
   switch (s.hessian()) {
@@ -162,17 +169,36 @@ PlanningProblem build(const Model& model, const task::Task& task) {
   }
   checkFinite(s.time_budget(), "solver.time_budget");
   check(s.time_budget() >= 0.0 && s.time_budget() <= 3600.0, "solver.time_budget must be in [0, 3600] s");
-  p.time_budget = s.time_budget() == 0.0 ? 10.0 : s.time_budget();
+  p.time_budget = s.time_budget();
   check(s.max_iterations() >= 0, "solver.max_iterations must be >= 0");
-  p.max_iterations = s.max_iterations() == 0 ? 3000 : s.max_iterations();
+  p.max_iterations = s.max_iterations();
   checkFinite(s.tolerance(), "solver.tolerance");
   check(s.tolerance() >= 0.0 && s.tolerance() < 1.0, "solver.tolerance must be in [0, 1)");
-  p.tolerance = s.tolerance() == 0.0 ? 1e-6 : s.tolerance();
+  p.tolerance = s.tolerance();
   p.warm_start = s.warm_start();
   return p;
 }
 
 }  // namespace
+
+task::Task applyTaskDefaults(task::Task task, std::vector<std::string>* warnings) {
+  using D = TaskDefaults;
+  if (task.intervals() == 0 && task::deprecatedKnots(task) != 0) {
+    task.set_intervals(task::horizonIntervals(task));
+    if (warnings != nullptr) {
+      warnings->push_back("the task field 'knots' is deprecated: it is the number of intervals N; use 'intervals'");
+    }
+  }
+  task::clearDeprecatedKnots(&task);
+  if (task.joint_acceleration_weight().empty()) task.add_joint_acceleration_weight(D::joint_acceleration_weight);
+  if (task.friction_coefficient() == 0.0) task.set_friction_coefficient(D::friction_coefficient);
+  if (task.terminal_weight() == 0.0) task.set_terminal_weight(D::terminal_weight);
+  auto* s = task.mutable_solver();
+  if (s->time_budget() == 0.0) s->set_time_budget(D::time_budget);
+  if (s->max_iterations() == 0) s->set_max_iterations(D::max_iterations);
+  if (s->tolerance() == 0.0) s->set_tolerance(D::tolerance);
+  return task;
+}
 
 std::variant<PlanningProblem, std::string> validateTask(const Model& model, const task::Task& task) {
   try {

@@ -22,10 +22,21 @@ struct EndEffectorObjective {
 // kGaussNewton: the kinematic model's curvature left out. kLimitedMemory: Ipopt's L-BFGS.
 enum class HessianMode { kExact, kGaussNewton, kLimitedMemory };
 
+// What a task's unset (zero) optional fields mean, in one place: PlanningProblem's initial values, task
+// validation (planner/task_validation.hpp, applyTaskDefaults) and the tools read these.
+struct TaskDefaults {
+  static constexpr double friction_coefficient = 0.8;
+  static constexpr double terminal_weight = 1.0;  // the paper's cost: the last knot counts once
+  static constexpr double joint_acceleration_weight = 1.0;
+  static constexpr double time_budget = 10.0;  // CPU seconds
+  static constexpr int max_iterations = 3000;
+  static constexpr double tolerance = 1e-6;  // Ipopt's tol
+};
+
 struct PlanningProblem {
   std::string name;
-  int intervals = 40;  // N; the horizon has N + 1 knots
-  double dt = 0.1;
+  int intervals = 40;  // N; the horizon has N + 1 knots (a task must give it)
+  double dt = 0.1;     // s (a task must give it)
   VectorX q0, qd0, qdd0;
   std::vector<EndEffectorObjective> end_effectors;
   Eigen::Vector2d base_goal = Eigen::Vector2d::Zero();
@@ -33,14 +44,16 @@ struct PlanningProblem {
   Vector6 momentum_rate_weight = Vector6::Zero();  // [linear; angular]
   double com_weight = 0.0;
   VectorX joint_acceleration_weight;  // nq
-  double friction_coefficient = 0.8;
-  double terminal_weight = 1.0;  // multiplier of the goal terms at the last knot
+  double friction_coefficient = TaskDefaults::friction_coefficient;
+  double terminal_weight = TaskDefaults::terminal_weight;  // multiplier of the goal terms at the last knot
 
   HessianMode hessian = HessianMode::kExact;
-  double time_budget = 10.0;  // CPU seconds
-  int max_iterations = 3000;
-  double tolerance = 1e-6;
+  double time_budget = TaskDefaults::time_budget;  // CPU seconds
+  int max_iterations = TaskDefaults::max_iterations;
+  double tolerance = TaskDefaults::tolerance;
   bool warm_start = false;
+  // Said about the task but not wrong with it (a deprecated field), for the plan's message.
+  std::vector<std::string> warnings;
 
   int knots() const { return intervals + 1; }
 };
