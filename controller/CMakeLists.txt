@@ -6,7 +6,7 @@ add_library(momentum_controller STATIC src/plan_reference.cpp src/tracking_contr
   src/controller_config.cpp
   src/tracking_monitor.cpp src/closed_loop.cpp)
 target_include_directories(momentum_controller PUBLIC include)
-target_link_libraries(momentum_controller PUBLIC momentum_solver momentum_proto)
+target_link_libraries(momentum_controller PUBLIC momentum_model momentum_proto)
 momentum_target_defaults(momentum_controller)
 
 add_library(momentum_sim STATIC sim/dart_plant.cpp)
@@ -17,5 +17,5 @@ momentum_target_defaults(momentum_sim)
 find_package(spdlog REQUIRED)
 add_executable(momentum-controller app/main.cpp app/options.cpp app/run.cpp app/serve.cpp app/design_gains.cpp
   app/bench.cpp)
-target_link_libraries(momentum-controller PRIVATE momentum_sim momentum_transport spdlog::spdlog)
+target_link_libraries(momentum-controller PRIVATE momentum_sim momentum_planner momentum_transport spdlog::spdlog)
 momentum_target_defaults(momentum-controller)

@@ -31,5 +31,5 @@ target_link_libraries(momentum_dds_types PUBLIC fastrtps fastcdr)
 
 add_library(momentum_transport STATIC src/convert.cpp src/dds_node.cpp)
 target_include_directories(momentum_transport PUBLIC include)
-target_link_libraries(momentum_transport PUBLIC momentum_dds_types momentum_proto PRIVATE tinyxml2)
+target_link_libraries(momentum_transport PUBLIC momentum_dds_types momentum_proto momentum_model PRIVATE tinyxml2)
 momentum_target_defaults(momentum_transport)

@@ -2,7 +2,7 @@
 find_package(spdlog REQUIRED)
 add_library(momentum_daemon STATIC src/daemon.cpp)
 target_include_directories(momentum_daemon PUBLIC src)
-target_link_libraries(momentum_daemon PUBLIC momentum_solver momentum_transport spdlog::spdlog)
+target_link_libraries(momentum_daemon PUBLIC momentum_planner momentum_transport spdlog::spdlog)
 momentum_target_defaults(momentum_daemon)
 
 add_executable(momentumd src/main.cpp)

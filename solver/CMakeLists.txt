@@ -1,11 +1,21 @@
-# The robot model, its rigid-body algorithms, the trajectory optimization and its Ipopt solver.
-add_library(momentum_solver
+# Two libraries, one above the other:
+# - momentum_model: the robot model (model/, loaded from URDF and its config), spatial algebra
+#   (spatial/) and the rigid-body algorithms (algorithms/). What the 500 Hz controller links.
+# - momentum_planner: the trajectory optimization (nlp/), its Ipopt adapter and the Planner
+#   (planner/), on top of the model.
+add_library(momentum_model
   src/common/text_proto.cpp
   src/model/model.cpp
   src/model/model_loader.cpp
   src/algorithms/kinematics.cpp
   src/algorithms/centroidal.cpp
   src/algorithms/dynamics.cpp
+)
+target_include_directories(momentum_model PUBLIC include)
+target_link_libraries(momentum_model PUBLIC momentum_proto Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)
+momentum_target_defaults(momentum_model)
+
+add_library(momentum_planner
   src/nlp/knot_evaluator.cpp
   src/nlp/scaling.cpp
   src/nlp/cost_term.cpp
@@ -34,7 +44,5 @@ add_library(momentum_solver
   src/planner/plan_report.cpp
   src/planner/planner.cpp
 )
-target_include_directories(momentum_solver PUBLIC include)
-target_link_libraries(momentum_solver PUBLIC momentum_proto Eigen3::Eigen PkgConfig::IPOPT Threads::Threads
-  PRIVATE urdfdom::urdfdom_model)
-momentum_target_defaults(momentum_solver)
+target_link_libraries(momentum_planner PUBLIC momentum_model PkgConfig::IPOPT Threads::Threads)
+momentum_target_defaults(momentum_planner)

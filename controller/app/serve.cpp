@@ -46,10 +46,8 @@ plan::Plan planOf(const trajectory_msgs::msg::dds_::JointTrajectory_& t, const M
     for (double v : point.positions()) k->add_q(v);
     for (double v : point.velocities()) k->add_qd(v);
     if (point.effort().size() == names.size()) {
-      for (size_t i = 0; i < names.size(); ++i) {
-        if (i != static_cast<size_t>(kLeanX) && i != static_cast<size_t>(kLeanY))
-          k->add_actuator_inputs(point.effort()[i]);
-      }
+      for (int i = 0; i < model.nu(); ++i)
+        k->add_actuator_inputs(point.effort()[static_cast<size_t>(Model::coordinateOf(i))]);
     }
   }
   return p;
@@ -142,9 +140,7 @@ class StatePublisher {
       state.position(std::vector<double>(q_.data(), q_.data() + q_.size()));
       state.velocity(std::vector<double>(qd_.data(), qd_.data() + qd_.size()));
       std::vector<double> effort(names_.size(), 0.0);
-      effort[kBallX] = u_[0];
-      effort[kBallY] = u_[1];
-      for (int k = kYaw; k < model_.nq(); ++k) effort[static_cast<size_t>(k)] = u_[k - 2];
+      for (int i = 0; i < model_.nu(); ++i) effort[static_cast<size_t>(Model::coordinateOf(i))] = u_[i];
       state.effort(std::move(effort));
       const auto now = std::chrono::system_clock::now().time_since_epoch();
       const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();

@@ -81,8 +81,7 @@ DartPlant::DartPlant(const Model& model, const std::string& urdf_path, const Sim
   forces_ = Eigen::VectorXd::Zero(model.nq());
   // effort_max is per coordinate; the inputs skip the two unactuated lean angles.
   input_limit_.resize(model.nu());
-  input_limit_ << model.limits.effort_max[kBallX], model.limits.effort_max[kBallY], model.limits.effort_max[kYaw],
-      model.limits.effort_max.tail(model.nq() - kBaseDofs);
+  for (int i = 0; i < model.nu(); ++i) input_limit_[i] = model.limits.effort_max[Model::coordinateOf(i)];
   reset(model.neutral_pose, VectorX::Zero(model.nq()));
 }
 
@@ -138,7 +137,7 @@ void DartPlant::step(double dt) {
   forces_[index_[kBallX]] = fx;
   forces_[index_[kBallY]] = fy;
   forces_[index_[kYaw]] = u_applied_[2];
-  for (int k = kBaseDofs; k < model_.nq(); ++k) forces_[index_[static_cast<size_t>(k)]] = u_applied_[k - 2];
+  for (int k = kBaseDofs; k < model_.nq(); ++k) forces_[index_[static_cast<size_t>(k)]] = u_applied_[Model::inputOf(k)];
   skel_->setForces(forces_);
   skel_->clearExternalForces();
   // The drive's reaction on the body: −τ_b with τ_b = r (−f_y, f_x, 0), in {I}.

@@ -148,8 +148,9 @@ void TrackingController::compute(double t, const VectorX& q, const VectorX& qd, 
   if (ff) gravityVector(model_, data_, q_ref_);
   for (int k = kBaseDofs; k < model_.nq(); ++k) {
     double tau = arm_kp_[k] * (q_ref_[k] - q[k]) + arm_kd_[k] * (qd_ref_[k] - qd[k]) + gravity_[k];
-    if (ff) tau += u_ff_[k - 2] - data_.tau[k];
-    u[k - 2] = tau;
+    const int input = Model::inputOf(k);
+    if (ff) tau += u_ff_[input] - data_.tau[k];
+    u[input] = tau;
   }
 }
 

@@ -257,7 +257,7 @@ plan::Plan fromWire(const wire::PlanResult_& r) {
   return p;
 }
 
-trajectory_msgs::msg::dds_::JointTrajectory_ toJointTrajectory(const plan::Plan& p) {
+trajectory_msgs::msg::dds_::JointTrajectory_ toJointTrajectory(const plan::Plan& p, const Model& model) {
   trajectory_msgs::msg::dds_::JointTrajectory_ t;
   t.header().frame_id("world");
   t.joint_names({p.joint_names().begin(), p.joint_names().end()});
@@ -267,12 +267,10 @@ trajectory_msgs::msg::dds_::JointTrajectory_ toJointTrajectory(const plan::Plan&
     point.positions(toVector(k.q()));
     point.velocities(toVector(k.qd()));
     point.accelerations(toVector(k.qdd()));
-    // actuator_inputs are [f_x, f_y, tau_yaw, arms]; the two lean coordinates have no actuator.
-    if (static_cast<size_t>(k.actuator_inputs_size()) + 2 == n) {
+    // The two lean coordinates have no actuator: effort 0.
+    if (k.actuator_inputs_size() == model.nu() && n == static_cast<size_t>(model.nq())) {
       std::vector<double> effort(n, 0.0);
-      effort[0] = k.actuator_inputs(0);
-      effort[1] = k.actuator_inputs(1);
-      for (int i = 2; i < k.actuator_inputs_size(); ++i) effort[static_cast<size_t>(i) + 2] = k.actuator_inputs(i);
+      for (int i = 0; i < model.nu(); ++i) effort[static_cast<size_t>(Model::coordinateOf(i))] = k.actuator_inputs(i);
       point.effort(std::move(effort));
     }
     const long long ns = std::llround(k.t() * 1e9);

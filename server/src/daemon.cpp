@@ -319,7 +319,7 @@ void Daemon::workerLoop(int index) {
                  result.statistics().iterations(), result.statistics().wall_time() * 1e3, queue_ms);
     reply(job->request, job->identity, result);
     if (status == plan::OK) {
-      auto trajectory = transport::toJointTrajectory(result);
+      auto trajectory = transport::toJointTrajectory(result, model_);
       std::lock_guard<std::mutex> write(write_mutex_);
       trajectory_writer_->write(&trajectory);
     }

@@ -96,8 +96,8 @@ void actuationMatrix(const Model& model, const Eigen::Ref<const VectorX>& q, Eig
   Matrix3 e;
   e << 1.0, 0.0, sy, 0.0, cx, -sx * cy, 0.0, sx, cx * cy;
   s.block<3, 2>(kLeanX, 0) = -e.transpose() * tau_of_f;
-  s(kYaw, 2) = 1.0;
-  for (int k = kBaseDofs; k < n; ++k) s(k, k - 2) = 1.0;
+  // The yaw motor and the arm motors drive their own coordinates.
+  for (int k = kYaw; k < n; ++k) s(k, Model::inputOf(k)) = 1.0;
 }
 
 }  // namespace momentum

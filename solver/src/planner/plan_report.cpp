@@ -88,7 +88,7 @@ void fillPlan(const Model& model, const PlanningProblem& problem, const Variable
     const VectorX u = s.colPivHouseholderQr().solve(data.tau);
     for (int i = 0; i < u.size(); ++i) {
       knot->add_actuator_inputs(u[i]);
-      const int coordinate = i < kBaseInputs ? (i < 2 ? i : kYaw) : i + 2;
+      const int coordinate = Model::coordinateOf(i);
       const double ratio = std::abs(u[i]) / model.limits.effort_max[coordinate];
       if (ratio > worst_ratio) {
         worst_ratio = ratio;

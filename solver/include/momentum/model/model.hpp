@@ -53,8 +53,6 @@ inline constexpr int kLeanX = 2;
 inline constexpr int kLeanY = 3;
 inline constexpr int kYaw = 4;
 inline constexpr int kBaseDofs = 5;
-// Number of actuator inputs besides the arm joints: ball drive force x, y and the yaw torque.
-inline constexpr int kBaseInputs = 3;
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -76,6 +74,16 @@ struct Model {
 
   int nq() const { return static_cast<int>(joints.size()); }
   int nu() const { return nq() - 2; }  // the two lean angles are unactuated
+  // The actuation map, the one place that says which coordinate each of the nu actuator inputs
+  // u = [f_x, f_y, τ_yaw, arm torques...] drives: f_x, f_y the ball (x, y), τ_yaw the yaw angle,
+  // arm torque i arm joint i. The lean angles have no actuator (inputOf returns -1).
+  static int coordinateOf(int input) { return input < 2 ? input : input == 2 ? kYaw : input + 2; }
+  static int inputOf(int coordinate) {
+    return coordinate == kLeanX || coordinate == kLeanY ? -1
+           : coordinate < 2                             ? coordinate
+           : coordinate == kYaw                         ? 2
+                                                        : coordinate - 2;
+  }
   bool isAncestorOrSelf(int ancestor, int body) const {
     return ancestor <= body && body < subtree_end[static_cast<size_t>(ancestor)];
   }
