@@ -101,3 +101,7 @@ set_tests_properties(security.dds PROPERTIES TIMEOUT 600 LABELS dds)
 add_test(NAME dds.load_small COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/load_small.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 76)
 set_tests_properties(dds.load_small PROPERTIES TIMEOUT 900 LABELS dds)
+
+# The daemon's job logic (admission, dedup, cache, cancel, shutdown), in-process.
+momentum_test(job_board_test server/job_board_test.cpp)
+target_link_libraries(job_board_test PRIVATE momentum_daemon)

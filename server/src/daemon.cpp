@@ -22,7 +22,7 @@ namespace wire = transport::wire;
 
 namespace {
 
-std::string jobKey(const wire::PlanRequest_& r) { return r.client_id() + "/" + r.request_id(); }
+std::string jobKey(const std::string& client_id, const std::string& request_id) { return client_id + "/" + request_id; }
 
 double millisecondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
@@ -65,7 +65,8 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
     : model_(model),
       options_(std::move(options)),
       node_(std::make_unique<transport::DdsNode>(options_.domain, options_.fastdds_profile)),
-      queue_(static_cast<size_t>(options_.queue_limit)) {
+      board_(options_.workers, static_cast<size_t>(options_.queue_limit),
+             static_cast<size_t>(options_.result_cache_size)) {
   node_->onRefusedParticipant([](const std::string& guid) {
     spdlog::warn("refused participant {}: DDS-Security authentication or permissions check failed", guid);
   });
@@ -73,10 +74,7 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
   status_writer_ = node_->writer(transport::Channel::kStatus);
   progress_writer_ = node_->writer(transport::Channel::kProgress);
   trajectory_writer_ = node_->writer(transport::Channel::kJointTrajectory);
-  for (int i = 0; i < options_.workers; ++i) {
-    cancel_.push_back(std::make_unique<std::atomic<bool>>(false));
-    progress_.push_back(std::make_unique<SolveProgress>());
-  }
+  for (int i = 0; i < options_.workers; ++i) progress_.push_back(std::make_unique<SolveProgress>());
   for (int i = 0; i < options_.workers; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
   cancel_reader_ = node_->reader(transport::Channel::kCancel, this);
   joint_state_reader_ = node_->reader(transport::Channel::kJointStates, this);
@@ -90,8 +88,7 @@ Daemon::~Daemon() {
   request_reader_->set_listener(nullptr);
   cancel_reader_->set_listener(nullptr);
   joint_state_reader_->set_listener(nullptr);
-  queue_.close();
-  for (auto& c : cancel_) c->store(true);
+  board_.shutdown();
   for (auto& w : workers_) {
     if (w.joinable()) w.join();
   }
@@ -116,13 +113,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   spdlog::info("momentumd {} shutting down", options_.daemon_id);
-  accepting_ = false;
-  for (auto& job : queue_.close()) {
-    replyStatus(job.request, job.identity, plan::SHUTTING_DOWN, "the daemon is stopping");
-    std::lock_guard<std::mutex> lock(held_mutex_);
-    held_.erase(jobKey(job.request));
-  }
-  for (auto& c : cancel_) c->store(true);
+  for (auto& job : board_.shutdown()) replyStatus(requesterOf(job), plan::SHUTTING_DOWN, "the daemon is stopping");
   for (auto& w : workers_) {
     if (w.joinable()) w.join();
   }
@@ -153,60 +144,65 @@ void Daemon::onRequests(DataReader* reader) {
       spdlog::warn("request without request_id from client '{}' dropped", request.client_id());
       continue;
     }
-    const std::string key = jobKey(request);
-    if (answerFromCache(key, info.sample_identity)) {
-      spdlog::info("job id={} client={} answered from the result cache", request.request_id(), request.client_id());
-      continue;
-    }
-    {
-      // A retry of a job this daemon holds: say so, and plan it once.
-      std::lock_guard<std::mutex> lock(held_mutex_);
-      const auto held = held_.find(key);
-      if (held != held_.end()) {
-        publishProgress(key, held->second);
+    const std::string key = jobKey(request.client_id(), request.request_id());
+    const Requester from{request.client_id(), request.request_id(), request.task().name(), info.sample_identity};
+    wire::PlanResult_ cached;
+    HeldJob held;
+    switch (board_.arrive(key, &cached, &held)) {
+      case Arrival::kCached:
+        spdlog::info("job id={} client={} answered from the result cache", request.request_id(), request.client_id());
+        answerFromCache(std::move(cached), info.sample_identity);
         continue;
-      }
+      case Arrival::kHeld:  // a retry of a job this daemon holds: say so, and plan it once
+        publishProgress(held);
+        continue;
+      case Arrival::kShuttingDown:
+        replyStatus(from, plan::SHUTTING_DOWN, "the daemon is stopping");
+        continue;
+      case Arrival::kNew:
+        break;
     }
-    if (!accepting_) {
-      replyStatus(request, info.sample_identity, plan::SHUTTING_DOWN, "the daemon is stopping");
-      continue;
-    }
+    // Converted and validated once, here; the worker plans the problem as validated.
     task::Task task = transport::fromWire(request.task());
+    if (task.solver().time_budget() == 0.0) task.mutable_solver()->set_time_budget(options_.default_time_budget);
     if (task.initial_state().from_robot()) {
       const std::string reason = fillRobotState(task);
       if (!reason.empty()) {
         spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
                      request.client_id(), reason);
-        replyStatus(request, info.sample_identity, plan::INVALID_REQUEST, reason);
+        answerFinally(key, from, plan::INVALID_REQUEST, reason);
         continue;
       }
-      request.task(transport::toWire(task));  // the worker plans the task as filled in here
     }
-    const auto validated = validateTask(model_, task);
+    auto validated = validateTask(model_, task);
     if (const auto* reason = std::get_if<std::string>(&validated)) {
       spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
                    request.client_id(), *reason);
-      replyStatus(request, info.sample_identity, plan::INVALID_REQUEST, *reason);
+      answerFinally(key, from, plan::INVALID_REQUEST, *reason);
       continue;
     }
-    const auto received = std::chrono::steady_clock::now();
-    bool queued = false;
-    {
-      std::lock_guard<std::mutex> lock(held_mutex_);
-      held_[key] = HeldJob{-1, false, received};
-      queued = queue_.push(Job{request, info.sample_identity, received});
-      if (queued) {
-        publishProgress(key, held_[key]);
-      } else {
-        held_.erase(key);
-      }
-    }
-    if (queued) publishStatus(true);  // a fresh load figure for the clients choosing a daemon
-    if (!queued) {
-      spdlog::info("job id={} client={} status=BUSY queue={}", request.request_id(), request.client_id(),
-                   queue_.limit());
-      replyStatus(request, info.sample_identity, plan::BUSY,
-                  "queue full (" + std::to_string(queue_.limit()) + " jobs waiting)");
+    DaemonJob job{key,
+                  request.client_id(),
+                  request.request_id(),
+                  std::move(std::get<PlanningProblem>(validated)),
+                  std::move(task),
+                  info.sample_identity,
+                  std::chrono::steady_clock::now()};
+    switch (board_.admit(std::move(job), &held)) {
+      case Admission::kQueued:
+        publishProgress(held);
+        publishStatus(true);  // a fresh load figure for the clients choosing a daemon
+        break;
+      case Admission::kBusy:
+        spdlog::info("job id={} client={} status=BUSY queue={}", request.request_id(), request.client_id(),
+                     board_.queueLimit());
+        replyStatus(from, plan::BUSY, "queue full (" + std::to_string(board_.queueLimit()) + " jobs waiting)");
+        break;
+      case Admission::kHeld:
+        break;
+      case Admission::kShuttingDown:
+        replyStatus(from, plan::SHUTTING_DOWN, "the daemon is stopping");
+        break;
     }
   }
 }
@@ -247,27 +243,18 @@ void Daemon::onCancels(DataReader* reader) {
   SampleInfo info;
   while (reader->take_next_sample(&cancel, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
-    const std::string key = cancel.client_id() + "/" + cancel.request_id();
-    std::optional<Job> waiting;
-    {
-      std::lock_guard<std::mutex> lock(held_mutex_);
-      const auto held = held_.find(key);
-      if (held == held_.end()) continue;  // not ours, or finished (its result is on its way)
-      if (held->second.worker >= 0) {
-        cancel_[static_cast<size_t>(held->second.worker)]->store(true);
+    std::optional<DaemonJob> waiting;
+    switch (board_.cancel(jobKey(cancel.client_id(), cancel.request_id()), &waiting)) {
+      case Cancellation::kRunning:
         spdlog::info("job id={} client={} cancel requested while running", cancel.request_id(), cancel.client_id());
-        continue;
-      }
-      waiting = queue_.remove([&](const Job& j) { return jobKey(j.request) == key; });
-      if (waiting) {
-        held_.erase(key);
-      } else {
-        held->second.cancelled = true;  // a worker has just taken it: it answers CANCELLED
-      }
-    }
-    if (waiting) {
-      spdlog::info("job id={} client={} status=CANCELLED while queued", cancel.request_id(), cancel.client_id());
-      replyStatus(waiting->request, waiting->identity, plan::CANCELLED, "cancelled before it started");
+        break;
+      case Cancellation::kRemovedFromQueue:
+        spdlog::info("job id={} client={} status=CANCELLED while queued", cancel.request_id(), cancel.client_id());
+        answerFinally(waiting->key, requesterOf(*waiting), plan::CANCELLED, "cancelled before it started");
+        break;
+      case Cancellation::kBeforeStart:  // the worker that took it answers CANCELLED
+      case Cancellation::kNotHeld:      // not ours, or finished (its result is on its way)
+        break;
     }
   }
 }
@@ -276,37 +263,21 @@ void Daemon::workerLoop(int index) {
   Planner planner(model_, 1);
   const auto slot = static_cast<size_t>(index);
   std::string family;  // the task name this worker's planner is warm for
-  const auto same_family = [&](const Job& j) { return !family.empty() && j.request.task().name() == family; };
-  while (auto job = queue_.pop(same_family)) {
-    family = job->request.task().name();
-    const std::string key = jobKey(job->request);
-    bool cancelled = false;
-    {
-      std::lock_guard<std::mutex> lock(held_mutex_);
-      const auto held = held_.find(key);
-      cancelled = held == held_.end() || held->second.cancelled;
-      if (cancelled) {
-        held_.erase(key);
-      } else {
-        held->second.worker = index;
-        progress_[slot]->reset();
-        if (accepting_) cancel_[slot]->store(false);  // a cancel of the previous job must not carry over
-      }
-    }
+  bool cancelled = false;
+  while (auto job = board_.take(index, family, &cancelled)) {
+    const Requester to = requesterOf(*job);
     if (cancelled) {
-      spdlog::info("job id={} client={} status=CANCELLED before it started", job->request.request_id(),
-                   job->request.client_id());
-      replyStatus(job->request, job->identity, plan::CANCELLED, "cancelled before it started");
+      spdlog::info("job id={} client={} status=CANCELLED before it started", job->request_id, job->client_id);
+      answerFinally(job->key, to, plan::CANCELLED, "cancelled before it started");
       continue;
     }
-    ++busy_;
-    publishStatus(accepting_);
+    family = job->task.name();
+    progress_[slot]->reset();
+    publishStatus(board_.accepting());
     const double queue_ms = millisecondsSince(job->received);
-    spdlog::info("job id={} client={} started on worker {}", job->request.request_id(), job->request.client_id(),
-                 index);
-    task::Task task = transport::fromWire(job->request.task());
-    if (task.solver().time_budget() == 0.0) task.mutable_solver()->set_time_budget(options_.default_time_budget);
-    plan::Plan result = planner.plan(task, cancel_[slot].get(), progress_[slot].get());
+    spdlog::info("job id={} client={} started on worker {}", job->request_id, job->client_id, index);
+    plan::Plan result = planner.plan(job->problem, board_.cancelFlag(index), progress_[slot].get());
+    *result.mutable_task() = job->task;
     result.mutable_statistics()->set_queue_time(queue_ms / 1e3);
     const auto status = result.statistics().status();
     if (status == plan::OK) {
@@ -314,72 +285,58 @@ void Daemon::workerLoop(int index) {
     } else {
       ++failed_;
     }
-    spdlog::info("job id={} client={} status={} iterations={} solve_ms={:.1f} queue_ms={:.1f}",
-                 job->request.request_id(), job->request.client_id(), plan::Status_Name(status),
-                 result.statistics().iterations(), result.statistics().wall_time() * 1e3, queue_ms);
-    reply(job->request, job->identity, result);
+    spdlog::info("job id={} client={} status={} iterations={} solve_ms={:.1f} queue_ms={:.1f}", job->request_id,
+                 job->client_id, plan::Status_Name(status), result.statistics().iterations(),
+                 result.statistics().wall_time() * 1e3, queue_ms);
+    const wire::PlanResult_ sent = reply(to, result);
     if (status == plan::OK) {
       auto trajectory = transport::toJointTrajectory(result, model_);
       std::lock_guard<std::mutex> write(write_mutex_);
       trajectory_writer_->write(&trajectory);
     }
-    {
-      // After reply(): a retry from here on is answered from the cache.
-      std::lock_guard<std::mutex> lock(held_mutex_);
-      held_.erase(key);
-    }
-    --busy_;
-    publishStatus(accepting_);
+    // After reply(): a retry from here on is answered from the cache.
+    board_.finish(job->key, &sent);
+    publishStatus(board_.accepting());
   }
 }
 
-bool Daemon::answerFromCache(const std::string& key, const SampleIdentity& identity) {
-  std::lock_guard<std::mutex> lock(cache_mutex_);
-  const auto hit = cache_.find(key);
-  if (hit == cache_.end()) return false;
+void Daemon::answerFromCache(wire::PlanResult_ cached, const SampleIdentity& identity) {
   std::lock_guard<std::mutex> write(write_mutex_);
   WriteParams params;
   params.related_sample_identity(identity);
-  wire::PlanResult_ copy = hit->second;
-  result_writer_->write(&copy, params);
-  return true;
+  result_writer_->write(&cached, params);
 }
 
-void Daemon::reply(const wire::PlanRequest_& request, const SampleIdentity& identity, const plan::Plan& plan) {
+wire::PlanResult_ Daemon::reply(const Requester& to, const plan::Plan& plan) {
   wire::PlanResult_ result = transport::toWire(plan);
-  result.request_id(request.request_id());
-  result.client_id(request.client_id());
+  result.request_id(to.request_id);
+  result.client_id(to.client_id);
   result.daemon_id(options_.daemon_id);
-  const auto status = plan.statistics().status();
-  if (status != plan::BUSY && status != plan::SHUTTING_DOWN) {  // those may be retried for a plan
-    std::lock_guard<std::mutex> lock(cache_mutex_);
-    const std::string key = jobKey(request);
-    if (cache_.emplace(key, result).second) cache_order_.push_back(key);
-    while (cache_order_.size() > static_cast<size_t>(options_.result_cache_size)) {
-      cache_.erase(cache_order_.front());
-      cache_order_.pop_front();
-    }
-  }
   std::lock_guard<std::mutex> write(write_mutex_);
   WriteParams params;
-  params.related_sample_identity(identity);
+  params.related_sample_identity(to.identity);
   result_writer_->write(&result, params);
+  return result;
 }
 
-void Daemon::replyStatus(const wire::PlanRequest_& request, const SampleIdentity& identity, plan::Status status,
-                         const std::string& message) {
+wire::PlanResult_ Daemon::replyStatus(const Requester& to, plan::Status status, const std::string& message) {
   plan::Plan p;
-  p.set_task_name(request.task().name());
+  p.set_task_name(to.task_name);
   p.mutable_statistics()->set_status(status);
   p.mutable_statistics()->set_message(message);
-  reply(request, identity, p);
+  return reply(to, p);
 }
 
-void Daemon::publishProgress(const std::string& key, const HeldJob& job) {
+void Daemon::answerFinally(const std::string& key, const Requester& to, plan::Status status,
+                           const std::string& message) {
+  const wire::PlanResult_ sent = replyStatus(to, status, message);
+  board_.finish(key, &sent);
+}
+
+void Daemon::publishProgress(const HeldJob& job) {
   wire::Progress_ p;
-  const auto slash = key.find('/');
-  p.client_id(key.substr(0, slash));
-  p.request_id(key.substr(slash + 1));
+  p.client_id(job.client_id);
+  p.request_id(job.request_id);
   p.daemon_id(options_.daemon_id);
   p.state(job.worker < 0 ? 1 : 2);
   if (job.worker >= 0) {
@@ -394,10 +351,7 @@ void Daemon::publishProgress(const std::string& key, const HeldJob& job) {
 }
 
 void Daemon::publishRunningProgress() {
-  std::lock_guard<std::mutex> lock(held_mutex_);
-  for (const auto& [key, job] : held_) {
-    if (job.worker >= 0) publishProgress(key, job);
-  }
+  for (const auto& job : board_.running()) publishProgress(job);
 }
 
 void Daemon::logMalformedSamples() {
@@ -418,9 +372,9 @@ void Daemon::publishStatus(bool accepting) {
   s.version(MOMENTUM_VERSION);
   s.model_hash(options_.model_hash);
   s.workers(static_cast<uint32_t>(options_.workers));
-  s.workers_busy(static_cast<uint32_t>(busy_.load()));
-  s.queue_depth(static_cast<uint32_t>(queue_.size()));
-  s.queue_limit(static_cast<uint32_t>(queue_.limit()));
+  s.workers_busy(static_cast<uint32_t>(board_.busy()));
+  s.queue_depth(static_cast<uint32_t>(board_.queued()));
+  s.queue_limit(static_cast<uint32_t>(board_.queueLimit()));
   s.jobs_done(done_.load());
   s.jobs_failed(failed_.load());
   s.uptime(millisecondsSince(started_) / 1e3);

@@ -14,7 +14,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "job_queue.hpp"
+#include "job_board.hpp"
 #include "momentum/daemon_config.pb.h"
 #include "momentum/model/model.hpp"
 #include "momentum/nlp/problem.hpp"
@@ -50,17 +50,16 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
 
  private:
-  struct Job {
-    transport::wire::PlanRequest_ request;
+  // Who asked, and where the answer goes.
+  struct Requester {
+    std::string client_id, request_id, task_name;
     eprosima::fastrtps::rtps::SampleIdentity identity;
-    std::chrono::steady_clock::time_point received;
   };
-  // A job the daemon holds (queued or running), by client id + request id.
-  struct HeldJob {
-    int worker = -1;         // -1 while queued
-    bool cancelled = false;  // cancelled after a worker took it from the queue, before it started
-    std::chrono::steady_clock::time_point received;
-  };
+  using Board = JobBoard<eprosima::fastrtps::rtps::SampleIdentity, transport::wire::PlanResult_>;
+  using DaemonJob = Board::JobT;
+  static Requester requesterOf(const DaemonJob& job) {
+    return {job.client_id, job.request_id, job.task.name(), job.reply};
+  }
 
   void onRequests(eprosima::fastdds::dds::DataReader* reader);
   void onJointStates(eprosima::fastdds::dds::DataReader* reader);
@@ -69,14 +68,15 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   std::string fillRobotState(task::Task& task);
   void onCancels(eprosima::fastdds::dds::DataReader* reader);
   void workerLoop(int index);
-  // Publishes the cached result of a finished job; false when there is none.
-  bool answerFromCache(const std::string& key, const eprosima::fastrtps::rtps::SampleIdentity& identity);
-  void reply(const transport::wire::PlanRequest_& request, const eprosima::fastrtps::rtps::SampleIdentity& identity,
-             const plan::Plan& plan);
-  void replyStatus(const transport::wire::PlanRequest_& request,
-                   const eprosima::fastrtps::rtps::SampleIdentity& identity, plan::Status status,
-                   const std::string& message);
-  void publishProgress(const std::string& key, const HeldJob& job);
+  // Publishes a cached result again, to a new requester.
+  void answerFromCache(transport::wire::PlanResult_ cached, const eprosima::fastrtps::rtps::SampleIdentity& identity);
+  // Sends `plan` to the requester; returns what was sent (the result a retry is answered with).
+  transport::wire::PlanResult_ reply(const Requester& to, const plan::Plan& plan);
+  transport::wire::PlanResult_ replyStatus(const Requester& to, plan::Status status, const std::string& message);
+  // A status reply that is the job's last word (INVALID_REQUEST, CANCELLED): cached, so that a
+  // retry of the request gets it again. BUSY and SHUTTING_DOWN are not: they may be retried.
+  void answerFinally(const std::string& key, const Requester& to, plan::Status status, const std::string& message);
+  void publishProgress(const HeldJob& job);
   void publishRunningProgress();
   void publishStatus(bool accepting);
   void logMalformedSamples();  // once a second at most, from the main loop
@@ -98,24 +98,12 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   std::chrono::steady_clock::time_point robot_seen_;
   std::mutex write_mutex_;
 
-  JobQueue<Job> queue_;
+  Board board_;
   std::vector<std::thread> workers_;
-  std::vector<std::unique_ptr<std::atomic<bool>>> cancel_;
   std::vector<std::unique_ptr<SolveProgress>> progress_;
-  std::atomic<bool> accepting_{true};
-  std::atomic<int> busy_{0};
   std::atomic<uint64_t> done_{0}, failed_{0};
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   uint64_t malformed_logged_[2] = {0, 0};  // requests, cancels
-
-  // Jobs queued or running, so that a retried request is not planned twice and a cancel finds its job.
-  std::mutex held_mutex_;
-  std::unordered_map<std::string, HeldJob> held_;
-
-  // Recent results by client id + request id, for idempotent retries.
-  std::mutex cache_mutex_;
-  std::list<std::string> cache_order_;
-  std::unordered_map<std::string, transport::wire::PlanResult_> cache_;
 };
 
 }  // namespace momentum::server

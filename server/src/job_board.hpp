@@ -1,0 +1,190 @@
+#pragma once
+// The daemon's job logic, apart from DDS: admission (a bounded queue; BUSY when full), one plan per
+// request id (a repeat of a queued or running job is told so; of a finished one, answered from a
+// bounded cache of results), cancellation (queued, about to start, or running) and shutdown
+// (stop accepting, cancel the running jobs, hand back the queued ones). Thread-safe: one producer
+// (the request listener), a cancel listener, and the workers. `Reply` is where an answer goes and
+// `Result` what is cached; the board only stores them.
+#include <atomic>
+#include <chrono>
+#include <deque>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "job_queue.hpp"
+#include "momentum/nlp/problem.hpp"
+#include "momentum/task.pb.h"
+
+namespace momentum::server {
+
+template <class Reply>
+struct Job {
+  std::string key;  // identifies the request: client id and request id
+  std::string client_id, request_id;
+  PlanningProblem problem;  // validated once, on arrival
+  task::Task task;          // as planned (defaults and robot state filled in), for the plan's echo
+  Reply reply;
+  std::chrono::steady_clock::time_point received;
+};
+
+// A job the board holds: queued (worker -1) or running on a worker.
+struct HeldJob {
+  std::string client_id, request_id;
+  int worker = -1;
+  bool cancelled = false;  // cancelled after a worker took it from the queue, before it started
+  std::chrono::steady_clock::time_point received;
+};
+
+enum class Arrival { kNew, kCached, kHeld, kShuttingDown };
+enum class Admission { kQueued, kBusy, kHeld, kShuttingDown };
+enum class Cancellation { kNotHeld, kRunning, kRemovedFromQueue, kBeforeStart };
+
+template <class Reply, class Result>
+class JobBoard {
+ public:
+  using JobT = Job<Reply>;
+
+  JobBoard(int workers, size_t queue_limit, size_t cache_size) : queue_(queue_limit), cache_size_(cache_size) {
+    for (int i = 0; i < workers; ++i) cancel_.push_back(std::make_unique<std::atomic<bool>>(false));
+  }
+
+  // What to do with a request before it is validated: answered from the cache (*cached set),
+  // already held (*held set: tell the client its progress), refused while shutting down, or new.
+  Arrival arrive(const std::string& key, Result* cached, HeldJob* held) const {
+    {
+      std::lock_guard<std::mutex> lock(cache_mutex_);
+      const auto hit = cache_.find(key);
+      if (hit != cache_.end()) {
+        *cached = hit->second;
+        return Arrival::kCached;
+      }
+    }
+    std::lock_guard<std::mutex> lock(held_mutex_);
+    const auto it = held_.find(key);
+    if (it != held_.end()) {
+      *held = it->second;
+      return Arrival::kHeld;
+    }
+    return accepting_ ? Arrival::kNew : Arrival::kShuttingDown;
+  }
+
+  // Queues a validated job; on kQueued, *held is its entry (for a first progress message).
+  Admission admit(JobT job, HeldJob* held) {
+    std::lock_guard<std::mutex> lock(held_mutex_);
+    if (!accepting_) return Admission::kShuttingDown;
+    if (held_.count(job.key)) return Admission::kHeld;
+    const std::string key = job.key;
+    HeldJob entry{job.client_id, job.request_id, -1, false, job.received};
+    if (!queue_.push(std::move(job))) return Admission::kBusy;
+    held_[key] = entry;
+    *held = entry;
+    return Admission::kQueued;
+  }
+
+  // Blocks for the next job of `worker` (its own family first); nullopt once shut down. A job
+  // cancelled between leaving the queue and starting comes back with *cancelled set and is no
+  // longer held; otherwise the job is running on `worker` and its cancel flag is cleared.
+  std::optional<JobT> take(int worker, const std::string& family, bool* cancelled) {
+    auto job = queue_.pop([&](const JobT& j) { return !family.empty() && j.task.name() == family; });
+    if (!job) return job;
+    std::lock_guard<std::mutex> lock(held_mutex_);
+    const auto it = held_.find(job->key);
+    *cancelled = it == held_.end() || it->second.cancelled;
+    if (*cancelled) {
+      if (it != held_.end()) held_.erase(it);
+    } else {
+      it->second.worker = worker;
+      ++busy_;
+      // A cancel of the previous job must not carry over (during shutdown every job is cancelled).
+      if (accepting_) cancel_[static_cast<size_t>(worker)]->store(false);
+    }
+    return job;
+  }
+
+  // The job that `worker` ran is answered: `result` (if any) is cached for retries, then the job
+  // is no longer held, so that from here on a retry is answered from the cache.
+  void finish(const std::string& key, const Result* result) {
+    if (result != nullptr) {
+      std::lock_guard<std::mutex> lock(cache_mutex_);
+      if (cache_.emplace(key, *result).second) cache_order_.push_back(key);
+      while (cache_order_.size() > cache_size_) {
+        cache_.erase(cache_order_.front());
+        cache_order_.pop_front();
+      }
+    }
+    std::lock_guard<std::mutex> lock(held_mutex_);
+    const auto it = held_.find(key);
+    if (it != held_.end()) {
+      if (it->second.worker >= 0) --busy_;
+      held_.erase(it);
+    }
+  }
+
+  // A cancel for `key`: a queued job is removed and returned in *removed (answer it CANCELLED).
+  Cancellation cancel(const std::string& key, std::optional<JobT>* removed) {
+    std::lock_guard<std::mutex> lock(held_mutex_);
+    const auto it = held_.find(key);
+    if (it == held_.end()) return Cancellation::kNotHeld;  // not ours, or finished
+    if (it->second.worker >= 0) {
+      cancel_[static_cast<size_t>(it->second.worker)]->store(true);
+      return Cancellation::kRunning;
+    }
+    *removed = queue_.remove([&](const JobT& j) { return j.key == key; });
+    if (*removed) {
+      held_.erase(it);
+      return Cancellation::kRemovedFromQueue;
+    }
+    it->second.cancelled = true;  // a worker has just taken it: take() reports it cancelled
+    return Cancellation::kBeforeStart;
+  }
+
+  // Stops accepting, cancels the running jobs and returns the queued ones (no longer held).
+  std::deque<JobT> shutdown() {
+    std::lock_guard<std::mutex> lock(held_mutex_);
+    accepting_ = false;
+    std::deque<JobT> left = queue_.close();
+    for (const auto& job : left) held_.erase(job.key);
+    for (auto& c : cancel_) c->store(true);
+    return left;
+  }
+
+  const std::atomic<bool>* cancelFlag(int worker) const { return cancel_[static_cast<size_t>(worker)].get(); }
+  bool accepting() const { return accepting_; }
+  int busy() const { return busy_.load(); }
+  size_t queued() const { return queue_.size(); }
+  size_t queueLimit() const { return queue_.limit(); }
+  size_t held() const {
+    std::lock_guard<std::mutex> lock(held_mutex_);
+    return held_.size();
+  }
+  // The running jobs, for progress messages.
+  std::vector<HeldJob> running() const {
+    std::vector<HeldJob> out;
+    std::lock_guard<std::mutex> lock(held_mutex_);
+    for (const auto& [key, job] : held_) {
+      if (job.worker >= 0) out.push_back(job);
+    }
+    return out;
+  }
+
+ private:
+  JobQueue<JobT> queue_;
+  std::vector<std::unique_ptr<std::atomic<bool>>> cancel_;
+  std::atomic<bool> accepting_{true};
+  std::atomic<int> busy_{0};
+
+  mutable std::mutex held_mutex_;
+  std::unordered_map<std::string, HeldJob> held_;
+
+  const size_t cache_size_;
+  mutable std::mutex cache_mutex_;
+  std::list<std::string> cache_order_;
+  std::unordered_map<std::string, Result> cache_;
+};
+
+}  // namespace momentum::server

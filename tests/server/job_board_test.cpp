@@ -1,0 +1,156 @@
+// The daemon's job logic in-process, without DDS: admission and BUSY, one plan per request id
+// (held and cached repeats), cancellation in each state, shutdown, and the bounded result cache.
+#include <gtest/gtest.h>
+
+#include <future>
+#include <thread>
+
+#include "job_board.hpp"
+
+namespace momentum::server {
+namespace {
+
+using Board = JobBoard<int, std::string>;  // reply address: a number; cached result: a string
+
+Board::JobT job(const std::string& id, const std::string& family = "reach", int reply = 0) {
+  Board::JobT j;
+  j.key = "client/" + id;
+  j.client_id = "client";
+  j.request_id = id;
+  j.task.set_name(family);
+  j.reply = reply;
+  j.received = std::chrono::steady_clock::now();
+  return j;
+}
+
+TEST(JobBoard, QueuesUntilTheLimitThenAnswersBusy) {
+  Board board(1, 2, 8);
+  HeldJob held;
+  EXPECT_EQ(board.admit(job("a"), &held), Admission::kQueued);
+  EXPECT_EQ(held.request_id, "a");
+  EXPECT_EQ(held.worker, -1);
+  EXPECT_EQ(board.admit(job("b"), &held), Admission::kQueued);
+  EXPECT_EQ(board.admit(job("c"), &held), Admission::kBusy);
+  EXPECT_EQ(board.queued(), 2u);
+  EXPECT_EQ(board.held(), 2u) << "a BUSY job is not held";
+}
+
+TEST(JobBoard, ARepeatOfAHeldJobIsNotPlannedTwice) {
+  Board board(1, 4, 8);
+  HeldJob held;
+  ASSERT_EQ(board.admit(job("a"), &held), Admission::kQueued);
+  std::string cached;
+  EXPECT_EQ(board.arrive("client/a", &cached, &held), Arrival::kHeld);
+  EXPECT_EQ(board.admit(job("a"), &held), Admission::kHeld);
+  EXPECT_EQ(board.queued(), 1u);
+
+  bool cancelled = true;
+  auto taken = board.take(0, "", &cancelled);
+  ASSERT_TRUE(taken);
+  EXPECT_FALSE(cancelled);
+  EXPECT_EQ(board.busy(), 1);
+  EXPECT_EQ(board.arrive("client/a", &cached, &held), Arrival::kHeld);
+  EXPECT_EQ(held.worker, 0) << "running on worker 0";
+  ASSERT_EQ(board.running().size(), 1u);
+}
+
+TEST(JobBoard, AFinishedJobsRepeatIsAnsweredFromTheBoundedCache) {
+  Board board(1, 4, 2);
+  HeldJob held;
+  bool cancelled = false;
+  for (const char* id : {"a", "b", "c"}) {
+    ASSERT_EQ(board.admit(job(id), &held), Admission::kQueued);
+    auto taken = board.take(0, "", &cancelled);
+    ASSERT_TRUE(taken);
+    const std::string result = std::string("plan of ") + id;
+    board.finish(taken->key, &result);
+  }
+  EXPECT_EQ(board.busy(), 0);
+  EXPECT_EQ(board.held(), 0u);
+  std::string cached;
+  EXPECT_EQ(board.arrive("client/c", &cached, &held), Arrival::kCached);
+  EXPECT_EQ(cached, "plan of c");
+  EXPECT_EQ(board.arrive("client/b", &cached, &held), Arrival::kCached);
+  EXPECT_EQ(board.arrive("client/a", &cached, &held), Arrival::kNew) << "the oldest result left the cache of 2";
+}
+
+TEST(JobBoard, CancelsAQueuedJobByRemovingIt) {
+  Board board(1, 4, 8);
+  HeldJob held;
+  ASSERT_EQ(board.admit(job("a"), &held), Admission::kQueued);
+  ASSERT_EQ(board.admit(job("b"), &held), Admission::kQueued);
+  std::optional<Board::JobT> removed;
+  EXPECT_EQ(board.cancel("client/a", &removed), Cancellation::kRemovedFromQueue);
+  ASSERT_TRUE(removed);
+  EXPECT_EQ(removed->request_id, "a");
+  EXPECT_EQ(board.queued(), 1u);
+  EXPECT_EQ(board.cancel("client/a", &removed), Cancellation::kNotHeld);
+  EXPECT_EQ(board.cancel("other/b", &removed), Cancellation::kNotHeld) << "another client's id does not match";
+}
+
+TEST(JobBoard, CancelsARunningJobThroughItsWorkersFlagOnly) {
+  Board board(2, 4, 8);
+  HeldJob held;
+  bool cancelled = false;
+  ASSERT_EQ(board.admit(job("a"), &held), Admission::kQueued);
+  ASSERT_TRUE(board.take(1, "", &cancelled));
+  std::optional<Board::JobT> removed;
+  EXPECT_EQ(board.cancel("client/a", &removed), Cancellation::kRunning);
+  EXPECT_TRUE(board.cancelFlag(1)->load());
+  EXPECT_FALSE(board.cancelFlag(0)->load());
+  // The flag does not carry over to the worker's next job.
+  board.finish("client/a", nullptr);
+  ASSERT_EQ(board.admit(job("b"), &held), Admission::kQueued);
+  ASSERT_TRUE(board.take(1, "", &cancelled));
+  EXPECT_FALSE(cancelled);
+  EXPECT_FALSE(board.cancelFlag(1)->load());
+}
+
+TEST(JobBoard, WorkersPreferTheirOwnFamilyThenTheOldestJob) {
+  Board board(1, 4, 8);
+  HeldJob held;
+  bool cancelled = false;
+  ASSERT_EQ(board.admit(job("a", "reach"), &held), Admission::kQueued);
+  ASSERT_EQ(board.admit(job("b", "base"), &held), Admission::kQueued);
+  EXPECT_EQ(board.take(0, "base", &cancelled)->request_id, "b");
+  EXPECT_EQ(board.take(0, "base", &cancelled)->request_id, "a");
+}
+
+TEST(JobBoard, ShutdownHandsBackTheQueuedJobsAndCancelsTheRunningOnes) {
+  Board board(2, 4, 8);
+  HeldJob held;
+  bool cancelled = false;
+  ASSERT_EQ(board.admit(job("a"), &held), Admission::kQueued);
+  ASSERT_TRUE(board.take(0, "", &cancelled));
+  ASSERT_EQ(board.admit(job("b"), &held), Admission::kQueued);
+  ASSERT_EQ(board.admit(job("c"), &held), Admission::kQueued);
+  const auto left = board.shutdown();
+  ASSERT_EQ(left.size(), 2u);
+  EXPECT_EQ(left[0].request_id, "b");
+  EXPECT_EQ(left[1].request_id, "c");
+  EXPECT_TRUE(board.cancelFlag(0)->load());
+  EXPECT_FALSE(board.accepting());
+  std::string cached;
+  EXPECT_EQ(board.arrive("client/d", &cached, &held), Arrival::kShuttingDown);
+  EXPECT_EQ(board.admit(job("d"), &held), Admission::kShuttingDown);
+  EXPECT_FALSE(board.take(1, "", &cancelled)) << "a worker waiting for a job returns";
+  EXPECT_EQ(board.held(), 1u) << "only the running job";
+}
+
+TEST(JobBoard, AWaitingWorkerWakesForANewJobAndForShutdown) {
+  Board board(1, 4, 8);
+  bool cancelled = false;
+  auto first = std::async(std::launch::async, [&] { return board.take(0, "", &cancelled); });
+  HeldJob held;
+  ASSERT_EQ(board.admit(job("a"), &held), Admission::kQueued);
+  auto taken = first.get();
+  ASSERT_TRUE(taken);
+  EXPECT_EQ(taken->request_id, "a");
+  bool second_cancelled = false;
+  auto second = std::async(std::launch::async, [&] { return board.take(0, "", &second_cancelled); });
+  board.shutdown();
+  EXPECT_FALSE(second.get());
+}
+
+}  // namespace
+}  // namespace momentum::server
