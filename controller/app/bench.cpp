@@ -9,7 +9,7 @@
 #include "commands.hpp"
 #include "dart_plant.hpp"
 #include "momentum/common/text_proto.hpp"
-#include "momentum/controller/tracking_controller.hpp"
+#include "momentum/controller/closed_loop.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/planner.hpp"
 
@@ -36,7 +36,6 @@ int bench(const std::vector<std::string>& args) {
   const Model model = loadModel(o.config.model());
   Planner planner(model);
   std::vector<double> tick_us, factors;
-  const double period = 1.0 / o.config.rate();
   for (const char* name : {"reach_single", "reach_double", "base_goal"}) {
     task::Task task;
     readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
@@ -45,16 +44,11 @@ int bench(const std::vector<std::string>& args) {
     for (int r = 0; r < runs; ++r) {
       DartPlant plant(model, modelUrdfPath(o.config.model()), o.config.simulation());
       TrackingController controller(model, o.config);
-      controller.follow(&reference, 0.0);
-      VectorX u = VectorX::Zero(model.nu());
-      const int ticks = static_cast<int>((reference.duration() + o.config.settle_time()) / period);
+      TrackingMonitor monitor(model, endEffectorLinks(model));
+      ClosedLoop loop(plant, controller, monitor, loopOptions(o));
+      loop.schedule(std::shared_ptr<const PlanReference>(&reference, [](const PlanReference*) {}), 0.0);
       const auto wall = std::chrono::steady_clock::now();
-      for (int k = 0; k < ticks; ++k) {
-        const auto t0 = std::chrono::steady_clock::now();
-        controller.compute(plant.time(), plant.q(), plant.qd(), u);
-        tick_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-        plant.apply(u, period);
-      }
+      while (loop.tick() && (loop.tracking() || loop.pending())) tick_us.push_back(loop.lastComputeSeconds() * 1e6);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
       factors.push_back(plant.time() / seconds);
     }

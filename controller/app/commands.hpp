@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "momentum/controller/closed_loop.hpp"
 #include "momentum/controller_config.pb.h"
 
 namespace momentum::controller::app {
@@ -16,6 +17,8 @@ struct CommonOptions {
 // at args[i]; false if args[i] is none of them.
 bool commonOption(const std::vector<std::string>& args, size_t& i, CommonOptions& o);
 CommonOptions defaultOptions(const std::vector<std::string>& args);
+// The closed loop's rates, settle time, fall threshold and pacing from the options.
+ClosedLoopOptions loopOptions(const CommonOptions& o);
 
 int run(const std::vector<std::string>& args);
 int serve(const std::vector<std::string>& args);

@@ -81,4 +81,14 @@ bool commonOption(const std::vector<std::string>& args, size_t& i, CommonOptions
   return true;
 }
 
+ClosedLoopOptions loopOptions(const CommonOptions& o) {
+  ClosedLoopOptions loop;
+  loop.rate = o.config.rate();
+  loop.settle_time = o.config.settle_time();
+  loop.fall_lean = o.config.fall_lean();
+  loop.realtime_factor = o.realtime_factor;
+  loop.report_period = 1.0 / o.config.report_rate();
+  return loop;
+}
+
 }  // namespace momentum::controller::app

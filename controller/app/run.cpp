@@ -41,18 +41,13 @@ int run(const std::vector<std::string>& args) {
   TrackingController controller(model, o.config);
   controller.hold(q0);
   TrackingMonitor monitor(model, endEffectorLinks(model));
-  ClosedLoopOptions loop;
-  loop.rate = o.config.rate();
-  loop.settle_time = o.config.settle_time();
-  loop.fall_lean = o.config.fall_lean();
-  loop.realtime_factor = o.realtime_factor;
-  loop.report_period = 1.0 / o.config.report_rate();
+  ClosedLoopOptions loop = loopOptions(o);
   TrackingLog log;
   log.set_task_name(plan.task_name());
   for (const auto& name : model.jointNames()) log.add_joint_names(name);
   if (!log_path.empty()) {
     // Recording is the offline tool's business: it allocates, at the report rate, outside the tick.
-    loop.on_sample = [&log](const TrackingSample& sample, const Plant& p) {
+    loop.on_sample = [&log](const TrackingSample& sample, const Plant& p, const VectorX&, bool) {
       auto* s = log.add_samples();
       s->set_t(sample.t);
       for (int k = 0; k < p.q().size(); ++k) s->add_q(p.q()[k]);

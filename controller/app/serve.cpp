@@ -222,8 +222,6 @@ int serve(const std::vector<std::string>& args) {
   TrackingController controller(model, o.config);
   controller.hold(model.neutral_pose);
   TrackingMonitor monitor(model, endEffectorLinks(model));
-  std::vector<std::string> ee_names;
-  for (const auto& e : model.end_effectors) ee_names.push_back(e.name);
   transport::DdsNode node(o.config.domain(), o.config.fastdds_profile());
   TrajectoryInbox inbox(model);
   auto* summaries = node.writer(transport::Channel::kTrackingSummary);
@@ -232,80 +230,56 @@ int serve(const std::vector<std::string>& args) {
   spdlog::info("momentum-controller ready: domain {}, {} Hz, simulated plant (DART), real-time factor {}",
                o.config.domain(), o.config.rate(), o.realtime_factor);
 
-  const double period = 1.0 / o.config.rate();
-  const double report_period = 1.0 / o.config.report_rate();
-  std::unique_ptr<PlanReference> active, previous;
-  double plan_start = 0.0, next_report = 0.0, pending_start = -1.0;
-  std::unique_ptr<PlanReference> pending;
-  VectorX u = VectorX::Zero(model.nu());
-  auto wall_start = std::chrono::steady_clock::now();
-  int plans = 0, fallen = 0;
-  double elapsed = 0.0;  // plant seconds over resets
+  ClosedLoopOptions options = loopOptions(o);
+  int plans = 0;
+  options.on_sample = [&](const TrackingSample& sample, const Plant& p, const VectorX& u, bool tracking) {
+    publisher.update(p.q(), p.qd(), u, sample, tracking);
+  };
+  options.on_plan_end = [&](const TrackingSummary& s, bool preempted) {
+    publishSummary(summaries, s, preempted);
+    if (preempted) {
+      spdlog::info("plan {} preempted", plans);
+    } else {
+      spdlog::info("{}", summaryText("plan " + std::to_string(plans), s));
+    }
+  };
+  if (reset_each_plan) {
+    // Simulation only: put the robot at rest at the plan's first knot, as each of the paper's
+    // experiments starts (the plant's clock restarts, so the loop's clocks do too).
+    options.on_plan_start = [&](const PlanReference& next) {
+      VectorX q0(model.nq()), qd0(model.nq()), u0(model.nu());
+      next.sample(0.0, q0, qd0, u0);
+      plant.reset(q0, VectorX::Zero(model.nq()));
+      controller.reset();
+      controller.hold(q0);
+    };
+  }
+  ClosedLoop loop(plant, controller, monitor, options);
+  bool fallen = false;
+  double elapsed = 0.0;  // plant seconds, over resets
   while (!g_stop.load() && (duration <= 0.0 || elapsed < duration)) {
-    double t = plant.time();
     double stamp = 0.0;
     if (auto next = inbox.take(&stamp)) {
       // Start on receipt, or at the stamp (wall clock) when it is later.
       const double wall_now =
           std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-      pending_start = t + std::max(0.0, stamp - wall_now) * std::max(o.realtime_factor, 1e-9);
-      pending = std::move(next);
+      loop.schedule(std::move(next),
+                    plant.time() + std::max(0.0, stamp - wall_now) * std::max(o.realtime_factor, 1e-9));
     }
-    if (pending && t >= pending_start) {
-      if (active) {
-        const TrackingSummary s = monitor.summary(ee_names);
-        publishSummary(summaries, s, true);
-        spdlog::info("plan {} preempted after {:.2f} s", plans, t - plan_start);
-      }
-      previous = std::move(active);  // kept alive while the controller blends out of it
-      active = std::move(pending);
-      plan_start = t;
-      if (reset_each_plan) {
-        // Simulation only: put the robot at rest at the plan's first knot, as each of the paper's
-        // experiments starts (the plant's clock restarts, so the loop's clocks do too).
-        VectorX q0(model.nq()), qd0(model.nq()), u0(model.nu());
-        active->sample(0.0, q0, qd0, u0);
-        plant.reset(q0, VectorX::Zero(model.nq()));
-        controller.reset();
-        controller.hold(q0);
-        plan_start = t = 0.0;
-        next_report = 0.0;
-        wall_start = std::chrono::steady_clock::now();
-      }
-      controller.follow(active.get(), plan_start);
-      monitor.startPlan();
-      ++plans;
-      spdlog::info("plan {} started: {} knots over {:.2f} s", plans, active->knots(), active->duration());
+    const int started = loop.plansStarted();
+    if (!loop.tick()) {
+      spdlog::error("the robot fell; stopping");
+      fallen = true;
+      break;
     }
-    controller.compute(t, plant.q(), plant.qd(), u);
-    if (t >= next_report) {
-      const double since = active ? t - plan_start : 0.0;
-      const TrackingSample& sample = monitor.observe(plant, controller.referencePosition(), since);
-      const bool during = active && since <= active->duration();
-      if (active) monitor.accumulate(sample, during);
-      publisher.update(plant.q(), plant.qd(), u, sample, active != nullptr);
-      next_report += report_period;
-      if (sample.lean > o.config.fall_lean()) {
-        spdlog::error("the robot fell (lean {:.1f} deg); stopping", sample.lean * 180.0 / M_PI);
-        ++fallen;
-        break;
-      }
-      if (active && since > active->duration() + o.config.settle_time()) {
-        const TrackingSummary s = monitor.summary(ee_names);
-        publishSummary(summaries, s, false);
-        spdlog::info("{}", summaryText("plan " + std::to_string(plans), s));
-        controller.hold(active->finalPose());
-        previous = std::move(active);
-      }
+    if (loop.plansStarted() != started) {
+      plans = loop.plansStarted();
+      spdlog::info("plan {} started", plans);
     }
-    plant.apply(u, period);
-    elapsed += period;
-    if (o.realtime_factor > 0.0) {
-      std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(plant.time() / o.realtime_factor));
-    }
+    elapsed += 1.0 / o.config.rate();
   }
   summaries->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
-  spdlog::info("momentum-controller stopped after {:.1f} s: {} plans, {}", elapsed, plans,
+  spdlog::info("momentum-controller stopped after {:.1f} s: {} plans, {}", elapsed, loop.plansStarted(),
                fallen ? "fell" : "balanced");
   return fallen ? 3 : 0;
 }

@@ -2,12 +2,13 @@
 // sensors; and its config file's mistakes are named.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "dart_plant.hpp"
 #include "momentum/common/text_proto.hpp"
+#include "momentum/controller/closed_loop.hpp"
 #include "momentum/controller/controller_config.hpp"
-#include "momentum/controller/tracking_controller.hpp"
 #include "support/random_state.hpp"
 
 namespace momentum::controller {
@@ -28,11 +29,14 @@ BalanceRun balance(const ControllerConfig& config, double seconds) {
   DartPlant plant(model, std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/ballbot.urdf", config.simulation());
   TrackingController controller(model, config);
   controller.hold(model.neutral_pose);
-  VectorX u(model.nu());
+  TrackingMonitor monitor(model, endEffectorLinks(model));
+  ClosedLoopOptions options;
+  options.rate = config.rate();
+  options.fall_lean = M_PI;  // this test judges the lean itself
+  ClosedLoop loop(plant, controller, monitor, options);
   BalanceRun r;
   while (plant.time() < seconds) {
-    controller.compute(plant.time(), plant.q(), plant.qd(), u);
-    plant.apply(u, 1.0 / config.rate());
+    loop.tick();
     const VectorX q = plant.trueQ();
     r.max_lean = std::max({r.max_lean, std::abs(q[kLeanX] - model.neutral_pose[kLeanX]), std::abs(q[kLeanY])});
     if (r.max_lean > 0.6) break;  // down: DART's integration is not meant for a robot lying on the floor

@@ -1,7 +1,12 @@
 #pragma once
-// Runs the controller against a plant at the control rate: executes a plan from the plant's current
-// time, then balances at its last pose for the settle time, and summarizes the run.
+// The one closed loop of controller and plant at the control rate, used by `momentum-controller
+// run`, `serve` and `bench` and by the tests: it switches to a new plan at its start time (the
+// previous one kept alive while the controller blends out of it), samples the run for the
+// monitor at the report rate, ends a plan after its settle time (or when the robot falls, or when
+// a newer plan preempts it) with a summary, and can pace plant time to the wall clock.
+#include <chrono>
 #include <functional>
+#include <memory>
 
 #include "momentum/controller/plant.hpp"
 #include "momentum/controller/tracking_controller.hpp"
@@ -15,10 +20,57 @@ struct ClosedLoopOptions {
   double fall_lean = 0.5;        // rad: beyond this the run stops as fallen
   double realtime_factor = 0.0;  // 0: as fast as possible; 1: paced at real time
   double report_period = 0.02;   // s between monitor samples (50 Hz)
-  // Called at every monitor sample (for publishing joint states and tracking reports).
-  std::function<void(const TrackingSample&, const Plant&)> on_sample;
+  // At every monitor sample (for logs, joint states and tracking reports): the sample, the plant,
+  // the inputs of the tick, and whether a plan is being tracked (or settled).
+  std::function<void(const TrackingSample&, const Plant&, const VectorX& u, bool tracking)> on_sample;
+  // When a plan ends: settled, fallen (summary.fallen), or preempted by a newer plan.
+  std::function<void(const TrackingSummary&, bool preempted)> on_plan_end;
+  // Just before a plan starts (simulation only: e.g. put the robot at the plan's first knot). The
+  // loop's clocks restart from the plant's time afterwards.
+  std::function<void(const PlanReference&)> on_plan_start;
 };
 
+class ClosedLoop {
+ public:
+  ClosedLoop(Plant& plant, TrackingController& controller, TrackingMonitor& monitor, ClosedLoopOptions options);
+
+  // `plan` starts at plant time `start` (at once if it has passed). A plan scheduled before the
+  // previous one started replaces it.
+  void schedule(std::shared_ptr<const PlanReference> plan, double start);
+  // One control period: switch plans if one is due, compute the inputs, step the plant, sample and
+  // end the plan when due. False once the robot has fallen.
+  bool tick();
+
+  bool tracking() const { return active_ != nullptr; }  // a plan is running or settling
+  bool pending() const { return pending_ != nullptr; }
+  int plansStarted() const { return plans_; }
+  const TrackingSummary& lastSummary() const { return last_summary_; }
+  const VectorX& inputs() const { return u_; }
+  // Wall time of the last tick's controller computation (for `momentum-controller bench`).
+  double lastComputeSeconds() const { return compute_seconds_; }
+
+ private:
+  void start(double t);
+  void endPlan(bool preempted, bool final_sample);
+  void anchorPacing();
+
+  Plant& plant_;
+  TrackingController& controller_;
+  TrackingMonitor& monitor_;
+  ClosedLoopOptions options_;
+  std::shared_ptr<const PlanReference> active_, previous_, pending_;
+  double pending_start_ = 0.0, plan_start_ = 0.0, next_sample_ = 0.0;
+  std::chrono::steady_clock::time_point pace_wall_;
+  double pace_plant_ = 0.0;
+  VectorX u_;
+  TrackingSummary last_summary_;
+  double compute_seconds_ = 0.0;
+  bool fallen_ = false;
+  int plans_ = 0;
+};
+
+// Executes one plan from the plant's current time, then balances at its last pose for the settle
+// time (or until the robot falls), and summarizes the run.
 TrackingSummary executePlan(Plant& plant, TrackingController& controller, TrackingMonitor& monitor,
                             const PlanReference& plan, const ClosedLoopOptions& options);
 
