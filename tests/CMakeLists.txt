@@ -17,6 +17,7 @@ momentum_test(model_loader_test solver/model_loader_test.cpp)
 momentum_test(derivatives_test solver/derivatives_test.cpp)
 momentum_test(invariants_test solver/invariants_test.cpp)
 momentum_test(actuation_test solver/actuation_test.cpp)
+momentum_test(argument_check_test solver/argument_check_test.cpp)
 momentum_test(dart_crosscheck_test solver/dart_crosscheck_test.cpp)
 target_link_libraries(dart_crosscheck_test PRIVATE dart dart-utils-urdf urdfdom::urdfdom_model)
 

@@ -1,5 +1,7 @@
 #include "momentum/algorithms/dynamics.hpp"
 
+#include "momentum/common/check_argument.hpp"
+
 #include <cmath>
 
 #include "momentum/algorithms/kinematics.hpp"
@@ -23,6 +25,9 @@ double ballSpinInertia(const Model& model) { return model.ball_inertia / (model.
 
 void rnea(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
           const Eigen::Ref<const VectorX>& qdd) {
+  MOMENTUM_CHECK_ARGUMENT_SIZE(q.size(), model.nq(), "q");
+  MOMENTUM_CHECK_ARGUMENT_SIZE(qd.size(), model.nq(), "qd");
+  MOMENTUM_CHECK_ARGUMENT_SIZE(qdd.size(), model.nq(), "qdd");
   forwardKinematics(model, data, q);
   bodyInertias(model, data);
   // Gravity enters as an upward acceleration of the inertial frame.
@@ -51,6 +56,7 @@ void rnea(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q, co
 }
 
 void crba(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q) {
+  MOMENTUM_CHECK_ARGUMENT_SIZE(q.size(), model.nq(), "q");
   forwardKinematics(model, data, q);
   bodyInertias(model, data);
   for (int k = model.nq() - 1; k >= 0; --k) {
@@ -81,6 +87,9 @@ void gravityVector(const Model& model, Data& data, const Eigen::Ref<const Vector
 }
 
 void actuationMatrix(const Model& model, const Eigen::Ref<const VectorX>& q, Eigen::Ref<MatrixX> s) {
+  MOMENTUM_CHECK_ARGUMENT_SIZE(q.size(), model.nq(), "q");
+  MOMENTUM_CHECK_ARGUMENT_SIZE(s.rows(), model.nq(), "s's rows");
+  MOMENTUM_CHECK_ARGUMENT_SIZE(s.cols(), model.nu(), "s's columns");
   s.setZero();
   const int n = model.nq();
   // Power of the drive: τ_b·(ω_ball - ω_body), with ω_ball·τ_b = f·ṗ.

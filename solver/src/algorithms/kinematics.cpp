@@ -1,8 +1,12 @@
 #include "momentum/algorithms/kinematics.hpp"
 
+#include "momentum/common/check_argument.hpp"
+
 namespace momentum {
 
 void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q) {
+  MOMENTUM_CHECK_ARGUMENT_SIZE(q.size(), model.nq(), "q");
+  MOMENTUM_CHECK_ARGUMENT_SIZE(data.body_pose.size(), model.bodies.size(), "data (made for another model)");
   for (int k = 0; k < model.nq(); ++k) {
     const Joint& j = model.joints[static_cast<size_t>(k)];
     const Eigen::Isometry3d parent =
@@ -25,6 +29,7 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Ve
 }
 
 void forwardVelocities(const Model& model, Data& data, const Eigen::Ref<const VectorX>& qd) {
+  MOMENTUM_CHECK_ARGUMENT_SIZE(qd.size(), model.nq(), "qd");
   for (int k = 0; k < model.nq(); ++k) {
     const int parent = model.joints[static_cast<size_t>(k)].parent;
     const Vector6 base = parent < 0 ? Vector6::Zero() : data.body_velocity[static_cast<size_t>(parent)];
@@ -33,6 +38,8 @@ void forwardVelocities(const Model& model, Data& data, const Eigen::Ref<const Ve
 }
 
 void frameJacobian(const Model& model, const Data& data, int frame, Eigen::Ref<Matrix6X> jacobian) {
+  MOMENTUM_CHECK_ARGUMENT_INDEX(frame, model.frames.size(), "frame");
+  MOMENTUM_CHECK_ARGUMENT_SIZE(jacobian.cols(), model.nq(), "jacobian's columns");
   const int body = model.frames[static_cast<size_t>(frame)].body;
   const Vector3 p = data.frame_pose[static_cast<size_t>(frame)].translation();
   for (int k = 0; k < model.nq(); ++k) {
@@ -51,6 +58,8 @@ Eigen::Quaterniond frameQuaternion(const Data& data, int frame) {
 }
 
 void frameQuaternionJacobian(const Model& model, const Data& data, int frame, Eigen::Ref<Matrix4X> jacobian) {
+  MOMENTUM_CHECK_ARGUMENT_INDEX(frame, model.frames.size(), "frame");
+  MOMENTUM_CHECK_ARGUMENT_SIZE(jacobian.cols(), model.nq(), "jacobian's columns");
   // A rotation of the frame at angular velocity ω (in {I}) moves its quaternion at ½ (ω, 0) ⊗ Q.
   const Eigen::Quaterniond qt = frameQuaternion(data, frame);
   const int body = model.frames[static_cast<size_t>(frame)].body;
