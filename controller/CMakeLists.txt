@@ -9,7 +9,7 @@ target_include_directories(momentum_controller PUBLIC include)
 target_link_libraries(momentum_controller PUBLIC momentum_model momentum_proto)
 momentum_target_defaults(momentum_controller)
 
-add_library(momentum_sim STATIC sim/dart_plant.cpp)
+add_library(momentum_sim STATIC sim/ballbot_skeleton.cpp sim/dart_plant.cpp)
 target_include_directories(momentum_sim PUBLIC sim)
 target_link_libraries(momentum_sim PUBLIC momentum_controller dart dart-utils-urdf PRIVATE urdfdom::urdfdom_model)
 momentum_target_defaults(momentum_sim)

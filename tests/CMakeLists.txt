@@ -19,7 +19,7 @@ momentum_test(invariants_test solver/invariants_test.cpp)
 momentum_test(actuation_test solver/actuation_test.cpp)
 momentum_test(argument_check_test solver/argument_check_test.cpp)
 momentum_test(dart_crosscheck_test solver/dart_crosscheck_test.cpp)
-target_link_libraries(dart_crosscheck_test PRIVATE dart dart-utils-urdf urdfdom::urdfdom_model)
+target_link_libraries(dart_crosscheck_test PRIVATE momentum_sim)
 
 if(NOT MOMENTUM_SANITIZE)
   momentum_test(no_allocation_test solver/no_allocation_test.cpp)

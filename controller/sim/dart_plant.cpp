@@ -1,15 +1,11 @@
 #include "dart_plant.hpp"
 
-#include <urdf_parser/urdf_parser.h>
-
 #include <algorithm>
 #include <dart/dynamics/BodyNode.hpp>
-#include <dart/dynamics/EulerJoint.hpp>
-#include <dart/dynamics/TranslationalJoint2D.hpp>
-#include <dart/utils/urdf/DartLoader.hpp>
+#include <dart/dynamics/DegreeOfFreedom.hpp>
 #include <stdexcept>
 
-#include "momentum/common/text_proto.hpp"
+#include "ballbot_skeleton.hpp"
 
 namespace momentum::controller {
 
@@ -23,56 +19,10 @@ DartPlant::DartPlant(const Model& model, const std::string& urdf_path, const Sim
   if (!(config_.step() > 0.0 && config_.step() <= 0.01)) {
     throw std::invalid_argument("simulation.step must be in (0, 0.01] s");
   }
-  const std::string text = readFile(urdf_path);
-  dart::utils::DartLoader loader;
-  dart::dynamics::SkeletonPtr loaded = loader.parseSkeletonString(text, "file://" + urdf_path);
-  if (!loaded) throw std::runtime_error("DART cannot load the URDF '" + urdf_path + "'");
-  // DART gives a link without <inertial> a default 1 kg; the URDF means massless.
-  const auto urdf = urdf::parseURDF(text);
-  for (size_t b = 0; b < loaded->getNumBodyNodes(); ++b) {
-    auto* node = loaded->getBodyNode(b);
-    if (!urdf->getLink(node->getName())->inertial) {
-      node->setMass(0.0);
-      node->setMomentOfInertia(0, 0, 0);
-    }
-  }
-  const std::string ball_link = model.frames[0].name;  // the model's first frame is the ball
-  const std::string body_link = model.bodies[static_cast<size_t>(model.body_index)].name;
-  skel_ = dart::dynamics::Skeleton::create("ballbot");
-  dart::dynamics::TranslationalJoint2D::Properties ball_joint;
-  ball_joint.mName = "ball_xy";
-  ball_joint.mT_ParentBodyToJoint.translation() = Vector3(0, 0, model.ball_radius);
-  auto* carrier = skel_->createJointAndBodyNodePair<dart::dynamics::TranslationalJoint2D>(nullptr, ball_joint).second;
-  carrier->setName("ball_carrier");
-  const double r = model.ball_radius;
-  carrier->setMass(model.ball_mass + model.ball_inertia / (r * r));
-  carrier->setMomentOfInertia(0, 0, 0);
-  if (auto* ball = loaded->getBodyNode(ball_link)) ball->remove();
-  dart::dynamics::EulerJoint::Properties lean;
-  lean.mName = "lean";
-  lean.mAxisOrder = dart::dynamics::EulerJoint::AxisOrder::XYZ;
-  auto* body = loaded->getBodyNode(body_link);
-  if (body == nullptr) throw std::runtime_error("the URDF has no body link '" + body_link + "'");
-  body->moveTo<dart::dynamics::EulerJoint>(carrier, lean);
-  body_ = skel_->getBodyNode(body_link);
-  skel_->setGravity(Vector3(0, 0, -model.gravity));
-  if (static_cast<int>(skel_->getNumDofs()) != model.nq()) {
-    throw std::runtime_error("DART's ballbot has " + std::to_string(skel_->getNumDofs()) + " coordinates, the model " +
-                             std::to_string(model.nq()));
-  }
-  index_.resize(static_cast<size_t>(model.nq()));
-  auto* xy = skel_->getJoint("ball_xy");
-  auto* euler = skel_->getJoint("lean");
-  for (int i = 0; i < 2; ++i)
-    index_[static_cast<size_t>(i)] = static_cast<int>(xy->getIndexInSkeleton(static_cast<size_t>(i)));
-  for (int i = 0; i < 3; ++i)
-    index_[static_cast<size_t>(2 + i)] = static_cast<int>(euler->getIndexInSkeleton(static_cast<size_t>(i)));
-  for (int k = kBaseDofs; k < model.nq(); ++k) {
-    auto* joint = skel_->getJoint(model.joints[static_cast<size_t>(k)].name);
-    if (joint == nullptr)
-      throw std::runtime_error("DART has no joint '" + model.joints[static_cast<size_t>(k)].name + "'");
-    index_[static_cast<size_t>(k)] = static_cast<int>(joint->getIndexInSkeleton(0));
-  }
+  BallbotSkeleton built = makeBallbotSkeleton(model, urdf_path, BallSpin::kAsCarrierMass);
+  skel_ = std::move(built.skeleton);
+  body_ = built.body;
+  index_ = std::move(built.index);
   for (const auto& push : config_.pushes()) {
     auto* node = skel_->getBodyNode(push.link());
     if (node == nullptr) throw std::invalid_argument("simulation.pushes: unknown link '" + push.link() + "'");

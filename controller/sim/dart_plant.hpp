@@ -1,10 +1,7 @@
 #pragma once
 // The simulated CMU ballbot: DART 6.12 loads the same URDF, and its own dynamics (not ours) move
-// it. DART's tree: world → TranslationalJoint2D (the ball centre's x, y at height r_b) → EulerJoint
-// XYZ (lean and yaw) → the body and arms as in the URDF, so DART's coordinates are the planner's 19.
-// The ball rolls without slip and has no spin about the vertical; for a uniform ball its rolling
-// kinetic energy is exactly that of an extra mass I_b / r_b² translating with it, which the carrier
-// body gets (it stays at height r_b, so that mass feels no gravity work).
+// it, on the skeleton of ballbot_skeleton.hpp (the ball's spin as carrier mass). The ball rolls
+// without slip and has no spin about the vertical.
 // Inputs: the ball drive's torque τ_b = r_b (−f_y, f_x, 0) acts on the ball (the generalized force f
 // on x, y) and −τ_b on the body (an external torque DART maps through its own Jacobians); the yaw
 // motor and the arm motors act on their joints; the two lean angles are unactuated.

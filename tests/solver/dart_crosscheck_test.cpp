@@ -1,19 +1,14 @@
-// Independent cross-check of our rigid-body algorithms against DART, which loads the same URDF.
-// DART's tree for the check: world -> TranslationalJoint2D (ball x, y at height r_b, carrying the
-// ball's mass) -> EulerJoint XYZ -> Link_Body and the arms as in the URDF. DART's tree has no
-// rolling spin, so its analytic terms are added to DART's side.
+// Independent cross-check of our rigid-body algorithms against DART, which loads the same URDF, on
+// the simulated plant's skeleton (ballbot_skeleton.hpp) with the ball's spin left out: DART's tree
+// has no rolling joint, so the spin's analytic terms are added to DART's side.
 #include <gtest/gtest.h>
-#include <urdf_parser/urdf_parser.h>
 #include <dart/dynamics/BodyNode.hpp>
-#include <dart/dynamics/EulerJoint.hpp>
 #include <dart/dynamics/Skeleton.hpp>
-#include <dart/dynamics/TranslationalJoint2D.hpp>
-#include <dart/utils/urdf/DartLoader.hpp>
 
+#include "ballbot_skeleton.hpp"
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
-#include "momentum/common/text_proto.hpp"
 #include "support/random_state.hpp"
 
 namespace momentum {
@@ -28,47 +23,10 @@ constexpr int kStates = 100;
 class DartCrossCheck : public ::testing::Test {
  protected:
   void SetUp() override {
-    const std::string urdf_path = std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/ballbot.urdf";
-    dart::utils::DartLoader loader;
-    SkeletonPtr loaded = loader.parseSkeletonString(readFile(urdf_path), "file://" + urdf_path);
-    ASSERT_TRUE(loaded);
-    skel_ = dart::dynamics::Skeleton::create("ballbot");
-    dart::dynamics::TranslationalJoint2D::Properties ball_joint;
-    ball_joint.mName = "ball_xy";
-    ball_joint.mT_ParentBodyToJoint.translation() = Vector3(0, 0, model_.ball_radius);
-    BodyNode* carrier =
-        skel_->createJointAndBodyNodePair<dart::dynamics::TranslationalJoint2D>(nullptr, ball_joint).second;
-    carrier->setMass(model_.ball_mass);
-    carrier->setMomentOfInertia(model_.ball_inertia, model_.ball_inertia, model_.ball_inertia);
-    loaded->getBodyNode("Link_Ball")->remove();
-    // DART gives a link without <inertial> a default 1 kg; URDF means massless.
-    const auto urdf = urdf::parseURDF(readFile(urdf_path));
-    for (size_t b = 0; b < loaded->getNumBodyNodes(); ++b) {
-      if (!urdf->getLink(loaded->getBodyNode(b)->getName())->inertial) {
-        loaded->getBodyNode(b)->setMass(0.0);
-        loaded->getBodyNode(b)->setMomentOfInertia(0, 0, 0);
-      }
-    }
-    dart::dynamics::EulerJoint::Properties lean;
-    lean.mName = "lean";
-    lean.mAxisOrder = dart::dynamics::EulerJoint::AxisOrder::XYZ;
-    loaded->getBodyNode("Link_Body")->moveTo<dart::dynamics::EulerJoint>(carrier, lean);
-    skel_->setGravity(Vector3(0, 0, -model_.gravity));
-    ASSERT_EQ(static_cast<int>(skel_->getNumDofs()), model_.nq());
-
-    // Our coordinate k is DART's dof index_[k].
-    index_.resize(static_cast<size_t>(model_.nq()));
-    auto* xy = skel_->getJoint("ball_xy");
-    auto* euler = skel_->getJoint("lean");
-    for (int i = 0; i < 2; ++i)
-      index_[static_cast<size_t>(i)] = static_cast<int>(xy->getIndexInSkeleton(static_cast<size_t>(i)));
-    for (int i = 0; i < 3; ++i)
-      index_[static_cast<size_t>(2 + i)] = static_cast<int>(euler->getIndexInSkeleton(static_cast<size_t>(i)));
-    for (int k = kBaseDofs; k < model_.nq(); ++k) {
-      auto* joint = skel_->getJoint(model_.joints[static_cast<size_t>(k)].name);
-      ASSERT_NE(joint, nullptr) << model_.joints[static_cast<size_t>(k)].name;
-      index_[static_cast<size_t>(k)] = static_cast<int>(joint->getIndexInSkeleton(0));
-    }
+    controller::BallbotSkeleton built = controller::makeBallbotSkeleton(
+        model_, std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/ballbot.urdf", controller::BallSpin::kLeftOut);
+    skel_ = built.skeleton;
+    index_ = built.index;
   }
 
   // Our vector in DART's dof order.
