@@ -7,9 +7,9 @@
 #include <iomanip>
 #include <iostream>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "experiments.hpp"
+#include "momentum/common/args.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/planner.hpp"

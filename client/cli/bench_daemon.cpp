@@ -7,11 +7,11 @@
 #include <iomanip>
 #include <iostream>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "connection.hpp"
 #include "experiments.hpp"
 #include "momentum/client/client.hpp"
+#include "momentum/common/args.hpp"
 
 namespace momentum::cli {
 

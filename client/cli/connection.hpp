@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
+#include "momentum/common/args.hpp"
 
 namespace momentum::cli {
 

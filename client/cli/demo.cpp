@@ -10,12 +10,12 @@
 #include <iostream>
 #include <sstream>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "connection.hpp"
 #include "experiments.hpp"
 #include "momentum/client/client.hpp"
 #include "momentum/client/tracking_listener.hpp"
+#include "momentum/common/args.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/planner.hpp"

@@ -10,11 +10,11 @@
 #include <random>
 #include <thread>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "connection.hpp"
 #include "experiments.hpp"
 #include "momentum/client/client.hpp"
+#include "momentum/common/args.hpp"
 
 namespace momentum::cli {
 

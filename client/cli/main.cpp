@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
 #include "commands.hpp"
+#include "momentum/common/args.hpp"
 
 namespace {
 

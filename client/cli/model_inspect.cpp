@@ -4,10 +4,10 @@
 #include <cmath>
 #include <iostream>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/kinematics.hpp"
+#include "momentum/common/args.hpp"
 #include "momentum/common/geometry_proto.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"

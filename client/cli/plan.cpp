@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <iostream>
 
-#include "args.hpp"
 #include "commands.hpp"
+#include "momentum/common/args.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/planner.hpp"

@@ -9,9 +9,9 @@
 #include <iostream>
 #include <sstream>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "momentum/algorithms/kinematics.hpp"
+#include "momentum/common/args.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/plan.pb.h"

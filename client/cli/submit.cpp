@@ -6,10 +6,10 @@
 #include <iostream>
 #include <thread>
 
-#include "args.hpp"
 #include "commands.hpp"
 #include "connection.hpp"
 #include "momentum/client/client.hpp"
+#include "momentum/common/args.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "plan_summary.hpp"
 

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "dart_plant.hpp"
+#include "momentum/common/args.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/controller/closed_loop.hpp"
 #include "momentum/model/model_loader.hpp"
@@ -27,8 +28,8 @@ int bench(const std::vector<std::string>& args) {
   int runs = 3;
   for (size_t i = 0; i < args.size(); ++i) {
     if (commonOption(args, i, o)) continue;
-    if (args[i] == "--runs" && i + 1 < args.size()) {
-      runs = std::max(1, std::stoi(args[++i]));
+    if (args[i] == "--runs") {
+      runs = cli::parseInteger(cli::requireValue(args, i, args[i]), "--runs", 1, 1000);
     } else {
       throw std::invalid_argument("bench: unknown argument '" + args[i] + "'");
     }

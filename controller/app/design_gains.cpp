@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "momentum/common/args.hpp"
 #include "momentum/controller/gain_design.hpp"
 #include "momentum/model/model_loader.hpp"
 
@@ -14,18 +15,15 @@ int designGains(const std::vector<std::string>& args) {
   std::string model_path = defaultModelConfigPath();
   double rate = 500.0, bandwidth = 60.0;
   for (size_t i = 0; i < args.size(); ++i) {
-    auto next = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
-      return args[++i];
-    };
-    if (args[i] == "--model") {
-      model_path = next();
-    } else if (args[i] == "--rate") {
-      rate = std::stod(next());
-    } else if (args[i] == "--arm-bandwidth") {
-      bandwidth = std::stod(next());
+    const std::string& flag = args[i];
+    if (flag == "--model") {
+      model_path = cli::requireValue(args, i, flag);
+    } else if (flag == "--rate") {
+      rate = cli::parseNumber(cli::requireValue(args, i, flag), flag);
+    } else if (flag == "--arm-bandwidth") {
+      bandwidth = cli::parseNumber(cli::requireValue(args, i, flag), flag);
     } else {
-      throw std::invalid_argument("design-gains: unknown argument '" + args[i] + "'");
+      throw cli::UsageError("design-gains: unknown argument '" + flag + "'");
     }
   }
   const Model model = loadModel(model_path);

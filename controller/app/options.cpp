@@ -4,20 +4,14 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "momentum/common/args.hpp"
 #include "momentum/controller/controller_config.hpp"
 
 namespace momentum::controller::app {
 
 namespace {
 
-double number(const std::string& text, const std::string& flag) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
-    throw std::invalid_argument(flag + ": '" + text + "' is not a number");
-  }
-  return v;
-}
+using cli::parseNumber;
 
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> out;
@@ -26,10 +20,7 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
-const std::string& value(const std::vector<std::string>& args, size_t& i) {
-  if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
-  return args[++i];
-}
+std::string value(const std::vector<std::string>& args, size_t& i) { return cli::requireValue(args, i, args[i]); }
 
 }  // namespace
 
@@ -51,27 +42,27 @@ bool commonOption(const std::vector<std::string>& args, size_t& i, CommonOptions
   } else if (a == "--plant") {
     if (value(args, i) != "sim") throw std::invalid_argument("--plant: only 'sim' (DART) is built in");
   } else if (a == "--realtime-factor") {
-    o.realtime_factor = number(value(args, i), a);
+    o.realtime_factor = parseNumber(value(args, i), a);
     if (o.realtime_factor < 0.0) throw std::invalid_argument("--realtime-factor must be >= 0 (0: as fast as possible)");
   } else if (a == "--torque-limits") {
     sim->set_torque_limits(true);
   } else if (a == "--noise") {
     const auto v = split(value(args, i));
     if (v.size() != 2) throw std::invalid_argument("--noise needs POS_STD,VEL_STD");
-    sim->set_position_noise(number(v[0], a));
-    sim->set_velocity_noise(number(v[1], a));
+    sim->set_position_noise(parseNumber(v[0], a));
+    sim->set_velocity_noise(parseNumber(v[1], a));
   } else if (a == "--push") {
     const auto v = split(value(args, i));
     if (v.size() != 5 && v.size() != 6) throw std::invalid_argument("--push needs START,DURATION,FX,FY,FZ[,LINK]");
     auto* p = sim->add_pushes();
-    p->set_start(number(v[0], a));
-    p->set_duration(number(v[1], a));
-    p->set_x(number(v[2], a));
-    p->set_y(number(v[3], a));
-    p->set_z(number(v[4], a));
+    p->set_start(parseNumber(v[0], a));
+    p->set_duration(parseNumber(v[1], a));
+    p->set_x(parseNumber(v[2], a));
+    p->set_y(parseNumber(v[3], a));
+    p->set_z(parseNumber(v[4], a));
     p->set_link(v.size() == 6 ? v[5] : "Link_Body");
   } else if (a == "--domain") {
-    o.config.set_domain(static_cast<int>(number(value(args, i), a)));
+    o.config.set_domain(cli::parseInteger(value(args, i), a, 0, 232));
   } else if (a == "--profile") {
     o.config.set_fastdds_profile(value(args, i));
   } else {

@@ -16,6 +16,7 @@
 
 #include "commands.hpp"
 #include "dart_plant.hpp"
+#include "momentum/common/args.hpp"
 #include "momentum/controller/closed_loop.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/transport/dds_node.hpp"
@@ -203,8 +204,9 @@ int serve(const std::vector<std::string>& args) {
   bool reset_each_plan = false;
   for (size_t i = 0; i < args.size(); ++i) {
     if (commonOption(args, i, o)) continue;
-    if (args[i] == "--duration" && i + 1 < args.size()) {
-      duration = std::stod(args[++i]);
+    if (args[i] == "--duration") {
+      duration = cli::parseNumber(cli::requireValue(args, i, args[i]), "--duration");
+      if (duration < 0.0) throw cli::UsageError("--duration must be >= 0 s (0: until SIGTERM)");
     } else if (args[i] == "--reset-each-plan") {
       reset_each_plan = true;
     } else {

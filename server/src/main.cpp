@@ -9,11 +9,15 @@
 #include <thread>
 
 #include "daemon.hpp"
+#include "momentum/common/args.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
+constexpr const char* kUsage =
+    "usage: momentumd [--config FILE (config/momentumd.pbtxt)] [--domain D (0-232)] [--workers N (1-64)]\n"
+    "                 [--daemon-id ID]\n";
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -30,21 +34,23 @@ int main(int argc, char** argv) {
   int domain = -1, workers = -1;
   std::string daemon_id;
   try {
+    using momentum::cli::parseInteger;
+    using momentum::cli::requireValue;
     for (size_t i = 0; i < args.size(); ++i) {
-      auto value = [&]() -> std::string {
-        if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
-        return args[++i];
-      };
-      if (args[i] == "--config") {
-        config_path = value();
-      } else if (args[i] == "--domain") {
-        domain = std::stoi(value());
-      } else if (args[i] == "--workers") {
-        workers = std::stoi(value());
-      } else if (args[i] == "--daemon-id") {
-        daemon_id = value();
+      const std::string& flag = args[i];
+      if (flag == "--config") {
+        config_path = requireValue(args, i, flag);
+      } else if (flag == "--domain") {
+        domain = parseInteger(requireValue(args, i, flag), flag, 0, 232);
+      } else if (flag == "--workers") {
+        workers = parseInteger(requireValue(args, i, flag), flag, 1, 64);
+      } else if (flag == "--daemon-id") {
+        daemon_id = requireValue(args, i, flag);
+      } else if (flag == "--help" || flag == "-h") {
+        std::cout << kUsage;
+        return 0;
       } else {
-        throw std::invalid_argument("unknown argument '" + args[i] + "'");
+        throw momentum::cli::UsageError("unknown argument '" + flag + "'");
       }
     }
     std::string model_path;
@@ -58,6 +64,9 @@ int main(int argc, char** argv) {
     momentum::server::Daemon daemon(model, options);
     daemon.run(g_stop);
     return 0;
+  } catch (const momentum::cli::UsageError& e) {
+    std::cerr << "momentumd: " << e.what() << "\n" << kUsage;
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "momentumd: " << e.what() << "\n";
     return 1;

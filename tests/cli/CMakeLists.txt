@@ -45,3 +45,9 @@ add_test(NAME daemon.config_bad_queue COMMAND $<TARGET_FILE:momentumd> --config 
 set_tests_properties(daemon.config_bad_queue PROPERTIES PASS_REGULAR_EXPRESSION "queue_limit must be >= 1")
 add_test(NAME daemon.config_bad_exit COMMAND $<TARGET_FILE:momentumd> --config ${CMAKE_CURRENT_BINARY_DIR}/bad_queue.pbtxt)
 set_tests_properties(daemon.config_bad_exit PROPERTIES WILL_FAIL ON)
+
+# The three binaries share one argument parser: a bad number names its flag, exit code 2.
+add_test(NAME daemon.bad_domain_named COMMAND $<TARGET_FILE:momentumd> --domain abc)
+set_tests_properties(daemon.bad_domain_named PROPERTIES PASS_REGULAR_EXPRESSION "momentumd: --domain: 'abc' is not a number")
+add_test(NAME controller.bad_runs_named COMMAND $<TARGET_FILE:momentum-controller> bench --runs 1.5)
+set_tests_properties(controller.bad_runs_named PROPERTIES PASS_REGULAR_EXPRESSION "--runs: '1.5' is not a whole number")

@@ -1,5 +1,6 @@
 #pragma once
-// Small helpers for parsing the CLI's arguments with errors that name the flag.
+// The command-line parsing of the three binaries (momentum, momentumd, momentum-controller):
+// values read after their flag, with errors that name the flag and what was wrong.
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -8,9 +9,10 @@
 
 namespace momentum::cli {
 
-class UsageError : public std::runtime_error {
+// A mistake on the command line (exit code 2).
+class UsageError : public std::invalid_argument {
  public:
-  using std::runtime_error::runtime_error;
+  using std::invalid_argument::invalid_argument;
 };
 
 inline double parseNumber(const std::string& text, const std::string& flag) {
@@ -21,6 +23,17 @@ inline double parseNumber(const std::string& text, const std::string& flag) {
   }
   if (!std::isfinite(v)) throw UsageError(flag + ": '" + text + "' is not finite");
   return v;
+}
+
+// A whole number in [lowest, highest].
+inline int parseInteger(const std::string& text, const std::string& flag, int lowest, int highest) {
+  const double v = parseNumber(text, flag);
+  if (v != std::floor(v)) throw UsageError(flag + ": '" + text + "' is not a whole number");
+  if (v < lowest || v > highest) {
+    throw UsageError(flag + " must be in [" + std::to_string(lowest) + ", " + std::to_string(highest) + "], got " +
+                     text);
+  }
+  return static_cast<int>(v);
 }
 
 // Numbers after `flag`, up to the next argument that starts with "--". Commas also separate.
