@@ -26,7 +26,9 @@ std::string planSummary(const plan::Plan& plan) {
   out << ", ball travel " << g.ball_travel() << " m";
   out.precision(2);
   out << std::scientific << ", violation " << s.constraint_violation() << ", |h_N| " << g.final_momentum_norm()
-      << ", consistency " << s.dynamic_consistency() << " N m";
+      << ", consistency " << s.dynamic_consistency() << " N m (" << s.reference_dynamic_consistency()
+      << " on the tracked reference), final max |qd| " << g.final_max_velocity() << ", max |u|/limit "
+      << plan.actuator_check().max_ratio();
   return out.str();
 }
 

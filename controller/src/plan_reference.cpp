@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "momentum/algorithms/cubic_hermite.hpp"
+
 namespace momentum::controller {
 
 namespace {
@@ -56,12 +58,7 @@ void PlanReference::sample(double t, VectorX& q, VectorX& qd, VectorX& u) const 
   const size_t k = static_cast<size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
   const double h = times_[k + 1] - times_[k];
   const double s = (t - times_[k]) / h;
-  // Cubic Hermite basis and its derivative (per unit s).
-  const double s2 = s * s, s3 = s2 * s;
-  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-  const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s, d11 = 3 * s2 - 2 * s;
-  q = h00 * q_[k] + (h10 * h) * qd_[k] + h01 * q_[k + 1] + (h11 * h) * qd_[k + 1];
-  qd = (d00 / h) * q_[k] + d10 * qd_[k] + (d01 / h) * q_[k + 1] + d11 * qd_[k + 1];
+  cubicHermite(s, h, q_[k], qd_[k], q_[k + 1], qd_[k + 1], q, qd);
   u = (1.0 - s) * u_[k] + s * u_[k + 1];
 }
 

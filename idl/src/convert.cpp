@@ -173,6 +173,7 @@ wire::PlanResult_ toWire(const plan::Plan& p) {
   ws.dynamic_consistency(s.dynamic_consistency());
   ws.queue_time(s.queue_time());
   ws.linear_solver_time(s.linear_solver_time());
+  ws.reference_dynamic_consistency(s.reference_dynamic_consistency());
   const auto& g = p.goal_errors();
   auto& wg = r.goal_errors();
   for (const auto& e : g.end_effectors()) {
@@ -185,6 +186,7 @@ wire::PlanResult_ toWire(const plan::Plan& p) {
   wg.final_momentum_norm(g.final_momentum_norm());
   wg.final_momentum_rate_norm(g.final_momentum_rate_norm());
   wg.ball_travel(g.ball_travel());
+  wg.final_max_velocity(g.final_max_velocity());
   r.actuator_check().max_ratio(p.actuator_check().max_ratio());
   r.actuator_check().worst_input(p.actuator_check().worst_input());
   r.actuator_check().worst_knot(p.actuator_check().worst_knot());
@@ -238,6 +240,7 @@ plan::Plan fromWire(const wire::PlanResult_& r) {
   s->set_dynamic_consistency(ws.dynamic_consistency());
   s->set_queue_time(ws.queue_time());
   s->set_linear_solver_time(ws.linear_solver_time());
+  s->set_reference_dynamic_consistency(ws.reference_dynamic_consistency());
   const auto& wg = r.goal_errors();
   auto* g = p.mutable_goal_errors();
   for (size_t e = 0; e < wg.end_effector_names().size(); ++e) {
@@ -251,6 +254,7 @@ plan::Plan fromWire(const wire::PlanResult_& r) {
   g->set_final_momentum_norm(wg.final_momentum_norm());
   g->set_final_momentum_rate_norm(wg.final_momentum_rate_norm());
   g->set_ball_travel(wg.ball_travel());
+  g->set_final_max_velocity(wg.final_max_velocity());
   p.mutable_actuator_check()->set_max_ratio(r.actuator_check().max_ratio());
   p.mutable_actuator_check()->set_worst_input(r.actuator_check().worst_input());
   p.mutable_actuator_check()->set_worst_knot(r.actuator_check().worst_knot());

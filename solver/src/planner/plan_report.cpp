@@ -3,6 +3,7 @@
 #include <Eigen/QR>
 
 #include "momentum/algorithms/centroidal.hpp"
+#include "momentum/algorithms/cubic_hermite.hpp"
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
 #include "momentum/common/geometry_proto.hpp"
@@ -37,6 +38,30 @@ double dynamicConsistency(const Model& model, const VariableLayout& layout, cons
         (kc - k_prev) / dt + c_dot.cross(l) - (data.com - c).cross(Vector3(0, 0, -m * model.gravity));
     worst = std::max(worst, residual.head<2>().cwiseAbs().maxCoeff());
     k_prev = kc;
+  }
+  return worst;
+}
+
+double referenceDynamicConsistency(const Model& model, const VariableLayout& layout, const double* x, double dt) {
+  Data data(model);
+  const int nq = model.nq();
+  const Vector3 weight(0, 0, -model.total_mass * model.gravity);
+  VectorX q(nq), qd(nq), qdd(nq);
+  double worst = 0.0;
+  for (int k = 1; k < layout.knots(); ++k) {
+    const auto q0 = segment(x, layout.q(k - 1), nq), qd0 = segment(x, layout.qd(k - 1), nq);
+    const auto q1 = segment(x, layout.q(k), nq), qd1 = segment(x, layout.qd(k), nq);
+    for (const double s : {0.0, 0.5, 1.0}) {
+      cubicHermite(s, dt, q0, qd0, q1, qd1, q, qd);
+      cubicHermiteAcceleration(s, dt, q0, qd0, q1, qd1, qdd);
+      computeCentroidalDerivatives(model, data, q, qd);
+      // ḣ = A(q) q̈ + Ȧ(q, q̇) q̇ of the full model; about the contact c, gravity's moment balances
+      // ḣ_angular + (r − c) × ḣ_linear (the contact force has none, and ċ × l cancels).
+      const Vector6 h_dot = data.centroidal_matrix * qdd + data.centroidal_bias;
+      const Vector3 lever = data.com - Vector3(q[kBallX], q[kBallY], 0.0);
+      const Vector3 residual = h_dot.tail<3>() + lever.cross(Vector3(h_dot.head<3>()) - weight);
+      worst = std::max(worst, residual.head<2>().cwiseAbs().maxCoeff());
+    }
   }
   return worst;
 }
@@ -123,7 +148,10 @@ void fillPlan(const Model& model, const PlanningProblem& problem, const Variable
   errors->set_final_momentum_norm(data.momentum.norm());
   errors->set_final_momentum_rate_norm(((data.momentum - h_before) / problem.dt).norm());
   errors->set_ball_travel((ball_end - ball_start).norm());
+  errors->set_final_max_velocity(segment(x, layout.qd(last), nq).cwiseAbs().maxCoeff());
   out->mutable_statistics()->set_dynamic_consistency(dynamicConsistency(model, layout, x, problem.dt));
+  out->mutable_statistics()->set_reference_dynamic_consistency(
+      referenceDynamicConsistency(model, layout, x, problem.dt));
 }
 
 }  // namespace momentum

@@ -15,4 +15,10 @@ void fillPlan(const Model& model, const PlanningProblem& problem, const Variable
 // momentum k_c about the contact point c, with the plan's backward differences (N m).
 double dynamicConsistency(const Model& model, const VariableLayout& layout, const double* x, double dt);
 
+// The same balance on the trajectory the controller tracks, the cubic Hermite of (q, q̇) through
+// the knots (algorithms/cubic_hermite.hpp), with its own q̈ and the full model's ḣ = A q̈ + Ȧ q̇:
+// max over every interval's start, midpoint and end of |[ḣ_angular + (r − c) × (ḣ_linear − m g)]_xy|
+// (N m).
+double referenceDynamicConsistency(const Model& model, const VariableLayout& layout, const double* x, double dt);
+
 }  // namespace momentum
