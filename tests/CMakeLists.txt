@@ -108,3 +108,5 @@ set_tests_properties(dds.load_small PROPERTIES TIMEOUT 900 LABELS dds)
 # The daemon's job logic (admission, dedup, cache, cancel, shutdown), in-process.
 momentum_test(job_board_test server/job_board_test.cpp)
 target_link_libraries(job_board_test PRIVATE momentum_daemon)
+momentum_test(request_checks_test server/request_checks_test.cpp)
+target_link_libraries(request_checks_test PRIVATE momentum_daemon)

@@ -7,9 +7,13 @@
 #include <filesystem>
 #include <optional>
 
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
+
 #include "momentum/common/text_proto.hpp"
 #include "momentum/planner/planner.hpp"
 #include "momentum/planner/task_validation.hpp"
+#include "request_checks.hpp"
 #include "sensor_msgs.h"
 
 namespace momentum::server {
@@ -22,7 +26,16 @@ namespace wire = transport::wire;
 
 namespace {
 
-std::string jobKey(const std::string& client_id, const std::string& request_id) { return client_id + "/" + request_id; }
+// The task as the client sent it, so that a reused request id can be told from a retry.
+size_t fingerprintOf(const task::Task& task) {
+  std::string bytes;
+  google::protobuf::io::StringOutputStream stream(&bytes);
+  google::protobuf::io::CodedOutputStream coded(&stream);
+  coded.SetSerializationDeterministic(true);
+  task.SerializeToCodedStream(&coded);
+  coded.Trim();
+  return std::hash<std::string>{}(bytes);
+}
 
 double millisecondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
@@ -140,15 +153,23 @@ void Daemon::onRequests(DataReader* reader) {
   while (reader->take_next_sample(&request, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     if (!request.target_daemon_id().empty() && request.target_daemon_id() != options_.daemon_id) continue;
-    if (request.request_id().empty()) {
-      spdlog::warn("request without request_id from client '{}' dropped", request.client_id());
+    const Requester from{request.client_id(), request.request_id(), request.task().name(), info.sample_identity};
+    std::string bad_id = idProblem(request.client_id(), "client_id");
+    if (bad_id.empty()) bad_id = idProblem(request.request_id(), "request_id");
+    if (!bad_id.empty()) {
+      // Not planned, not cached (an invalid id identifies nothing): answered, so the client learns why.
+      spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"",
+                   logSafe(request.client_id()), logSafe(request.request_id()), bad_id);
+      replyStatus(from, plan::INVALID_REQUEST, bad_id);
       continue;
     }
     const std::string key = jobKey(request.client_id(), request.request_id());
-    const Requester from{request.client_id(), request.request_id(), request.task().name(), info.sample_identity};
+    // Converted once: the job plans this task (with the daemon's budget and robot state filled in).
+    task::Task task = transport::fromWire(request.task());
+    const size_t fingerprint = fingerprintOf(task);
     wire::PlanResult_ cached;
     HeldJob held;
-    switch (board_.arrive(key, &cached, &held)) {
+    switch (board_.arrive(key, fingerprint, &cached, &held)) {
       case Arrival::kCached:
         spdlog::info("job id={} client={} answered from the result cache", request.request_id(), request.client_id());
         answerFromCache(std::move(cached), info.sample_identity);
@@ -156,34 +177,41 @@ void Daemon::onRequests(DataReader* reader) {
       case Arrival::kHeld:  // a retry of a job this daemon holds: say so, and plan it once
         publishProgress(held);
         continue;
+      case Arrival::kConflict: {
+        const std::string reason = "request_id '" + request.request_id() + "' was used before for a different task";
+        spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
+                     request.client_id(), reason);
+        replyStatus(from, plan::INVALID_REQUEST, reason);
+        continue;
+      }
       case Arrival::kShuttingDown:
         replyStatus(from, plan::SHUTTING_DOWN, "the daemon is stopping");
         continue;
       case Arrival::kNew:
         break;
     }
-    // Converted and validated once, here; the worker plans the problem as validated.
-    task::Task task = transport::fromWire(request.task());
+    // Validated once, here; the worker plans the problem as validated.
     if (task.solver().time_budget() == 0.0) task.mutable_solver()->set_time_budget(options_.default_time_budget);
     if (task.initial_state().from_robot()) {
       const std::string reason = fillRobotState(task);
       if (!reason.empty()) {
         spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
-                     request.client_id(), reason);
-        answerFinally(key, from, plan::INVALID_REQUEST, reason);
+                     request.client_id(), logSafe(reason));
+        answerFinally(key, fingerprint, from, plan::INVALID_REQUEST, reason);
         continue;
       }
     }
     auto validated = validateTask(model_, task);
     if (const auto* reason = std::get_if<std::string>(&validated)) {
       spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
-                   request.client_id(), *reason);
-      answerFinally(key, from, plan::INVALID_REQUEST, *reason);
+                   request.client_id(), logSafe(*reason));
+      answerFinally(key, fingerprint, from, plan::INVALID_REQUEST, *reason);
       continue;
     }
     DaemonJob job{key,
                   request.client_id(),
                   request.request_id(),
+                  fingerprint,
                   std::move(std::get<PlanningProblem>(validated)),
                   std::move(task),
                   info.sample_identity,
@@ -250,7 +278,8 @@ void Daemon::onCancels(DataReader* reader) {
         break;
       case Cancellation::kRemovedFromQueue:
         spdlog::info("job id={} client={} status=CANCELLED while queued", cancel.request_id(), cancel.client_id());
-        answerFinally(waiting->key, requesterOf(*waiting), plan::CANCELLED, "cancelled before it started");
+        answerFinally(waiting->key, waiting->fingerprint, requesterOf(*waiting), plan::CANCELLED,
+                      "cancelled before it started");
         break;
       case Cancellation::kBeforeStart:  // the worker that took it answers CANCELLED
       case Cancellation::kNotHeld:      // not ours, or finished (its result is on its way)
@@ -268,7 +297,7 @@ void Daemon::workerLoop(int index) {
     const Requester to = requesterOf(*job);
     if (cancelled) {
       spdlog::info("job id={} client={} status=CANCELLED before it started", job->request_id, job->client_id);
-      answerFinally(job->key, to, plan::CANCELLED, "cancelled before it started");
+      answerFinally(job->key, job->fingerprint, to, plan::CANCELLED, "cancelled before it started");
       continue;
     }
     family = job->task.name();
@@ -295,7 +324,7 @@ void Daemon::workerLoop(int index) {
       trajectory_writer_->write(&trajectory);
     }
     // After reply(): a retry from here on is answered from the cache.
-    board_.finish(job->key, &sent);
+    board_.finish(job->key, job->fingerprint, &sent);
     publishStatus(board_.accepting());
   }
 }
@@ -327,10 +356,10 @@ wire::PlanResult_ Daemon::replyStatus(const Requester& to, plan::Status status, 
   return reply(to, p);
 }
 
-void Daemon::answerFinally(const std::string& key, const Requester& to, plan::Status status,
+void Daemon::answerFinally(const std::string& key, size_t fingerprint, const Requester& to, plan::Status status,
                            const std::string& message) {
   const wire::PlanResult_ sent = replyStatus(to, status, message);
-  board_.finish(key, &sent);
+  board_.finish(key, fingerprint, &sent);
 }
 
 void Daemon::publishProgress(const HeldJob& job) {

@@ -75,7 +75,8 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   transport::wire::PlanResult_ replyStatus(const Requester& to, plan::Status status, const std::string& message);
   // A status reply that is the job's last word (INVALID_REQUEST, CANCELLED): cached, so that a
   // retry of the request gets it again. BUSY and SHUTTING_DOWN are not: they may be retried.
-  void answerFinally(const std::string& key, const Requester& to, plan::Status status, const std::string& message);
+  void answerFinally(const std::string& key, size_t fingerprint, const Requester& to, plan::Status status,
+                     const std::string& message);
   void publishProgress(const HeldJob& job);
   void publishRunningProgress();
   void publishStatus(bool accepting);

@@ -22,10 +22,17 @@
 
 namespace momentum::server {
 
+// Identifies a request: its client id and request id as a pair (neither can stand for the other,
+// whatever characters they hold).
+inline std::string jobKey(const std::string& client_id, const std::string& request_id) {
+  return std::to_string(client_id.size()) + ":" + client_id + request_id;
+}
+
 template <class Reply>
 struct Job {
-  std::string key;  // identifies the request: client id and request id
+  std::string key;  // jobKey(client_id, request_id)
   std::string client_id, request_id;
+  size_t fingerprint = 0;   // of the task as the client sent it: a reused id must bring the same
   PlanningProblem problem;  // validated once, on arrival
   task::Task task;          // as planned (defaults and robot state filled in), for the plan's echo
   Reply reply;
@@ -35,12 +42,14 @@ struct Job {
 // A job the board holds: queued (worker -1) or running on a worker.
 struct HeldJob {
   std::string client_id, request_id;
+  size_t fingerprint = 0;
   int worker = -1;
   bool cancelled = false;  // cancelled after a worker took it from the queue, before it started
   std::chrono::steady_clock::time_point received;
 };
 
-enum class Arrival { kNew, kCached, kHeld, kShuttingDown };
+// kConflict: the id was used before (held or cached) for a different task.
+enum class Arrival { kNew, kCached, kHeld, kConflict, kShuttingDown };
 enum class Admission { kQueued, kBusy, kHeld, kShuttingDown };
 enum class Cancellation { kNotHeld, kRunning, kRemovedFromQueue, kBeforeStart };
 
@@ -54,19 +63,22 @@ class JobBoard {
   }
 
   // What to do with a request before it is validated: answered from the cache (*cached set),
-  // already held (*held set: tell the client its progress), refused while shutting down, or new.
-  Arrival arrive(const std::string& key, Result* cached, HeldJob* held) const {
+  // already held (*held set: tell the client its progress), an id reused for another task,
+  // refused while shutting down, or new.
+  Arrival arrive(const std::string& key, size_t fingerprint, Result* cached, HeldJob* held) const {
     {
       std::lock_guard<std::mutex> lock(cache_mutex_);
       const auto hit = cache_.find(key);
       if (hit != cache_.end()) {
-        *cached = hit->second;
+        if (hit->second.fingerprint != fingerprint) return Arrival::kConflict;
+        *cached = hit->second.result;
         return Arrival::kCached;
       }
     }
     std::lock_guard<std::mutex> lock(held_mutex_);
     const auto it = held_.find(key);
     if (it != held_.end()) {
+      if (it->second.fingerprint != fingerprint) return Arrival::kConflict;
       *held = it->second;
       return Arrival::kHeld;
     }
@@ -79,7 +91,7 @@ class JobBoard {
     if (!accepting_) return Admission::kShuttingDown;
     if (held_.count(job.key)) return Admission::kHeld;
     const std::string key = job.key;
-    HeldJob entry{job.client_id, job.request_id, -1, false, job.received};
+    HeldJob entry{job.client_id, job.request_id, job.fingerprint, -1, false, job.received};
     if (!queue_.push(std::move(job))) return Admission::kBusy;
     held_[key] = entry;
     *held = entry;
@@ -106,12 +118,12 @@ class JobBoard {
     return job;
   }
 
-  // The job that `worker` ran is answered: `result` (if any) is cached for retries, then the job
-  // is no longer held, so that from here on a retry is answered from the cache.
-  void finish(const std::string& key, const Result* result) {
+  // The job is answered: `result` (if any) is cached for retries of the same task, then the job is
+  // no longer held, so that from here on a retry is answered from the cache.
+  void finish(const std::string& key, size_t fingerprint, const Result* result) {
     if (result != nullptr) {
       std::lock_guard<std::mutex> lock(cache_mutex_);
-      if (cache_.emplace(key, *result).second) cache_order_.push_back(key);
+      if (cache_.emplace(key, Cached{*result, fingerprint}).second) cache_order_.push_back(key);
       while (cache_order_.size() > cache_size_) {
         cache_.erase(cache_order_.front());
         cache_order_.pop_front();
@@ -181,10 +193,14 @@ class JobBoard {
   mutable std::mutex held_mutex_;
   std::unordered_map<std::string, HeldJob> held_;
 
+  struct Cached {
+    Result result;
+    size_t fingerprint;
+  };
   const size_t cache_size_;
   mutable std::mutex cache_mutex_;
   std::list<std::string> cache_order_;
-  std::unordered_map<std::string, Result> cache_;
+  std::unordered_map<std::string, Cached> cache_;
 };
 
 }  // namespace momentum::server

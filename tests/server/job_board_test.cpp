@@ -12,10 +12,12 @@ namespace {
 
 using Board = JobBoard<int, std::string>;  // reply address: a number; cached result: a string
 
-Board::JobT job(const std::string& id, const std::string& family = "reach", int reply = 0) {
+Board::JobT job(const std::string& id, const std::string& family = "reach", int reply = 0,
+                const std::string& client = "client", size_t fingerprint = 7) {
   Board::JobT j;
-  j.key = "client/" + id;
-  j.client_id = "client";
+  j.key = jobKey(client, id);
+  j.client_id = client;
+  j.fingerprint = fingerprint;
   j.request_id = id;
   j.task.set_name(family);
   j.reply = reply;
@@ -40,7 +42,7 @@ TEST(JobBoard, ARepeatOfAHeldJobIsNotPlannedTwice) {
   HeldJob held;
   ASSERT_EQ(board.admit(job("a"), &held), Admission::kQueued);
   std::string cached;
-  EXPECT_EQ(board.arrive("client/a", &cached, &held), Arrival::kHeld);
+  EXPECT_EQ(board.arrive(jobKey("client", "a"), 7, &cached, &held), Arrival::kHeld);
   EXPECT_EQ(board.admit(job("a"), &held), Admission::kHeld);
   EXPECT_EQ(board.queued(), 1u);
 
@@ -49,7 +51,7 @@ TEST(JobBoard, ARepeatOfAHeldJobIsNotPlannedTwice) {
   ASSERT_TRUE(taken);
   EXPECT_FALSE(cancelled);
   EXPECT_EQ(board.busy(), 1);
-  EXPECT_EQ(board.arrive("client/a", &cached, &held), Arrival::kHeld);
+  EXPECT_EQ(board.arrive(jobKey("client", "a"), 7, &cached, &held), Arrival::kHeld);
   EXPECT_EQ(held.worker, 0) << "running on worker 0";
   ASSERT_EQ(board.running().size(), 1u);
 }
@@ -63,15 +65,16 @@ TEST(JobBoard, AFinishedJobsRepeatIsAnsweredFromTheBoundedCache) {
     auto taken = board.take(0, "", &cancelled);
     ASSERT_TRUE(taken);
     const std::string result = std::string("plan of ") + id;
-    board.finish(taken->key, &result);
+    board.finish(taken->key, 7, &result);
   }
   EXPECT_EQ(board.busy(), 0);
   EXPECT_EQ(board.held(), 0u);
   std::string cached;
-  EXPECT_EQ(board.arrive("client/c", &cached, &held), Arrival::kCached);
+  EXPECT_EQ(board.arrive(jobKey("client", "c"), 7, &cached, &held), Arrival::kCached);
   EXPECT_EQ(cached, "plan of c");
-  EXPECT_EQ(board.arrive("client/b", &cached, &held), Arrival::kCached);
-  EXPECT_EQ(board.arrive("client/a", &cached, &held), Arrival::kNew) << "the oldest result left the cache of 2";
+  EXPECT_EQ(board.arrive(jobKey("client", "b"), 7, &cached, &held), Arrival::kCached);
+  EXPECT_EQ(board.arrive(jobKey("client", "a"), 7, &cached, &held), Arrival::kNew)
+      << "the oldest result left the cache of 2";
 }
 
 TEST(JobBoard, CancelsAQueuedJobByRemovingIt) {
@@ -80,12 +83,13 @@ TEST(JobBoard, CancelsAQueuedJobByRemovingIt) {
   ASSERT_EQ(board.admit(job("a"), &held), Admission::kQueued);
   ASSERT_EQ(board.admit(job("b"), &held), Admission::kQueued);
   std::optional<Board::JobT> removed;
-  EXPECT_EQ(board.cancel("client/a", &removed), Cancellation::kRemovedFromQueue);
+  EXPECT_EQ(board.cancel(jobKey("client", "a"), &removed), Cancellation::kRemovedFromQueue);
   ASSERT_TRUE(removed);
   EXPECT_EQ(removed->request_id, "a");
   EXPECT_EQ(board.queued(), 1u);
-  EXPECT_EQ(board.cancel("client/a", &removed), Cancellation::kNotHeld);
-  EXPECT_EQ(board.cancel("other/b", &removed), Cancellation::kNotHeld) << "another client's id does not match";
+  EXPECT_EQ(board.cancel(jobKey("client", "a"), &removed), Cancellation::kNotHeld);
+  EXPECT_EQ(board.cancel(jobKey("other", "b"), &removed), Cancellation::kNotHeld)
+      << "another client's id does not match";
 }
 
 TEST(JobBoard, CancelsARunningJobThroughItsWorkersFlagOnly) {
@@ -95,11 +99,11 @@ TEST(JobBoard, CancelsARunningJobThroughItsWorkersFlagOnly) {
   ASSERT_EQ(board.admit(job("a"), &held), Admission::kQueued);
   ASSERT_TRUE(board.take(1, "", &cancelled));
   std::optional<Board::JobT> removed;
-  EXPECT_EQ(board.cancel("client/a", &removed), Cancellation::kRunning);
+  EXPECT_EQ(board.cancel(jobKey("client", "a"), &removed), Cancellation::kRunning);
   EXPECT_TRUE(board.cancelFlag(1)->load());
   EXPECT_FALSE(board.cancelFlag(0)->load());
   // The flag does not carry over to the worker's next job.
-  board.finish("client/a", nullptr);
+  board.finish(jobKey("client", "a"), 7, nullptr);
   ASSERT_EQ(board.admit(job("b"), &held), Admission::kQueued);
   ASSERT_TRUE(board.take(1, "", &cancelled));
   EXPECT_FALSE(cancelled);
@@ -131,7 +135,7 @@ TEST(JobBoard, ShutdownHandsBackTheQueuedJobsAndCancelsTheRunningOnes) {
   EXPECT_TRUE(board.cancelFlag(0)->load());
   EXPECT_FALSE(board.accepting());
   std::string cached;
-  EXPECT_EQ(board.arrive("client/d", &cached, &held), Arrival::kShuttingDown);
+  EXPECT_EQ(board.arrive(jobKey("client", "d"), 7, &cached, &held), Arrival::kShuttingDown);
   EXPECT_EQ(board.admit(job("d"), &held), Admission::kShuttingDown);
   EXPECT_FALSE(board.take(1, "", &cancelled)) << "a worker waiting for a job returns";
   EXPECT_EQ(board.held(), 1u) << "only the running job";
@@ -150,6 +154,33 @@ TEST(JobBoard, AWaitingWorkerWakesForANewJobAndForShutdown) {
   auto second = std::async(std::launch::async, [&] { return board.take(0, "", &second_cancelled); });
   board.shutdown();
   EXPECT_FALSE(second.get());
+}
+
+TEST(JobBoard, ClientAndRequestIdsArePairedWhateverTheyHold) {
+  // "K" + "x/y" and "K/x" + "y" were one key when the two were joined with '/'.
+  EXPECT_NE(jobKey("K", "x/y"), jobKey("K/x", "y"));
+  EXPECT_NE(jobKey("a", "bc"), jobKey("ab", "c"));
+  Board board(1, 4, 8);
+  HeldJob held;
+  ASSERT_EQ(board.admit(job("x/y", "reach", 0, "K"), &held), Admission::kQueued);
+  EXPECT_EQ(board.admit(job("y", "reach", 0, "K/x"), &held), Admission::kQueued) << "another client's job";
+}
+
+TEST(JobBoard, AnIdReusedForAnotherTaskIsAConflictNotARetry) {
+  Board board(1, 4, 8);
+  HeldJob held;
+  std::string cached;
+  bool cancelled = false;
+  ASSERT_EQ(board.admit(job("a", "reach", 0, "client", 7), &held), Admission::kQueued);
+  EXPECT_EQ(board.arrive(jobKey("client", "a"), 8, &cached, &held), Arrival::kConflict) << "while queued";
+  EXPECT_EQ(board.arrive(jobKey("client", "a"), 7, &cached, &held), Arrival::kHeld) << "the same task: a retry";
+  auto taken = board.take(0, "", &cancelled);
+  ASSERT_TRUE(taken);
+  const std::string result = "plan";
+  board.finish(taken->key, taken->fingerprint, &result);
+  EXPECT_EQ(board.arrive(jobKey("client", "a"), 8, &cached, &held), Arrival::kConflict) << "once finished";
+  EXPECT_EQ(board.arrive(jobKey("client", "a"), 7, &cached, &held), Arrival::kCached);
+  EXPECT_EQ(cached, "plan");
 }
 
 }  // namespace
