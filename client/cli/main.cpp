@@ -29,15 +29,28 @@ constexpr const char* kUsage =
     "  bench-daemon [--runs N] [--jobs M] [--domain D] [--profile XML]\n"
     "      the daemon's overhead over an in-process solve, and warm re-plan throughput\n"
     "  report PLAN [--tracking LOG] [--model CONFIG] [-o plan.html]\n"
-    "      one self-contained HTML file: the plan's plots and a 3D replay (with the executed motion)\n";
+    "      one self-contained HTML file: the plan's plots and a 3D replay (with the executed motion)\n"
+    "  --version\n"
+    "exit codes: 0 done (plan OK), 1 error, 2 usage error, 3 plan not OK, 4 no answer from a daemon\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << kUsage;
-    return args.empty() ? 2 : 0;
+  if (args.empty()) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  if (args[0] == "--version") {
+    std::cout << "momentum " << MOMENTUM_VERSION << "\n";
+    return 0;
+  }
+  // `momentum --help` and `momentum COMMAND ... --help`: the usage of every command.
+  for (const auto& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
   }
   try {
     if (args.size() >= 2 && args[0] == "model" && args[1] == "inspect") {

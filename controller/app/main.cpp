@@ -32,6 +32,10 @@ int main(int argc, char** argv) {
       std::cout << usage;
       return 0;
     }
+    if (args[0] == "--version") {
+      std::cout << "momentum-controller " << MOMENTUM_VERSION << "\n";
+      return 0;
+    }
     std::cerr << "momentum-controller: unknown command '" << args[0] << "'\n" << usage;
     return 2;
   } catch (const std::invalid_argument& e) {

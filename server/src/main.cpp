@@ -49,6 +49,9 @@ int main(int argc, char** argv) {
       } else if (flag == "--help" || flag == "-h") {
         std::cout << kUsage;
         return 0;
+      } else if (flag == "--version") {
+        std::cout << "momentumd " << MOMENTUM_VERSION << "\n";
+        return 0;
       } else {
         throw momentum::cli::UsageError("unknown argument '" + flag + "'");
       }

@@ -51,3 +51,7 @@ add_test(NAME daemon.bad_domain_named COMMAND $<TARGET_FILE:momentumd> --domain 
 set_tests_properties(daemon.bad_domain_named PROPERTIES PASS_REGULAR_EXPRESSION "momentumd: --domain: 'abc' is not a number")
 add_test(NAME controller.bad_runs_named COMMAND $<TARGET_FILE:momentum-controller> bench --runs 1.5)
 set_tests_properties(controller.bad_runs_named PROPERTIES PASS_REGULAR_EXPRESSION "--runs: '1.5' is not a whole number")
+add_test(NAME cli.version COMMAND $<TARGET_FILE:momentum> --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^momentum [0-9]+\\.[0-9]+\\.[0-9]+")
+add_test(NAME cli.command_help COMMAND $<TARGET_FILE:momentum> plan --help)
+set_tests_properties(cli.command_help PROPERTIES PASS_REGULAR_EXPRESSION "plan TASK_FILE")
