@@ -1,5 +1,7 @@
 #include "momentum/client/client.hpp"
 
+#include <optional>
+
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -247,13 +249,34 @@ void Client::onResult(DataReader* reader) {
     if (!info.valid_data || r.client_id() != client_id_) continue;
     std::promise<plan::Plan> promise;
     wire::TaskSpec_ task;
+    std::optional<wire::PlanRequest_> moved;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       const auto it = pending_.find(r.request_id());
       if (it == pending_.end()) continue;  // answered already (a retry's second reply)
-      promise = std::move(it->second.promise);
-      task = it->second.request.task();
-      pending_.erase(it);
+      if (r.status() == plan::SHUTTING_DOWN) {
+        // A daemon that is stopping hands the job back: it goes to another daemon under the same
+        // id, as after a daemon's death (a rolling restart fails no work); with no other daemon
+        // the client is told.
+        const auto d = daemons_.find(r.daemon_id());
+        if (d != daemons_.end()) d->second.accepting = false;
+        const std::string other = pickDaemon();
+        if (!other.empty() && other != r.daemon_id()) {
+          it->second.request.target_daemon_id(other);
+          it->second.last_sent = it->second.last_heard = Clock::now();
+          ++resends_;
+          moved = it->second.request;
+        }
+      }
+      if (!moved) promise = std::move(it->second.promise);
+      if (!moved) {
+        task = it->second.request.task();
+        pending_.erase(it);
+      }
+    }
+    if (moved) {
+      request_writer_->write(&*moved);
+      continue;
     }
     plan::Plan plan = transport::fromWire(r);
     *plan.mutable_task() = transport::fromWire(task);

@@ -306,6 +306,15 @@ void Daemon::workerLoop(int index) {
     const double queue_ms = millisecondsSince(job->received);
     spdlog::info("job id={} client={} started on worker {}", job->request_id, job->client_id, index);
     plan::Plan result = planner.plan(job->problem, board_.cancelFlag(index), progress_[slot].get());
+    if (result.statistics().status() == plan::CANCELLED && !board_.accepting()) {
+      // Stopped by the shutdown, not by its client: handed back like the queued jobs, so that the
+      // client moves it to another daemon.
+      spdlog::info("job id={} client={} status=SHUTTING_DOWN (stopped while planning)", job->request_id,
+                   job->client_id);
+      replyStatus(to, plan::SHUTTING_DOWN, "the daemon stopped while planning it");
+      board_.finish(job->key, job->fingerprint, nullptr);
+      continue;
+    }
     *result.mutable_task() = job->task;
     result.mutable_statistics()->set_queue_time(queue_ms / 1e3);
     const auto status = result.statistics().status();
