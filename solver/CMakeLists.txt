@@ -15,28 +15,17 @@ target_include_directories(momentum_model PUBLIC include)
 target_link_libraries(momentum_model PUBLIC momentum_proto Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)
 momentum_target_defaults(momentum_model)
 
-add_library(momentum_planner
+# Each cost and constraint term is a file of its own in nlp/costs/ and nlp/constraints/ (and one
+# line in its registry): the folders are globbed, so a new term needs no line here.
+file(GLOB MOMENTUM_TERM_SOURCES CONFIGURE_DEPENDS src/nlp/costs/*.cpp src/nlp/constraints/*.cpp)
+add_library(momentum_planner ${MOMENTUM_TERM_SOURCES}
   src/nlp/knot_evaluator.cpp
   src/nlp/scaling.cpp
   src/nlp/cost_term.cpp
   src/nlp/cost_terms.cpp
   src/nlp/cost_sum.cpp
-  src/nlp/costs/end_effector_position.cpp
-  src/nlp/costs/end_effector_orientation.cpp
-  src/nlp/costs/base_position.cpp
-  src/nlp/costs/momentum_rate.cpp
-  src/nlp/costs/com_over_contact.cpp
-  src/nlp/costs/joint_acceleration.cpp
   src/nlp/constraint_term.cpp
   src/nlp/constraint_set.cpp
-  src/nlp/constraints/com_dynamics.cpp
-  src/nlp/constraints/centroidal_dynamics.cpp
-  src/nlp/constraints/linear_momentum.cpp
-  src/nlp/constraints/angular_momentum.cpp
-  src/nlp/constraints/com_position.cpp
-  src/nlp/constraints/friction_cone.cpp
-  src/nlp/constraints/backward_euler.cpp
-  src/nlp/constraints/com_trapezoid.cpp
   src/nlp/lagrangian_hessian.cpp
   src/nlp/trajectory_problem.cpp
   src/nlp/ipopt_adapter.cpp

@@ -52,23 +52,17 @@ struct Fixture {
   std::vector<double> x;
 };
 
-// A problem with every cost term and goals away from the random iterate.
+// Every registered cost term (everyCostTermProblem), with goals and weights away from the defaults.
 PlanningProblem everyTerm(const Model& model) {
-  PlanningProblem p;
-  for (size_t e = 0; e < model.end_effectors.size(); ++e) {
-    EndEffectorObjective o;
-    o.end_effector = static_cast<int>(e);
+  PlanningProblem p = everyCostTermProblem(model);
+  for (size_t e = 0; e < p.end_effectors.size(); ++e) {
+    auto& o = p.end_effectors[e];
     o.position = Vector3(0.3, -0.2 + 0.4 * static_cast<double>(e), 1.1);
     o.position_weight = Vector3(1.0, 2.0, 3.0);
     o.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Vector3(1, 2, 3).normalized()));
     o.orientation_weight = Vector3(0.5, 1.0, 1.5);
-    p.end_effectors.push_back(o);
   }
   p.base_goal = Eigen::Vector2d(0.4, -0.3);
-  p.base_weight = Eigen::Vector2d(1.0, 2.0);
-  p.momentum_rate_weight.setConstant(0.1);
-  p.com_weight = 1.0;
-  p.joint_acceleration_weight = VectorX::Constant(model.nq(), 0.01);
   p.dt = 0.1;
   p.friction_coefficient = 0.8;
   return p;

@@ -10,20 +10,27 @@
 namespace momentum {
 namespace {
 
-using EndEffectorTermFactory = std::unique_ptr<CostTerm> (*)(const Model&, const VariableLayout&,
-                                                             const PlanningProblem&, int objective);
-using TermFactory = std::unique_ptr<CostTerm> (*)(const Model&, const VariableLayout&, const PlanningProblem&);
-
-// The registry: terms of each end-effector objective, then the terms of the whole problem.
-constexpr EndEffectorTermFactory kEndEffectorTerms[] = {
-    &EndEffectorPositionCost::make,
-    &EndEffectorOrientationCost::make,
+// A term of each end-effector objective, or of the whole problem: how to make it from a problem
+// (nullptr when its weights are zero), and how to turn it on in a problem.
+struct EndEffectorTermEntry {
+  std::unique_ptr<CostTerm> (*make)(const Model&, const VariableLayout&, const PlanningProblem&, int objective);
+  void (*enable)(const Model&, PlanningProblem&, int objective);
 };
-constexpr TermFactory kProblemTerms[] = {
-    &BasePositionCost::make,
-    &MomentumRateCost::make,
-    &ComOverContactCost::make,
-    &JointAccelerationCost::make,
+struct ProblemTermEntry {
+  std::unique_ptr<CostTerm> (*make)(const Model&, const VariableLayout&, const PlanningProblem&);
+  void (*enable)(const Model&, PlanningProblem&);
+};
+
+// The registry, one line a term: terms of each end-effector objective, then of the whole problem.
+constexpr EndEffectorTermEntry kEndEffectorTerms[] = {
+    {&EndEffectorPositionCost::make, &EndEffectorPositionCost::enable},
+    {&EndEffectorOrientationCost::make, &EndEffectorOrientationCost::enable},
+};
+constexpr ProblemTermEntry kProblemTerms[] = {
+    {&BasePositionCost::make, &BasePositionCost::enable},
+    {&MomentumRateCost::make, &MomentumRateCost::enable},
+    {&ComOverContactCost::make, &ComOverContactCost::enable},
+    {&JointAccelerationCost::make, &JointAccelerationCost::enable},
 };
 
 }  // namespace
@@ -31,31 +38,30 @@ constexpr TermFactory kProblemTerms[] = {
 CostTerms makeCostTerms(const Model& model, const VariableLayout& layout, const PlanningProblem& problem) {
   CostTerms terms;
   for (size_t i = 0; i < problem.end_effectors.size(); ++i) {
-    for (const auto make : kEndEffectorTerms) {
-      if (auto term = make(model, layout, problem, static_cast<int>(i))) terms.push_back(std::move(term));
+    for (const auto& entry : kEndEffectorTerms) {
+      if (auto term = entry.make(model, layout, problem, static_cast<int>(i))) terms.push_back(std::move(term));
     }
   }
-  for (const auto make : kProblemTerms) {
-    if (auto term = make(model, layout, problem)) terms.push_back(std::move(term));
+  for (const auto& entry : kProblemTerms) {
+    if (auto term = entry.make(model, layout, problem)) terms.push_back(std::move(term));
   }
   return terms;
 }
 
-CostTerms makeEveryCostTerm(const Model& model, const VariableLayout& layout) {
+PlanningProblem everyCostTermProblem(const Model& model) {
   PlanningProblem every;
   for (size_t e = 0; e < model.end_effectors.size(); ++e) {
     EndEffectorObjective o;
     o.end_effector = static_cast<int>(e);
-    o.position_weight.setOnes();
-    o.orientation = Eigen::Quaterniond::Identity();
-    o.orientation_weight.setOnes();
     every.end_effectors.push_back(o);
+    for (const auto& entry : kEndEffectorTerms) entry.enable(model, every, static_cast<int>(e));
   }
-  every.base_weight.setOnes();
-  every.momentum_rate_weight.setOnes();
-  every.com_weight = 1.0;
-  every.joint_acceleration_weight = VectorX::Ones(model.nq());
-  return makeCostTerms(model, layout, every);
+  for (const auto& entry : kProblemTerms) entry.enable(model, every);
+  return every;
+}
+
+CostTerms makeEveryCostTerm(const Model& model, const VariableLayout& layout) {
+  return makeCostTerms(model, layout, everyCostTermProblem(model));
 }
 
 }  // namespace momentum

@@ -8,6 +8,8 @@ std::unique_ptr<CostTerm> BasePositionCost::make(const Model&, const VariableLay
   return std::make_unique<BasePositionCost>(layout, problem.base_goal, problem.base_weight);
 }
 
+void BasePositionCost::enable(const Model&, PlanningProblem& problem) { problem.base_weight.setOnes(); }
+
 BasePositionCost::BasePositionCost(const VariableLayout& layout, const Eigen::Vector2d& goal,
                                    const Eigen::Vector2d& weight)
     : CostTerm({layout.q(0) + kBallX, layout.q(0) + kBallY}, weight), goal_(goal) {}

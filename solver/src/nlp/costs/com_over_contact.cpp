@@ -9,6 +9,8 @@ std::unique_ptr<CostTerm> ComOverContactCost::make(const Model&, const VariableL
 }
 
 // Variables (r_x, r_y, p_x, p_y).
+void ComOverContactCost::enable(const Model&, PlanningProblem& problem) { problem.com_weight = 1.0; }
+
 ComOverContactCost::ComOverContactCost(const VariableLayout& layout, double weight)
     : CostTerm({layout.com(0), layout.com(0) + 1, layout.q(0) + kBallX, layout.q(0) + kBallY},
                VectorX::Constant(2, weight)) {}

@@ -20,6 +20,12 @@ std::unique_ptr<CostTerm> EndEffectorOrientationCost::make(const Model&, const V
   return std::make_unique<EndEffectorOrientationCost>(layout, o.end_effector, *o.orientation, o.orientation_weight);
 }
 
+void EndEffectorOrientationCost::enable(const Model&, PlanningProblem& problem, int objective) {
+  auto& o = problem.end_effectors[static_cast<size_t>(objective)];
+  if (!o.orientation) o.orientation = Eigen::Quaterniond::Identity();
+  o.orientation_weight.setOnes();
+}
+
 EndEffectorOrientationCost::EndEffectorOrientationCost(const VariableLayout& layout, int end_effector,
                                                        const Eigen::Quaterniond& goal, const Vector3& weight)
     : CostTerm(variableRange(layout.q(0), layout.nq()), weight),

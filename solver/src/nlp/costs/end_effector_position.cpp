@@ -11,6 +11,10 @@ std::unique_ptr<CostTerm> EndEffectorPositionCost::make(const Model& model, cons
                                                    o.position, o.position_weight);
 }
 
+void EndEffectorPositionCost::enable(const Model&, PlanningProblem& problem, int objective) {
+  problem.end_effectors[static_cast<size_t>(objective)].position_weight.setOnes();
+}
+
 EndEffectorPositionCost::EndEffectorPositionCost(const VariableLayout& layout, int end_effector, int frame,
                                                  const Vector3& goal, const Vector3& weight)
     : CostTerm(variableRange(layout.q(0), layout.nq()), weight),

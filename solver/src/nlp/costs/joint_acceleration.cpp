@@ -9,6 +9,10 @@ std::unique_ptr<CostTerm> JointAccelerationCost::make(const Model&, const Variab
   return std::make_unique<JointAccelerationCost>(layout, w);
 }
 
+void JointAccelerationCost::enable(const Model& model, PlanningProblem& problem) {
+  problem.joint_acceleration_weight = VectorX::Ones(model.nq());
+}
+
 JointAccelerationCost::JointAccelerationCost(const VariableLayout& layout, const VectorX& weight)
     : CostTerm(variableRange(layout.qdd(0), layout.nq()), weight) {}
 

@@ -8,6 +8,8 @@ std::unique_ptr<CostTerm> MomentumRateCost::make(const Model&, const VariableLay
   return std::make_unique<MomentumRateCost>(layout, problem.momentum_rate_weight);
 }
 
+void MomentumRateCost::enable(const Model&, PlanningProblem& problem) { problem.momentum_rate_weight.setOnes(); }
+
 MomentumRateCost::MomentumRateCost(const VariableLayout& layout, const Vector6& weight)
     : CostTerm(variableRange(layout.momentumRate(0), 6), weight) {}
 

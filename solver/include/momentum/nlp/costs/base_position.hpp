@@ -8,6 +8,8 @@ class BasePositionCost final : public CostTerm {
  public:
   static std::unique_ptr<CostTerm> make(const Model& model, const VariableLayout& layout,
                                         const PlanningProblem& problem);
+  // Turns the term on in `problem` (for the Hessian's sparsity and the per-term test).
+  static void enable(const Model& model, PlanningProblem& problem);
   BasePositionCost(const VariableLayout& layout, const Eigen::Vector2d& goal, const Eigen::Vector2d& weight);
 
   const char* name() const override { return "base_position"; }

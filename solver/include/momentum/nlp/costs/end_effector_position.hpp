@@ -8,6 +8,8 @@ class EndEffectorPositionCost final : public CostTerm {
  public:
   static std::unique_ptr<CostTerm> make(const Model& model, const VariableLayout& layout,
                                         const PlanningProblem& problem, int objective);
+  // Turns the term on in `problem` (for the Hessian's sparsity and the per-term test).
+  static void enable(const Model& model, PlanningProblem& problem, int objective);
   EndEffectorPositionCost(const VariableLayout& layout, int end_effector, int frame, const Vector3& goal,
                           const Vector3& weight);
 
