@@ -45,7 +45,6 @@ class ClosedLoop {
   bool pending() const { return pending_ != nullptr; }
   int plansStarted() const { return plans_; }
   const TrackingSummary& lastSummary() const { return last_summary_; }
-  const VectorX& inputs() const { return u_; }
   // Wall time of the last tick's controller computation (for `momentum-controller bench`).
   double lastComputeSeconds() const { return compute_seconds_; }
 

@@ -35,8 +35,6 @@ class RowLayout {
     return block.per_interval ? knots_ * knot_rows_ + (k - 1) * interval_rows_ + block.offset
                               : k * knot_rows_ + block.offset;
   }
-  // The knots whose rows (or intervals) `block` has.
-  int firstIndex(const RowBlock& block) const { return block.per_interval ? 1 : 0; }
 
  private:
   int knots_;
