@@ -51,9 +51,9 @@ CostTerms makeCostTerms(const Model& model, const VariableLayout& layout, const 
 PlanningProblem everyCostTermProblem(const Model& model) {
   PlanningProblem every;
   for (size_t e = 0; e < model.end_effectors.size(); ++e) {
-    EndEffectorObjective o;
-    o.end_effector = static_cast<int>(e);
-    every.end_effectors.push_back(o);
+    // Made in place: copying an objective whose orientation is empty trips GCC's
+    // -Wmaybe-uninitialized on Eigen's storage at -O2 (the sanitizer build).
+    every.end_effectors.emplace_back().end_effector = static_cast<int>(e);
     for (const auto& entry : kEndEffectorTerms) entry.enable(model, every, static_cast<int>(e));
   }
   for (const auto& entry : kProblemTerms) entry.enable(model, every);
