@@ -126,7 +126,10 @@ void Daemon::run(const std::atomic<bool>& stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   spdlog::info("momentumd {} shutting down", options_.daemon_id);
-  for (auto& job : board_.shutdown()) replyStatus(requesterOf(job), plan::SHUTTING_DOWN, "the daemon is stopping");
+  for (auto& job : board_.shutdown()) {
+    spdlog::info("job id={} client={} status=SHUTTING_DOWN (queued, handed back)", job.request_id, job.client_id);
+    replyStatus(requesterOf(job), plan::SHUTTING_DOWN, "the daemon is stopping");
+  }
   for (auto& w : workers_) {
     if (w.joinable()) w.join();
   }

@@ -132,21 +132,25 @@ fi
 for p in $pid_b $pid_c; do kill -TERM "$p" 2>/dev/null; done
 wait
 
-# 7. A rolling restart: a daemon stopped (SIGTERM) with a job running and two queued hands all three
-# back, and their clients move them to the daemon that took over.
+# 7. A rolling restart: a daemon stopped (SIGTERM) with one worker and five jobs (one running, the
+# rest queued: about 6 s of work) hands back what it has not finished, and the clients move those
+# jobs to the daemon that took over.
 start_daemon "$work/momentumd.pbtxt" "$work/d.log" --workers 1 --daemon-id e2e-d; pid_d=$daemon_pid
 for _ in $(seq 100); do "$cli" status --domain "$domain" 2>/dev/null | grep -q e2e-d && break; done
 clients=()
-for i in 1 2 3; do submit "$config/tasks/reach_double.pbtxt" "$work/roll_$i.out" & clients+=($!); done
-for _ in $(seq 600); do [ "$(grep -c "started on worker" "$work/d.log")" -ge 1 ] && break; sleep 0.05; done
+for i in 1 2 3 4 5; do submit "$config/tasks/reach_double.pbtxt" "$work/roll_$i.out" & clients+=($!); done
+for _ in $(seq 600); do  # until e2e-d has acknowledged all five (each client prints "queued/running on e2e-d")
+  [ "$(cat "$work"/roll_*.out 2>/dev/null | grep -cE "^(queued|running) on e2e-d")" -ge 5 ] && break
+  sleep 0.05
+done
 start_daemon "$work/momentumd.pbtxt" "$work/e.log" --workers 1 --daemon-id e2e-e; pid_e=$daemon_pid
 for _ in $(seq 100); do "$cli" status --domain "$domain" 2>/dev/null | grep -q e2e-e && break; done
 kill -TERM "$pid_d"; wait "$pid_d"
 wait "${clients[@]}"
 cat "$work"/roll_*.out > "$work/roll_all"
-check "rolling restart: every job planned" <(grep -c "^reach_double: OK" "$work/roll_all") "^3$"
-check "rolling restart: the stopped daemon handed jobs back" "$work/d.log" "status=SHUTTING_DOWN|stopped: 0 jobs done"
-check "rolling restart: the new daemon planned them" <(grep -c "status=OK" "$work/e.log") "^[1-3]$"
+check "rolling restart: every job planned" <(grep -c "^reach_double: OK" "$work/roll_all") "^5$"
+check "rolling restart: the stopped daemon handed jobs back" "$work/d.log" "status=SHUTTING_DOWN"
+check "rolling restart: the new daemon planned them" <(grep -c "status=OK" "$work/e.log") "^[1-5]$"
 kill -TERM "$pid_e"; wait "$pid_e"
 
 if [ "$failures" -ne 0 ]; then echo "--- daemon logs"; cat "$work"/daemon.log "$work"/busy.log "$work"/b.log "$work"/c.log 2>/dev/null; fi
