@@ -256,6 +256,9 @@ DdsNode::DdsNode(int domain, const std::string& profile_file) : watch_(std::make
 void DdsNode::onRefusedParticipant(std::function<void(const std::string& guid)> handler) {
   std::lock_guard<std::mutex> lock(refused_mutex_);
   refused_handler_ = std::move(handler);
+  if (!refused_handler_) return;
+  for (const auto& guid : unreported_) refused_handler_(guid);
+  unreported_.clear();
 }
 
 void DdsNode::refused(const std::string& guid) {
@@ -263,7 +266,11 @@ void DdsNode::refused(const std::string& guid) {
   // Once per participant: one that keeps knocking is re-discovered and refused again and again.
   if (refused_guids_.size() >= 4096) refused_guids_.clear();
   if (!refused_guids_.insert(guid).second) return;
-  if (refused_handler_) refused_handler_(guid);
+  if (refused_handler_) {
+    refused_handler_(guid);
+  } else if (unreported_.size() < 256) {
+    unreported_.push_back(guid);
+  }
 }
 
 DdsNode::~DdsNode() {

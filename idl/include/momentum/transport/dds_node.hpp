@@ -22,6 +22,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace momentum::transport {
 
@@ -70,6 +71,8 @@ class DdsNode {
   // Under DDS-Security: remote participants that failed authentication or access control (no or a
   // bad or revoked certificate, permissions not signed by our CA) are passed to the
   // handler, once each, from a DDS thread or the caller of refuseUnauthenticated, with their GUID.
+  // Those refused before a handler was set (discovery starts with the participant) are passed to it
+  // when it is set.
   void onRefusedParticipant(std::function<void(const std::string& guid)> handler);
   // Refuses (as above) the participants discovered longer ago than this and still not authorized.
   void refuseUnauthenticated(std::chrono::steady_clock::duration older_than);
@@ -83,6 +86,7 @@ class DdsNode {
   std::mutex refused_mutex_;
   std::function<void(const std::string&)> refused_handler_;
   std::set<std::string> refused_guids_;
+  std::vector<std::string> unreported_;  // refused while no handler was set; bounded
   bool secure_ = false;
 
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
