@@ -84,6 +84,7 @@ wire::TaskSpec_ toWire(const task::Task& task) {
   s.max_iterations(task.solver().max_iterations());
   s.tolerance(task.solver().tolerance());
   s.warm_start(task.solver().warm_start());
+  s.discretization(static_cast<uint8_t>(task.solver().discretization()));
   return s;
 }
 
@@ -124,6 +125,10 @@ task::Task fromWire(const wire::TaskSpec_& s) {
   t.mutable_solver()->set_max_iterations(s.max_iterations());
   t.mutable_solver()->set_tolerance(s.tolerance());
   t.mutable_solver()->set_warm_start(s.warm_start());
+  const int discretization = s.discretization();
+  t.mutable_solver()->set_discretization(task::SolverOptions::Discretization_IsValid(discretization)
+                                             ? static_cast<task::SolverOptions::Discretization>(discretization)
+                                             : task::SolverOptions::DISCRETIZATION_DEFAULT);
   return t;
 }
 

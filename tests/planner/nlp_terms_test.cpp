@@ -22,7 +22,7 @@ constexpr int kKnots = 2;
 constexpr double kStep = 1e-5;
 
 struct Fixture {
-  Fixture() : layout(test::ballbot().nq(), kKnots), eval(test::ballbot(), kKnots, 1) {
+  Fixture() : layout(test::ballbot().nq(), kKnots), eval(test::ballbot(), kKnots, 1, true) {
     const Model& model = test::ballbot();
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -110,10 +110,12 @@ std::vector<double> lagrangianGradient(Fixture& f, const ConstraintTerm& term, i
   return grad;
 }
 
-TEST(NlpTerms, EveryConstraintTermsDerivativesMatchFiniteDifferences) {
+class NlpConstraintTerms : public ::testing::TestWithParam<Discretization> {};
+
+TEST_P(NlpConstraintTerms, EveryConstraintTermsDerivativesMatchFiniteDifferences) {
   Fixture f;
   const Model& model = test::ballbot();
-  const ConstraintSet set(model, f.layout, f.eval);
+  const ConstraintSet set(model, f.layout, GetParam(), f.eval);
   const PlanningProblem problem = everyTerm(model);
   std::mt19937 rng(23);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -154,9 +156,12 @@ TEST(NlpTerms, EveryConstraintTermsDerivativesMatchFiniteDifferences) {
       stated(i, j) += v;
       if (i != j) stated(j, i) += v;
     });
-    const int q = f.layout.q(k), qd = f.layout.qd(k);
+    const int q = f.layout.q(k), qd = f.layout.qd(k), qdd = f.layout.qdd(k);
     auto in_kinematic_block = [&](int i, int j) {
-      auto kin = [&](int v) { return (v >= q && v < q + nq) || (v >= qd && v < qd + nq); };
+      auto kin = [&](int v) {
+        return (v >= q && v < q + nq) || (v >= qd && v < qd + nq) ||
+               (term.throughAcceleration() && v >= qdd && v < qdd + nq);
+      };
       return term.kinematic() && kin(i) && kin(j);
     };
     for (int j = 0; j < f.layout.size(); ++j) {
@@ -170,10 +175,10 @@ TEST(NlpTerms, EveryConstraintTermsDerivativesMatchFiniteDifferences) {
       }
     }
 
-    // A kinematic term's gradient over (q, q̇) is its rows' λᵀ J there.
+    // A kinematic term's gradient over (q, q̇, q̈) is its rows' λᵀ J there.
     if (term.kinematic()) {
       ASSERT_FALSE(term.perInterval()) << term.name();
-      std::vector<double> grad(static_cast<size_t>(2 * nq), 0.0);
+      std::vector<double> grad(static_cast<size_t>(3 * nq), 0.0);
       f.context(f.x);
       term.addKinematicGradient(f.eval.knot(k), lambda.data(), grad.data());
       const auto full = lagrangianGradient(f, term, k, f.x, lambda);
@@ -182,10 +187,17 @@ TEST(NlpTerms, EveryConstraintTermsDerivativesMatchFiniteDifferences) {
             << term.name() << ": ∂/∂q_" << j;
         EXPECT_NEAR(grad[static_cast<size_t>(nq + j)], full[static_cast<size_t>(qd + j)], 1e-10)
             << term.name() << ": ∂/∂q̇_" << j;
+        EXPECT_NEAR(grad[static_cast<size_t>(2 * nq + j)],
+                    term.throughAcceleration() ? full[static_cast<size_t>(qdd + j)] : 0.0, 1e-10)
+            << term.name() << ": ∂/∂q̈_" << j;
       }
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(BothDiscretizations, NlpConstraintTerms,
+                         ::testing::Values(Discretization::kCubic, Discretization::kBackwardEuler),
+                         [](const auto& p) { return p.param == Discretization::kCubic ? "cubic" : "backward_euler"; });
 
 // A term that couples q̈_0 with F_x at one knot: nothing else in the formulation does, so the
 // Hessian's sparsity has no slot for it.
@@ -205,7 +217,7 @@ class OutsideThePatternCost final : public CostTerm {
 TEST(NlpTerms, AHessianEntryOutsideTheSparsityIsRefusedAndWritesNoOtherSlot) {
   Fixture f;
   const Model& model = test::ballbot();
-  const ConstraintSet set(model, f.layout, f.eval);
+  const ConstraintSet set(model, f.layout, Discretization::kCubic, f.eval);
   LagrangianHessian hessian(model, f.layout, set, f.eval);
   ASSERT_LT(hessian.slot(f.layout.force(0), f.layout.qdd(0)), 0) << "the test needs an entry outside the sparsity";
 

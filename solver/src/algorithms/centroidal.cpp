@@ -76,4 +76,31 @@ void computeCentroidalDerivatives(const Model& model, Data& data, const Eigen::R
   data.centroidal_bias.noalias() = data.momentum_dq * qd;
 }
 
+MomentumRate::MomentumRate(const Model& model)
+    : dq(Matrix6X::Zero(6, model.nq())), dqd(Matrix6X::Zero(6, model.nq())), scratch(model), q_shifted(model.nq()) {}
+
+void computeMomentumRate(const Model& model, const Data& at, const Eigen::Ref<const VectorX>& q,
+                         const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd, MomentumRate& out) {
+  out.value.noalias() = at.centroidal_matrix * qdd;
+  out.value += at.centroidal_bias;
+  // A(q) q̈ is A(q) v at v = q̈: its q-Jacobian is d(A v)/dq there.
+  computeCentroidalDerivatives(model, out.scratch, q, qdd);
+  out.dq = out.scratch.momentum_dq;
+  // Ȧ q̇ = Σ_j ∂(A q̇)/∂q_j q̇_j = d/dε [A(q + ε q̇) q̇] is quadratic in q̇: its q̇-Jacobian is
+  // d(A q̇)/dq + Ȧ, and its q-Jacobian the derivative of d(A q̇)/dq along q̇. Both derivatives along
+  // q̇ are central differences over one direction (two evaluations, not 2 nq): a step of 1e-4 rad
+  // along it keeps truncation near 1e-9 and rounding near 1e-12, relative.
+  out.dqd = at.momentum_dq;
+  const double speed = qd.norm();
+  if (speed == 0.0) return;  // Ȧ q̇ and both of its Jacobians vanish at rest
+  constexpr double kStep = 1e-4;
+  const double eps = kStep / speed;
+  for (const double sign : {1.0, -1.0}) {
+    out.q_shifted = q + (sign * eps) * qd;
+    computeCentroidalDerivatives(model, out.scratch, out.q_shifted, qd);
+    out.dq += (sign / (2.0 * eps)) * out.scratch.momentum_dq;
+    out.dqd += (sign / (2.0 * eps)) * out.scratch.centroidal_matrix;
+  }
+}
+
 }  // namespace momentum

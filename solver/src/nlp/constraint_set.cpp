@@ -2,40 +2,75 @@
 
 #include <algorithm>
 
-#include "momentum/nlp/constraints/angular_momentum.hpp"
-#include "momentum/nlp/constraints/backward_euler.hpp"
 #include "momentum/nlp/constraints/centroidal_dynamics.hpp"
 #include "momentum/nlp/constraints/com_dynamics.hpp"
 #include "momentum/nlp/constraints/com_position.hpp"
-#include "momentum/nlp/constraints/com_trapezoid.hpp"
 #include "momentum/nlp/constraints/friction_cone.hpp"
+#include "momentum/nlp/constraints/integration_step.hpp"
 #include "momentum/nlp/constraints/linear_momentum.hpp"
+#include "momentum/nlp/constraints/momentum.hpp"
+#include "momentum/nlp/constraints/momentum_rate.hpp"
 
 namespace momentum {
+namespace {
 
-// (11) ties the linear momentum to the COM velocity ṙ, so (16) ṙ[k] − ṙ[k−1] = r̈[k] dt follows
-// from (9), (10), (11) and (14); stating it again would make the constraint Jacobian rank-deficient.
-ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& layout) {
+// The paper's: (12)-(14) backward Euler, (15) the COM by the trapezoid. (11) ties the linear
+// momentum to the COM velocity ṙ, so (16) ṙ[k] − ṙ[k−1] = r̈[k] dt follows from (9), (10), (11) and
+// (14); stating it again would make the constraint Jacobian rank-deficient.
+void addBackwardEulerSteps(const VariableLayout& layout, ConstraintTerms& terms) {
   const int nq = layout.nq();
+  terms.push_back(std::make_unique<IntegrationStepConstraint>(
+      "joint_position_step", layout, layout.q(0), nq, std::vector<StepPart>{{layout.qd(0), false, 1.0, 1}}));  // (12)
+  terms.push_back(std::make_unique<IntegrationStepConstraint>(
+      "joint_velocity_step", layout, layout.qd(0), nq, std::vector<StepPart>{{layout.qdd(0), false, 1.0, 1}}));  // (13)
+  terms.push_back(std::make_unique<IntegrationStepConstraint>(
+      "momentum_step", layout, layout.momentum(0), 6,
+      std::vector<StepPart>{{layout.momentumRate(0), false, 1.0, 1}}));  // (14)
+  terms.push_back(std::make_unique<IntegrationStepConstraint>(
+      "com_trapezoid", layout, layout.com(0), 3,
+      std::vector<StepPart>{{layout.comVelocity(0), true, 0.5, 1}, {layout.comVelocity(0), false, 0.5, 1}}));  // (15)
+}
+
+// q a C² cubic spline: with q̈ linear over the interval, q̇[k] = q̇[k−1] + dt/2 (q̈[k−1] + q̈[k]) and
+// q[k] = q[k−1] + dt q̇[k−1] + dt²/6 (2 q̈[k−1] + q̈[k]) exactly. h = A(q) q̇ (all six rows) and
+// ḣ = A q̈ + Ȧ q̇ at each knot are the robot's own; with (17) and (11)'s m ṙ = h_linear the COM, its
+// velocity and (by (9), (10)) its acceleration are too, so no step of r or h is stated.
+void addCubicSteps(const VariableLayout& layout, ConstraintTerms& terms) {
+  const int nq = layout.nq();
+  terms.push_back(std::make_unique<IntegrationStepConstraint>(
+      "joint_position_step", layout, layout.q(0), nq,
+      std::vector<StepPart>{
+          {layout.qd(0), true, 1.0, 1}, {layout.qdd(0), true, 1.0 / 3.0, 2}, {layout.qdd(0), false, 1.0 / 6.0, 2}}));
+  terms.push_back(std::make_unique<IntegrationStepConstraint>(
+      "joint_velocity_step", layout, layout.qd(0), nq,
+      std::vector<StepPart>{{layout.qdd(0), true, 0.5, 1}, {layout.qdd(0), false, 0.5, 1}}));
+}
+
+}  // namespace
+
+ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& layout, Discretization discretization) {
+  const bool cubic = discretization == Discretization::kCubic;
   ConstraintTerms terms;
   terms.push_back(std::make_unique<ComDynamicsConstraint>(model));         // (9)
   terms.push_back(std::make_unique<CentroidalDynamicsConstraint>(model));  // (10)
-  terms.push_back(std::make_unique<LinearMomentumConstraint>(model));      // (11) linear
-  terms.push_back(std::make_unique<AngularMomentumConstraint>());          // (11) angular
-  terms.push_back(std::make_unique<ComPositionConstraint>());              // (17)
+  terms.push_back(std::make_unique<LinearMomentumConstraint>(model));      // (11) linear: h = m ṙ
+  terms.push_back(std::make_unique<MomentumConstraint>(cubic ? 0 : 3));    // (11): h = A(q) q̇
+  if (cubic) terms.push_back(std::make_unique<MomentumRateConstraint>());
+  terms.push_back(std::make_unique<ComPositionConstraint>());  // (17)
   terms.push_back(std::make_unique<FrictionConeConstraint>());
-  terms.push_back(
-      std::make_unique<BackwardEulerConstraint>("joint_position_step", layout, layout.q(0), layout.qd(0), nq));  // (12)
-  terms.push_back(std::make_unique<BackwardEulerConstraint>("joint_velocity_step", layout, layout.qd(0), layout.qdd(0),
-                                                            nq));  // (13)
-  terms.push_back(std::make_unique<BackwardEulerConstraint>("momentum_step", layout, layout.momentum(0),
-                                                            layout.momentumRate(0), 6));  // (14)
-  terms.push_back(std::make_unique<ComTrapezoidConstraint>());                            // (15)
+  if (cubic) {
+    addCubicSteps(layout, terms);
+  } else {
+    addBackwardEulerSteps(layout, terms);
+  }
   return terms;
 }
 
-ConstraintSet::ConstraintSet(const Model& model, const VariableLayout& layout, const KnotEvaluator& structure_eval)
-    : terms_(makeConstraintTerms(model, layout)), rows_(layout.knots()) {
+ConstraintSet::ConstraintSet(const Model& model, const VariableLayout& layout, Discretization discretization,
+                             const KnotEvaluator& structure_eval)
+    : discretization_(discretization),
+      terms_(makeConstraintTerms(model, layout, discretization)),
+      rows_(layout.knots()) {
   for (auto& term : terms_) {
     term->setBlock(term->perInterval() ? rows_.addIntervalBlock(term->rows()) : rows_.addKnotBlock(term->rows()));
   }
@@ -43,6 +78,10 @@ ConstraintSet::ConstraintSet(const Model& model, const VariableLayout& layout, c
   const TermContext c{model, layout, zero.data(), structure_eval};
   forEachBlock(
       [&](const ConstraintTerm& term, int k, int) { term.calcDiff(c, k, [&](int, int, double) { ++non_zeros_; }); });
+}
+
+bool ConstraintSet::throughAcceleration() const {
+  return std::any_of(terms_.begin(), terms_.end(), [](const auto& term) { return term->throughAcceleration(); });
 }
 
 void ConstraintSet::setProblem(const PlanningProblem& problem) {

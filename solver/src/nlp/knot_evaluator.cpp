@@ -9,7 +9,8 @@ KnotKinematics::KnotKinematics(const Model& model)
     : data(model),
       end_effector_jacobian(model.end_effectors.size(), Matrix6X::Zero(6, model.nq())),
       end_effector_quaternion_jacobian(model.end_effectors.size(), Matrix4X::Zero(4, model.nq())),
-      end_effector_quaternion(model.end_effectors.size(), Eigen::Quaterniond::Identity()) {}
+      end_effector_quaternion(model.end_effectors.size(), Eigen::Quaterniond::Identity()),
+      momentum_rate(model) {}
 
 void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
                             KnotKinematics& out) {
@@ -22,8 +23,16 @@ void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>&
   }
 }
 
-KnotEvaluator::KnotEvaluator(const Model& model, int knots, int threads)
-    : model_(model), knots_(static_cast<size_t>(knots), KnotKinematics(model)) {
+void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
+                            const Eigen::Ref<const VectorX>& qdd, KnotKinematics& out) {
+  evaluateKnotKinematics(model, q, qd, out);
+  computeMomentumRate(model, out.data, q, qd, qdd, out.momentum_rate);
+}
+
+KnotEvaluator::KnotEvaluator(const Model& model, int knots, int threads, bool with_momentum_rate)
+    : model_(model),
+      knots_(static_cast<size_t>(knots), KnotKinematics(model)),
+      with_momentum_rate_(with_momentum_rate) {
   if (threads > 1 && knots > 1) {
     split_ = knots / 2;
     worker_ = std::thread([this] { workerLoop(); });
@@ -48,7 +57,11 @@ void KnotEvaluator::evaluateRange(int begin, int end) {
     KnotKinematics& kk = knots_[static_cast<size_t>(k)];
     const Eigen::Map<const VectorX> q(x_ + layout.q(k), nq);
     const Eigen::Map<const VectorX> qd(x_ + layout.qd(k), nq);
-    evaluateKnotKinematics(model_, q, qd, kk);
+    if (with_momentum_rate_) {
+      evaluateKnotKinematics(model_, q, qd, Eigen::Map<const VectorX>(x_ + layout.qdd(k), nq), kk);
+    } else {
+      evaluateKnotKinematics(model_, q, qd, kk);
+    }
   }
 }
 

@@ -9,20 +9,27 @@ namespace momentum {
 LagrangianHessian::Workspace::Workspace(const Model& model)
     : kinematics(model),
       q(VectorX::Zero(model.nq())),
-      plus(static_cast<size_t>(2 * model.nq()), 0.0),
-      at_x(static_cast<size_t>(2 * model.nq()), 0.0),
-      hessian(MatrixX::Zero(2 * model.nq(), model.nq())) {}
+      plus(static_cast<size_t>(3 * model.nq()), 0.0),
+      at_x(static_cast<size_t>(3 * model.nq()), 0.0),
+      hessian(MatrixX::Zero(3 * model.nq(), model.nq())) {}
 
 LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& layout, const ConstraintSet& constraints,
                                      KnotEvaluator& eval)
     : model_(model), layout_(layout), constraints_(constraints), eval_(eval), work_(2, Workspace(model)) {
   const int n = layout.perKnot();
   slot_.assign(static_cast<size_t>(n * n), -1);
-  // The kinematic curvature: (q, q) and (q̇, q), where the kinematic gradients live.
-  const int q = layout.q(0), qd = layout.qd(0);
+  // The kinematic curvature: (q, q) and (q̇, q), where the kinematic gradients live, and for rows
+  // through the momentum rate (q̈, q) and (q̇, q̇).
+  const int q = layout.q(0), qd = layout.qd(0), qdd = layout.qdd(0);
   for (int i = 0; i < layout.nq(); ++i) {
     for (int j = 0; j <= i; ++j) add(q + i, q + j);
     for (int j = 0; j < layout.nq(); ++j) add(qd + i, q + j);
+  }
+  if (constraints.throughAcceleration()) {
+    for (int i = 0; i < layout.nq(); ++i) {
+      for (int j = 0; j < layout.nq(); ++j) add(qdd + i, q + j);
+      for (int j = 0; j <= i; ++j) add(qd + i, qd + j);
+    }
   }
   // Every cost term's Gauss-Newton entries, and the constraint terms' own curvature, collected
   // from the terms at knot 0 (the same entries at every knot).
@@ -107,8 +114,8 @@ void LagrangianHessian::blocks(int begin, int end, int thread) {
 }
 
 void LagrangianHessian::kinematicGradient(int k, const KnotKinematics& kk, Workspace& work, double* grad) const {
-  // ∇ over (q, q̇) of the kinematic constraint rows' λᵀ g and of σ · the kinematic cost terms.
-  std::fill(grad, grad + 2 * layout_.nq(), 0.0);
+  // ∇ over (q, q̇, q̈) of the kinematic constraint rows' λᵀ g and of σ · the kinematic cost terms.
+  std::fill(grad, grad + 3 * layout_.nq(), 0.0);
   for (const auto& term : constraints_.terms()) {
     if (term->kinematic()) term->addKinematicGradient(kk, lambda_ + constraints_.rows().row(term->block(), k), grad);
   }
@@ -118,27 +125,42 @@ void LagrangianHessian::kinematicGradient(int k, const KnotKinematics& kk, Works
 void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* block) const {
   // Forward differences along each q_j of the analytic gradient, from the knot's kinematics at x
   // (already evaluated): half the kinematics evaluations of central differences, the same
-  // iteration counts on the paper's experiments. The gradient is linear in q̇, so the q̇-q̇ block is
-  // zero and one sweep over q gives the q-q and q̇-q blocks.
+  // iteration counts on the paper's experiments. The gradient is linear in q̇ except through the
+  // momentum rate, so one sweep over q gives the q-q, q̇-q and q̈-q blocks; the rate's q̇-q̇ block
+  // follows from its q̈-q block: with M_ij = λᵀ ∂A_i/∂q_j, λᵀ Ȧ q̇ = q̇ᵀ M q̇ and λᵀ A q̈ has q̈-q block M.
   const int nq = layout_.nq();
   constexpr double kStep = 1e-7;  // about √ε for joint angles of order one
   const Eigen::Map<const VectorX> qd(x_ + layout_.qd(k), nq);
+  const Eigen::Map<const VectorX> qdd(x_ + layout_.qdd(k), nq);
+  const bool rate = constraints_.throughAcceleration();
   work.q = Eigen::Map<const VectorX>(x_ + layout_.q(k), nq);
   kinematicGradient(k, eval_.knot(k), work, work.at_x.data());
+  const int rows = rate ? 3 * nq : 2 * nq;
   for (int j = 0; j < nq; ++j) {
     const double q0 = work.q[j];
     work.q[j] = q0 + kStep;
-    evaluateKnotKinematics(model_, work.q, qd, work.kinematics);
+    if (rate) {
+      evaluateKnotKinematics(model_, work.q, qd, qdd, work.kinematics);
+    } else {
+      evaluateKnotKinematics(model_, work.q, qd, work.kinematics);
+    }
     kinematicGradient(k, work.kinematics, work, work.plus.data());
     work.q[j] = q0;
-    for (int i = 0; i < 2 * nq; ++i) {
+    for (int i = 0; i < rows; ++i) {
       work.hessian(i, j) = (work.plus[static_cast<size_t>(i)] - work.at_x[static_cast<size_t>(i)]) / kStep;
     }
   }
-  const int q = layout_.q(0), qdot = layout_.qd(0);
+  const int q = layout_.q(0), qdot = layout_.qd(0), qddot = layout_.qdd(0);
   for (int i = 0; i < nq; ++i) {
     for (int j = 0; j <= i; ++j) block[slot(q + i, q + j)] += 0.5 * (work.hessian(i, j) + work.hessian(j, i));
     for (int j = 0; j < nq; ++j) block[slot(qdot + i, q + j)] += work.hessian(nq + i, j);
+  }
+  if (!rate) return;
+  for (int i = 0; i < nq; ++i) {
+    for (int j = 0; j < nq; ++j) block[slot(qddot + i, q + j)] += work.hessian(2 * nq + i, j);
+    for (int j = 0; j <= i; ++j) {
+      block[slot(qdot + i, qdot + j)] += work.hessian(2 * nq + i, j) + work.hessian(2 * nq + j, i);
+    }
   }
 }
 

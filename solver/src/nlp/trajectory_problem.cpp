@@ -15,11 +15,11 @@ double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallb
 
 }  // namespace
 
-TrajectoryProblem::TrajectoryProblem(const Model& model, int intervals, int threads)
+TrajectoryProblem::TrajectoryProblem(const Model& model, int intervals, Discretization discretization, int threads)
     : model_(model),
       layout_(model.nq(), intervals + 1),
-      evaluator_(model, intervals + 1, threads),
-      constraints_(model, layout_, evaluator_),
+      evaluator_(model, intervals + 1, threads, discretization == Discretization::kCubic),
+      constraints_(model, layout_, discretization, evaluator_),
       hessian_(model, layout_, constraints_, evaluator_),
       cost_(layout_),
       predictor_(layout_),
@@ -65,14 +65,23 @@ void TrajectoryProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_
     x_l[layout_.qd(0) + j] = x_u[layout_.qd(0) + j] = problem_.qd0[j];
     x_l[layout_.qdd(0) + j] = x_u[layout_.qdd(0) + j] = problem_.qdd0[j];
   }
-  for (int j = 0; j < 3; ++j) {
-    x_l[layout_.comVelocity(0) + j] = x_u[layout_.comVelocity(0) + j] = data.momentum[j] / model_.total_mass;
-  }
-  // (22) balanced at the end.
   const int last = layout_.knots() - 1;
-  for (int j = 0; j < 6; ++j) {
-    x_l[layout_.momentum(last) + j] = x_u[layout_.momentum(last) + j] = 0.0;
-    x_l[layout_.momentumRate(last) + j] = x_u[layout_.momentumRate(last) + j] = 0.0;
+  if (constraints_.discretization() == Discretization::kCubic) {
+    // At rest: with h = A(q) q̇ and ḣ = A q̈ + Ȧ q̇ tied at every knot, h[N] = ḣ[N] = 0 follow (bounding
+    // them as well would leave their rows with no free variable), and so does ṙ[0].
+    for (int j = 0; j < nq; ++j) {
+      x_l[layout_.qd(last) + j] = x_u[layout_.qd(last) + j] = 0.0;
+      x_l[layout_.qdd(last) + j] = x_u[layout_.qdd(last) + j] = 0.0;
+    }
+  } else {
+    for (int j = 0; j < 3; ++j) {
+      x_l[layout_.comVelocity(0) + j] = x_u[layout_.comVelocity(0) + j] = data.momentum[j] / model_.total_mass;
+    }
+    // (22) balanced at the end.
+    for (int j = 0; j < 6; ++j) {
+      x_l[layout_.momentum(last) + j] = x_u[layout_.momentum(last) + j] = 0.0;
+      x_l[layout_.momentumRate(last) + j] = x_u[layout_.momentumRate(last) + j] = 0.0;
+    }
   }
   constraints_.bounds(g_l, g_u);
 }

@@ -167,6 +167,11 @@ Ipopt::ApplicationReturnStatus Planner::solve(Solver& solver, const PlanningProb
                           problem.hessian == HessianMode::kLimitedMemory ? "limited-memory" : "exact");
   options->SetNumericValue("tol", problem.tolerance);
   options->SetIntegerValue("max_iter", problem.max_iterations);
+  // The cubic scheme's rest at the end (q̇ = q̈ = 0 at the last knot) leaves the last knots' rows
+  // nearly dependent: without a constant regularization of the constraint block base_goal stalled
+  // at 1e-2 infeasibility (200+ iterations, converging or not with the pivot tolerance and the
+  // momentum rate's difference step); with it 44-51 iterations. The paper's scheme does not need it.
+  options->SetStringValue("perturb_always_cd", problem.discretization == Discretization::kCubic ? "yes" : "no");
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   try {
     // Re-optimizing the same TNLP keeps Ipopt's problem structure (Ipopt 3.11 still redoes MUMPS's
@@ -185,8 +190,9 @@ Ipopt::ApplicationReturnStatus Planner::solve(Solver& solver, const PlanningProb
 plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>* cancel, SolveProgress* progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpuSeconds();
-  if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots()) {
-    nlp_ = new IpoptAdapter(model_, problem.intervals, threads_);
+  if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots() ||
+      nlp_->problem().constraints().discretization() != problem.discretization) {
+    nlp_ = new IpoptAdapter(model_, problem.intervals, problem.discretization, threads_);
     warm_.clear();
     cold_.solved_nlp = replan_.solved_nlp = false;
   }

@@ -176,6 +176,8 @@ PlanningProblem build(const Model& model, const task::Task& given) {
   check(s.tolerance() >= 0.0 && s.tolerance() < 1.0, "solver.tolerance must be in [0, 1)");
   p.tolerance = s.tolerance();
   p.warm_start = s.warm_start();
+  p.discretization = s.discretization() == task::SolverOptions::BACKWARD_EULER ? Discretization::kBackwardEuler
+                                                                               : Discretization::kCubic;
   return p;
 }
 

@@ -13,16 +13,20 @@ using ConstraintTerms = std::vector<std::unique_ptr<ConstraintTerm>>;
 
 // The registry: every constraint of the formulation, in row order. Adding a constraint is one file
 // in constraints/ and one line in constraint_set.cpp.
-ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& layout);
+ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& layout, Discretization discretization);
 
 class ConstraintSet {
  public:
-  ConstraintSet(const Model& model, const VariableLayout& layout, const KnotEvaluator& structure_eval);
+  ConstraintSet(const Model& model, const VariableLayout& layout, Discretization discretization,
+                const KnotEvaluator& structure_eval);
 
   const RowLayout& rows() const { return rows_; }
   int size() const { return rows_.size(); }
   int nonZeros() const { return non_zeros_; }
   const ConstraintTerms& terms() const { return terms_; }
+  Discretization discretization() const { return discretization_; }
+  // Some term's rows go through the momentum rate (ConstraintTerm::throughAcceleration).
+  bool throughAcceleration() const;
   void setProblem(const PlanningProblem& problem);
 
   void bounds(double* lower, double* upper) const;
@@ -47,6 +51,7 @@ class ConstraintSet {
   }
 
  private:
+  Discretization discretization_;
   ConstraintTerms terms_;
   RowLayout rows_;
   int non_zeros_ = 0;

@@ -38,10 +38,13 @@ class ConstraintTerm {
   // through add(global_i, global_j, value), i >= j; `lambda` holds this term's rows at k.
   virtual void addHessian(const TermContext&, int, const double* /*lambda*/, EntrySink) const {}
 
-  // Rows through the kinematic model (com(q), A(q) q̇): Σ_i λ_i ∇g_i over knot k's (q, q̇), at
-  // kinematics `kk`, added to grad[0 .. 2 nq). It must be linear in q̇ (the exact Hessian differences
-  // it along q only).
+  // Rows through the kinematic model (com(q), A(q) q̇, the momentum rate): Σ_i λ_i ∇g_i over knot
+  // k's (q, q̇, q̈), at kinematics `kk`, added to grad[0 .. 3 nq). It must be linear in q̇, or be the
+  // momentum rate (throughAcceleration): the exact Hessian differences it along q only.
   virtual bool kinematic() const { return false; }
+  // Rows through ḣ = A(q) q̈ + Ȧ(q, q̇) q̇ (the knot's kinematics then include the momentum rate):
+  // quadratic in q̇, with a (q̇, q̇) curvature the Hessian takes from their (q̈, q) block.
+  virtual bool throughAcceleration() const { return false; }
   virtual void addKinematicGradient(const KnotKinematics&, const double* /*lambda*/, double* /*grad*/) const {}
 
   const RowBlock& block() const { return block_; }

@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "momentum/algorithms/centroidal.hpp"
 #include "momentum/model/data.hpp"
 #include "momentum/nlp/variable_layout.hpp"
 
@@ -18,15 +19,20 @@ struct KnotKinematics {
   std::vector<Matrix6X> end_effector_jacobian;
   std::vector<Matrix4X> end_effector_quaternion_jacobian;
   std::vector<Eigen::Quaterniond> end_effector_quaternion;
+  MomentumRate momentum_rate;  // at (q, q̇, q̈), when the evaluation includes q̈
 };
 
 // Centroidal quantities with their derivatives and every end effector's pose and Jacobians at (q, q̇).
 void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
                             KnotKinematics& out);
+// The same and the momentum rate at (q, q̇, q̈).
+void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
+                            const Eigen::Ref<const VectorX>& qdd, KnotKinematics& out);
 
 class KnotEvaluator {
  public:
-  KnotEvaluator(const Model& model, int knots, int threads);
+  // with_momentum_rate: each knot's kinematics include the momentum rate at its (q, q̇, q̈).
+  KnotEvaluator(const Model& model, int knots, int threads, bool with_momentum_rate);
   ~KnotEvaluator();
   KnotEvaluator(const KnotEvaluator&) = delete;
   KnotEvaluator& operator=(const KnotEvaluator&) = delete;
@@ -38,6 +44,7 @@ class KnotEvaluator {
   // and the caller (thread 0); without a worker the caller runs all of them as thread 0.
   using RangeTask = void (*)(void* context, int begin, int end, int thread);
   void parallelFor(RangeTask task, void* context);
+  bool withMomentumRate() const { return with_momentum_rate_; }
 
  private:
   void evaluateRange(int begin, int end);
@@ -45,6 +52,7 @@ class KnotEvaluator {
 
   const Model& model_;
   std::vector<KnotKinematics> knots_;
+  bool with_momentum_rate_;
   const VariableLayout* layout_ = nullptr;
   const double* x_ = nullptr;
 

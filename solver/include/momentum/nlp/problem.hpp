@@ -22,6 +22,13 @@ struct EndEffectorObjective {
 // kGaussNewton: the kinematic model's curvature left out. kLimitedMemory: Ipopt's L-BFGS.
 enum class HessianMode { kExact, kGaussNewton, kLimitedMemory };
 
+// How the knots are joined in time (constraint_set.cpp). kCubic: q is a C² cubic spline through the
+// knots (q̈ linear over each interval, q̇ by the trapezoid, q by the cubic's Taylor step), which is
+// the curve the controller's Hermite interpolation of (q, q̇) draws; the momentum and its rate are
+// the full model's A(q) q̇ and A(q) q̈ + Ȧ q̇ at every knot. kBackwardEuler: the paper's (12)-(15),
+// with the momentum stepped by its own rate variables.
+enum class Discretization { kCubic, kBackwardEuler };
+
 // What a task's unset (zero) optional fields mean, in one place: PlanningProblem's initial values, task
 // validation (planner/task_validation.hpp, applyTaskDefaults) and the tools read these.
 struct TaskDefaults {
@@ -48,6 +55,7 @@ struct PlanningProblem {
   double terminal_weight = TaskDefaults::terminal_weight;  // multiplier of the goal terms at the last knot
 
   HessianMode hessian = HessianMode::kExact;
+  Discretization discretization = Discretization::kCubic;
   double time_budget = TaskDefaults::time_budget;  // CPU seconds
   int max_iterations = TaskDefaults::max_iterations;
   double tolerance = TaskDefaults::tolerance;

@@ -13,9 +13,9 @@ namespace momentum {
 
 class TrajectoryProblem {
  public:
-  TrajectoryProblem(const Model& model, int intervals, int threads);
+  TrajectoryProblem(const Model& model, int intervals, Discretization discretization, int threads);
 
-  // Goals, weights, dt and the initial state; the horizon must match.
+  // Goals, weights, dt and the initial state; the horizon and discretization must match.
   void setProblem(const PlanningProblem& problem);
   // The cost whose Hessian the predictor step uses: that of the problem a warm start solved.
   void setPredictor(const PlanningProblem& solved);
@@ -30,7 +30,8 @@ class TrajectoryProblem {
   int jacobianNonZeros() const { return constraints_.nonZeros(); }
   int hessianNonZeros() const { return hessian_.nonZeros(); }
 
-  // Variable bounds (limits, (21) the initial state, (22) balanced at the end) and row bounds;
+  // Variable bounds (limits, (21) the initial state, (22) balanced at the end: h = ḣ = 0 in the
+  // paper's scheme, q̇ = q̈ = 0, which gives it for the robot, in the cubic one) and row bounds;
   // ±2e19 is unbounded.
   void bounds(double* x_lower, double* x_upper, double* g_lower, double* g_upper) const;
   // Variable and row scaling, and the objective's scale at the held-still start (the same for

@@ -1,18 +1,20 @@
 #pragma once
-// Paper eq. (11), angular rows, 3 per knot: h_angular − A_angular(q) q̇ = 0 (N m s), the full
-// model's centroidal angular momentum about the COM.
+// The cubic scheme's momentum rate, 6 rows per knot: ḣ − (A(q) q̈ + Ȧ(q, q̇) q̇) = 0 (N; N m), the full
+// model's rate at the knot, so that the centroidal dynamics (10) hold for the robot there and not
+// only for the h variables' differences.
 #include "momentum/nlp/constraint_term.hpp"
 
 namespace momentum {
 
-class AngularMomentumConstraint final : public ConstraintTerm {
+class MomentumRateConstraint final : public ConstraintTerm {
  public:
-  const char* name() const override { return "angular_momentum"; }
-  int rows() const override { return 3; }
+  const char* name() const override { return "momentum_rate"; }
+  int rows() const override { return 6; }
   void rowScaling(const TypicalMagnitudes& typical, double* scaling) const override;
   void calc(const TermContext& c, int k, double* g) const override;
   void calcDiff(const TermContext& c, int k, EntrySink emit) const override;
   bool kinematic() const override { return true; }
+  bool throughAcceleration() const override { return true; }
   void addKinematicGradient(const KnotKinematics& kk, const double* lambda, double* grad) const override;
 };
 
