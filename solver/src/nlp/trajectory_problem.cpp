@@ -63,7 +63,12 @@ void TrajectoryProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_
   for (int j = 0; j < nq; ++j) {
     x_l[layout_.q(0) + j] = x_u[layout_.q(0) + j] = problem_.q0[j];
     x_l[layout_.qd(0) + j] = x_u[layout_.qd(0) + j] = problem_.qd0[j];
-    x_l[layout_.qdd(0) + j] = x_u[layout_.qdd(0) + j] = problem_.qdd0[j];
+  }
+  // q̈ is no state: the paper fixes it to the task's, but with ḣ[0] = A q̈[0] + Ȧ q̇[0] tied, a
+  // measured state that is not exactly balanced would leave the first knot's balance rows with no
+  // free variable. The cubic scheme chooses q̈[0] (starting from the task's).
+  if (constraints_.discretization() == Discretization::kBackwardEuler) {
+    for (int j = 0; j < nq; ++j) x_l[layout_.qdd(0) + j] = x_u[layout_.qdd(0) + j] = problem_.qdd0[j];
   }
   const int last = layout_.knots() - 1;
   if (constraints_.discretization() == Discretization::kCubic) {
