@@ -36,6 +36,24 @@ void expectBalancedAndFeasible(const plan::Plan& plan) {
   // Cold, with the NLP's own scaling (nlp/scaling.hpp): 20–31 iterations; Ipopt's gradient-based
   // scaling took 41–46.
   EXPECT_LE(plan.statistics().iterations(), 35);
+  // At rest at the end for the robot, not only for the h variables: every joint stopped.
+  EXPECT_LE(plan.goal_errors().final_max_velocity(), 1e-6);
+  // One momentum: at every knot the plan's h and ṙ are the full model's A(q) q̇ and J_com(q) q̇
+  // (computeCentroidal is checked against DART's momentum in dart_crosscheck_test).
+  const Model& model = test::ballbot();
+  Data data(model);
+  for (const auto& k : plan.knots()) {
+    const Eigen::Map<const VectorX> q(k.q().data(), model.nq()), qd(k.qd().data(), model.nq());
+    computeCentroidal(model, data, q, qd);
+    Vector6 plan_h;
+    plan_h << toVector(k.momentum().linear()), toVector(k.momentum().angular());
+    EXPECT_LE((plan_h - data.momentum).cwiseAbs().maxCoeff(), 1e-8) << "knot at t = " << k.t();
+    EXPECT_LE((toVector(k.com_velocity()) - data.com_jacobian * qd).cwiseAbs().maxCoeff(), 1e-8) << "t = " << k.t();
+  }
+  // The trajectory the controller tracks (the Hermite of q, q̇; reference_consistency_test checks
+  // the measure on DART) balances about the contact within 2 N m at every knot and midpoint; the
+  // paper's backward Euler left 43-161 N m there.
+  EXPECT_LE(plan.statistics().reference_dynamic_consistency(), 2.0);
   // Friction cone and unilateral contact at every knot.
   for (const auto& k : plan.knots()) {
     const Vector3 f = toVector(k.contact_force());
