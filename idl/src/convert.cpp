@@ -85,6 +85,7 @@ wire::TaskSpec_ toWire(const task::Task& task) {
   s.tolerance(task.solver().tolerance());
   s.warm_start(task.solver().warm_start());
   s.discretization(static_cast<uint8_t>(task.solver().discretization()));
+  s.arm_torque_limits(task.arm_torque_limits());
   return s;
 }
 
@@ -125,6 +126,7 @@ task::Task fromWire(const wire::TaskSpec_& s) {
   t.mutable_solver()->set_max_iterations(s.max_iterations());
   t.mutable_solver()->set_tolerance(s.tolerance());
   t.mutable_solver()->set_warm_start(s.warm_start());
+  t.set_arm_torque_limits(s.arm_torque_limits());
   const int discretization = s.discretization();
   t.mutable_solver()->set_discretization(task::SolverOptions::Discretization_IsValid(discretization)
                                              ? static_cast<task::SolverOptions::Discretization>(discretization)

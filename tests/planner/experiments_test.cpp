@@ -86,6 +86,17 @@ TEST_F(Experiments, ReachDoubleMeetsPositionAndOrientation) {
   }
 }
 
+TEST_F(Experiments, WithArmTorqueLimitsTheArmsStayWithinTheirEffortLimits) {
+  // Without the limits reach_single's plan asks 1.19x the URDF's 30 N m of an arm joint. With them
+  // every knot's arm torques, from the full model's inverse dynamics (actuator_check), stay within.
+  task::Task task = loadTask("reach_single");
+  task.set_arm_torque_limits(true);
+  const plan::Plan plan = planner.plan(task);
+  expectBalancedAndFeasible(plan);
+  EXPECT_LE(plan.actuator_check().max_ratio(), 1.0 + 1e-6) << plan.actuator_check().worst_input();
+  EXPECT_LE(plan.goal_errors().end_effectors(0).position_error(), 0.01);
+}
+
 TEST_F(Experiments, BaseGoalReachesTheGoalByLeaning) {
   const plan::Plan plan = planner.plan(loadTask("base_goal"));
   expectBalancedAndFeasible(plan);

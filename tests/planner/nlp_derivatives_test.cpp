@@ -21,7 +21,7 @@ struct Fixture {
     task.set_intervals(3);
     problem = std::get<PlanningProblem>(validateTask(test::ballbot(), task));
     problem.hessian = mode;
-    nlp = new IpoptAdapter(test::ballbot(), problem.intervals, problem.discretization, 2);
+    nlp = new IpoptAdapter(test::ballbot(), problem.intervals, problem.formulation, 2);
     nlp->setProblem(problem);
     nlp->setColdStart();
     Ipopt::TNLP::IndexStyleEnum style;

@@ -63,7 +63,7 @@ TEST_P(NlpScaling, RowsAreOfOrderOneAtTheStartAndAtTheSolution) {
   const plan::Plan plan = planner.plan(problem);
   ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();
 
-  Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(test::ballbot(), problem.intervals, problem.discretization, 1);
+  Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(test::ballbot(), problem.intervals, problem.formulation, 1);
   nlp->setProblem(problem);
   nlp->setColdStart();
   std::vector<double> start(static_cast<size_t>(nlp->layout().size()));

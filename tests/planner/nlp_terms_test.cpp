@@ -22,7 +22,7 @@ constexpr int kKnots = 2;
 constexpr double kStep = 1e-5;
 
 struct Fixture {
-  Fixture() : layout(test::ballbot().nq(), kKnots), eval(test::ballbot(), kKnots, 1, true) {
+  Fixture() : layout(test::ballbot().nq(), kKnots), eval(test::ballbot(), kKnots, 1, true, true) {
     const Model& model = test::ballbot();
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -36,8 +36,10 @@ struct Fixture {
     }
     eval.evaluate(layout, x.data());
   }
-  TermContext context(const std::vector<double>& at) {
+  // with_derivatives: for calcDiff (the inverse dynamics' derivatives are computed on demand).
+  TermContext context(const std::vector<double>& at, bool with_derivatives = false) {
     eval.evaluate(layout, at.data());
+    if (with_derivatives) eval.evaluateDerivatives(layout, at.data());
     return TermContext{test::ballbot(), layout, at.data(), eval};
   }
   // The iterate with variable j moved by `step`.
@@ -115,7 +117,7 @@ class NlpConstraintTerms : public ::testing::TestWithParam<Discretization> {};
 TEST_P(NlpConstraintTerms, EveryConstraintTermsDerivativesMatchFiniteDifferences) {
   Fixture f;
   const Model& model = test::ballbot();
-  const ConstraintSet set(model, f.layout, GetParam(), f.eval);
+  const ConstraintSet set(model, f.layout, Formulation{GetParam(), true}, f.eval);
   const PlanningProblem problem = everyTerm(model);
   std::mt19937 rng(23);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -130,7 +132,7 @@ TEST_P(NlpConstraintTerms, EveryConstraintTermsDerivativesMatchFiniteDifferences
 
     // Jacobian: every emitted entry, and nothing left out.
     std::map<std::pair<int, int>, double> analytic;
-    term.calcDiff(f.context(f.x), k, [&](int i, int j, double v) { analytic[{i, j}] += v; });
+    term.calcDiff(f.context(f.x, true), k, [&](int i, int j, double v) { analytic[{i, j}] += v; });
     std::vector<double> gp(static_cast<size_t>(rows)), gm(static_cast<size_t>(rows));
     for (int j = 0; j < f.layout.size(); ++j) {
       term.calc(f.context(f.moved(j, kStep)), k, gp.data());
@@ -164,6 +166,7 @@ TEST_P(NlpConstraintTerms, EveryConstraintTermsDerivativesMatchFiniteDifferences
       };
       return term.kinematic() && kin(i) && kin(j);
     };
+    if (term.curvatureOmitted()) continue;  // Gauss-Newton on these rows (its Jacobian is checked above)
     for (int j = 0; j < f.layout.size(); ++j) {
       const auto plus = lagrangianGradient(f, term, k, f.moved(j, kStep), lambda);
       const auto minus = lagrangianGradient(f, term, k, f.moved(j, -kStep), lambda);
@@ -217,7 +220,7 @@ class OutsideThePatternCost final : public CostTerm {
 TEST(NlpTerms, AHessianEntryOutsideTheSparsityIsRefusedAndWritesNoOtherSlot) {
   Fixture f;
   const Model& model = test::ballbot();
-  const ConstraintSet set(model, f.layout, Discretization::kCubic, f.eval);
+  const ConstraintSet set(model, f.layout, Formulation{}, f.eval);
   LagrangianHessian hessian(model, f.layout, set, f.eval);
   ASSERT_LT(hessian.slot(f.layout.force(0), f.layout.qdd(0)), 0) << "the test needs an entry outside the sparsity";
 

@@ -82,7 +82,7 @@ TEST(NoAllocation, IpoptCallbacksOnANewIterate) {
   task::Task task;
   readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/reach_double.pbtxt", &task);
   const auto problem = std::get<PlanningProblem>(validateTask(model, task));
-  Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(model, problem.intervals, problem.discretization, 2);
+  Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(model, problem.intervals, problem.formulation, 2);
   nlp->setProblem(problem);
   nlp->setColdStart();
   Ipopt::Index n = 0, m = 0, nnz_jac = 0, nnz_h = 0;

@@ -109,4 +109,33 @@ void actuationMatrix(const Model& model, const Eigen::Ref<const VectorX>& q, Eig
   for (int k = kYaw; k < n; ++k) s(k, Model::inputOf(k)) = 1.0;
 }
 
+InverseDynamicsDerivatives::InverseDynamicsDerivatives(const Model& model)
+    : tau(VectorX::Zero(model.nq())),
+      dq(MatrixX::Zero(model.nq(), model.nq())),
+      dqd(MatrixX::Zero(model.nq(), model.nq())),
+      dqdd(MatrixX::Zero(model.nq(), model.nq())),
+      scratch(model),
+      shifted(model.nq()) {}
+
+void computeInverseDynamicsDerivatives(const Model& model, const Eigen::Ref<const VectorX>& q,
+                                       const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd,
+                                       InverseDynamicsDerivatives& out) {
+  constexpr double kStep = 1e-7;
+  Data& d = out.scratch;
+  rnea(model, d, q, qd, qdd);
+  out.tau = d.tau;
+  for (int j = 0; j < model.nq(); ++j) {
+    out.shifted = q;
+    out.shifted[j] += kStep;
+    rnea(model, d, out.shifted, qd, qdd);
+    out.dq.col(j) = (d.tau - out.tau) / kStep;
+    out.shifted = qd;
+    out.shifted[j] += kStep;
+    rnea(model, d, q, out.shifted, qdd);
+    out.dqd.col(j) = (d.tau - out.tau) / kStep;
+  }
+  crba(model, d, q);
+  out.dqdd = d.mass_matrix;
+}
+
 }  // namespace momentum

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "momentum/nlp/constraints/arm_torque.hpp"
 #include "momentum/nlp/constraints/centroidal_dynamics.hpp"
 #include "momentum/nlp/constraints/com_dynamics.hpp"
 #include "momentum/nlp/constraints/com_position.hpp"
@@ -48,8 +49,8 @@ void addCubicSteps(const VariableLayout& layout, ConstraintTerms& terms) {
 
 }  // namespace
 
-ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& layout, Discretization discretization) {
-  const bool cubic = discretization == Discretization::kCubic;
+ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& layout, const Formulation& formulation) {
+  const bool cubic = formulation.discretization == Discretization::kCubic;
   ConstraintTerms terms;
   terms.push_back(std::make_unique<ComDynamicsConstraint>(model));         // (9)
   terms.push_back(std::make_unique<CentroidalDynamicsConstraint>(model));  // (10)
@@ -58,6 +59,7 @@ ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& la
   if (cubic) terms.push_back(std::make_unique<MomentumRateConstraint>());
   terms.push_back(std::make_unique<ComPositionConstraint>());  // (17)
   terms.push_back(std::make_unique<FrictionConeConstraint>());
+  if (formulation.arm_torque_limits) terms.push_back(std::make_unique<ArmTorqueConstraint>(model));
   if (cubic) {
     addCubicSteps(layout, terms);
   } else {
@@ -66,11 +68,9 @@ ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& la
   return terms;
 }
 
-ConstraintSet::ConstraintSet(const Model& model, const VariableLayout& layout, Discretization discretization,
+ConstraintSet::ConstraintSet(const Model& model, const VariableLayout& layout, const Formulation& formulation,
                              const KnotEvaluator& structure_eval)
-    : discretization_(discretization),
-      terms_(makeConstraintTerms(model, layout, discretization)),
-      rows_(layout.knots()) {
+    : formulation_(formulation), terms_(makeConstraintTerms(model, layout, formulation)), rows_(layout.knots()) {
   for (auto& term : terms_) {
     term->setBlock(term->perInterval() ? rows_.addIntervalBlock(term->rows()) : rows_.addKnotBlock(term->rows()));
   }

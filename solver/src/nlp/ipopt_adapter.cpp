@@ -21,8 +21,8 @@ class Stopwatch {
 
 }  // namespace
 
-IpoptAdapter::IpoptAdapter(const Model& model, int intervals, Discretization discretization, int threads)
-    : problem_(model, intervals, discretization, threads) {
+IpoptAdapter::IpoptAdapter(const Model& model, int intervals, const Formulation& formulation, int threads)
+    : problem_(model, intervals, formulation, threads) {
   const auto n = static_cast<size_t>(problem_.variables());
   start_x_.assign(n, 0.0);
   start_z_lower_.assign(n, 0.0);

@@ -10,7 +10,8 @@ KnotKinematics::KnotKinematics(const Model& model)
       end_effector_jacobian(model.end_effectors.size(), Matrix6X::Zero(6, model.nq())),
       end_effector_quaternion_jacobian(model.end_effectors.size(), Matrix4X::Zero(4, model.nq())),
       end_effector_quaternion(model.end_effectors.size(), Eigen::Quaterniond::Identity()),
-      momentum_rate(model) {}
+      momentum_rate(model),
+      inverse_dynamics(model) {}
 
 void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
                             KnotKinematics& out) {
@@ -29,10 +30,12 @@ void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>&
   computeMomentumRate(model, out.data, q, qd, qdd, out.momentum_rate);
 }
 
-KnotEvaluator::KnotEvaluator(const Model& model, int knots, int threads, bool with_momentum_rate)
+KnotEvaluator::KnotEvaluator(const Model& model, int knots, int threads, bool with_momentum_rate,
+                             bool with_inverse_dynamics)
     : model_(model),
       knots_(static_cast<size_t>(knots), KnotKinematics(model)),
-      with_momentum_rate_(with_momentum_rate) {
+      with_momentum_rate_(with_momentum_rate),
+      with_inverse_dynamics_(with_inverse_dynamics) {
   if (threads > 1 && knots > 1) {
     split_ = knots / 2;
     worker_ = std::thread([this] { workerLoop(); });
@@ -57,17 +60,43 @@ void KnotEvaluator::evaluateRange(int begin, int end) {
     KnotKinematics& kk = knots_[static_cast<size_t>(k)];
     const Eigen::Map<const VectorX> q(x_ + layout.q(k), nq);
     const Eigen::Map<const VectorX> qd(x_ + layout.qd(k), nq);
+    const Eigen::Map<const VectorX> qdd(x_ + layout.qdd(k), nq);
     if (with_momentum_rate_) {
-      evaluateKnotKinematics(model_, q, qd, Eigen::Map<const VectorX>(x_ + layout.qdd(k), nq), kk);
+      evaluateKnotKinematics(model_, q, qd, qdd, kk);
     } else {
       evaluateKnotKinematics(model_, q, qd, kk);
     }
+    if (with_inverse_dynamics_) {
+      rnea(model_, kk.inverse_dynamics.scratch, q, qd, qdd);
+      kk.inverse_dynamics.tau = kk.inverse_dynamics.scratch.tau;
+    }
   }
+}
+
+void KnotEvaluator::evaluateDerivativesRange(int begin, int end) {
+  const VariableLayout& layout = *layout_;
+  const int nq = layout.nq();
+  for (int k = begin; k < end; ++k) {
+    computeInverseDynamicsDerivatives(
+        model_, Eigen::Map<const VectorX>(x_ + layout.q(k), nq), Eigen::Map<const VectorX>(x_ + layout.qd(k), nq),
+        Eigen::Map<const VectorX>(x_ + layout.qdd(k), nq), knots_[static_cast<size_t>(k)].inverse_dynamics);
+  }
+}
+
+void KnotEvaluator::evaluateDerivatives(const VariableLayout& layout, const double* x) {
+  if (!with_inverse_dynamics_ || (derivatives_current_ && x == x_)) return;
+  layout_ = &layout;
+  x_ = x;
+  parallelFor([](void* self, int begin, int end,
+                 int) { static_cast<KnotEvaluator*>(self)->evaluateDerivativesRange(begin, end); },
+              this);
+  derivatives_current_ = true;
 }
 
 void KnotEvaluator::evaluate(const VariableLayout& layout, const double* x) {
   layout_ = &layout;
   x_ = x;
+  derivatives_current_ = false;
   parallelFor([](void* self, int begin, int end, int) { static_cast<KnotEvaluator*>(self)->evaluateRange(begin, end); },
               this);
 }

@@ -15,11 +15,12 @@ double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallb
 
 }  // namespace
 
-TrajectoryProblem::TrajectoryProblem(const Model& model, int intervals, Discretization discretization, int threads)
+TrajectoryProblem::TrajectoryProblem(const Model& model, int intervals, const Formulation& formulation, int threads)
     : model_(model),
       layout_(model.nq(), intervals + 1),
-      evaluator_(model, intervals + 1, threads, discretization == Discretization::kCubic),
-      constraints_(model, layout_, discretization, evaluator_),
+      evaluator_(model, intervals + 1, threads, formulation.discretization == Discretization::kCubic,
+                 formulation.arm_torque_limits),
+      constraints_(model, layout_, formulation, evaluator_),
       hessian_(model, layout_, constraints_, evaluator_),
       cost_(layout_),
       predictor_(layout_),
@@ -133,7 +134,8 @@ void TrajectoryProblem::jacobianStructure(int* rows, int* cols) const {
   constraints_.jacobianStructure(TermContext{model_, layout_, zero_.data(), evaluator_}, rows, cols);
 }
 
-void TrajectoryProblem::jacobianValues(const double* x, double* values) const {
+void TrajectoryProblem::jacobianValues(const double* x, double* values) {
+  evaluator_.evaluateDerivatives(layout_, x);
   constraints_.jacobianValues(TermContext{model_, layout_, x, evaluator_}, values);
 }
 

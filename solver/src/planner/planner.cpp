@@ -171,7 +171,8 @@ Ipopt::ApplicationReturnStatus Planner::solve(Solver& solver, const PlanningProb
   // nearly dependent: without a constant regularization of the constraint block base_goal stalled
   // at 1e-2 infeasibility (200+ iterations, converging or not with the pivot tolerance and the
   // momentum rate's difference step); with it 44-51 iterations. The paper's scheme does not need it.
-  options->SetStringValue("perturb_always_cd", problem.discretization == Discretization::kCubic ? "yes" : "no");
+  options->SetStringValue("perturb_always_cd",
+                          problem.formulation.discretization == Discretization::kCubic ? "yes" : "no");
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   try {
     // Re-optimizing the same TNLP keeps Ipopt's problem structure (Ipopt 3.11 still redoes MUMPS's
@@ -191,8 +192,8 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = cpuSeconds();
   if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots() ||
-      nlp_->problem().constraints().discretization() != problem.discretization) {
-    nlp_ = new IpoptAdapter(model_, problem.intervals, problem.discretization, threads_);
+      !(nlp_->problem().constraints().formulation() == problem.formulation)) {
+    nlp_ = new IpoptAdapter(model_, problem.intervals, problem.formulation, threads_);
     warm_.clear();
     cold_.solved_nlp = replan_.solved_nlp = false;
   }

@@ -176,8 +176,10 @@ PlanningProblem build(const Model& model, const task::Task& given) {
   check(s.tolerance() >= 0.0 && s.tolerance() < 1.0, "solver.tolerance must be in [0, 1)");
   p.tolerance = s.tolerance();
   p.warm_start = s.warm_start();
-  p.discretization = s.discretization() == task::SolverOptions::BACKWARD_EULER ? Discretization::kBackwardEuler
-                                                                               : Discretization::kCubic;
+  p.formulation.discretization = s.discretization() == task::SolverOptions::BACKWARD_EULER
+                                     ? Discretization::kBackwardEuler
+                                     : Discretization::kCubic;
+  p.formulation.arm_torque_limits = task.arm_torque_limits();
   return p;
 }
 

@@ -23,4 +23,19 @@ void gravityVector(const Model& model, Data& data, const Eigen::Ref<const Vector
 // yaw angles through the body's angular-velocity Jacobian. The yaw motor acts on the yaw angle.
 void actuationMatrix(const Model& model, const Eigen::Ref<const VectorX>& q, Eigen::Ref<MatrixX> s);
 
+// Inverse dynamics τ = M q̈ + C q̇ + G with its Jacobians: over q̈ it is M(q) (crba); over q and q̇
+// forward differences of rnea (step 1e-7, about √ε: relative error near 1e-7 over q, and over q̇,
+// where τ is quadratic, exactly the step times the curvature). Not the analytic derivatives of
+// Carpentier & Mansard (RSS 2018): 2 nq + 2 evaluations of rnea and crba.
+struct InverseDynamicsDerivatives {
+  explicit InverseDynamicsDerivatives(const Model& model);
+  VectorX tau;
+  MatrixX dq, dqd, dqdd;
+  Data scratch;
+  VectorX shifted;
+};
+void computeInverseDynamicsDerivatives(const Model& model, const Eigen::Ref<const VectorX>& q,
+                                       const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd,
+                                       InverseDynamicsDerivatives& out);
+
 }  // namespace momentum

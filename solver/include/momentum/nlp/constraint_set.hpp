@@ -13,18 +13,19 @@ using ConstraintTerms = std::vector<std::unique_ptr<ConstraintTerm>>;
 
 // The registry: every constraint of the formulation, in row order. Adding a constraint is one file
 // in constraints/ and one line in constraint_set.cpp.
-ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& layout, Discretization discretization);
+ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& layout, const Formulation& formulation);
 
 class ConstraintSet {
  public:
-  ConstraintSet(const Model& model, const VariableLayout& layout, Discretization discretization,
+  ConstraintSet(const Model& model, const VariableLayout& layout, const Formulation& formulation,
                 const KnotEvaluator& structure_eval);
 
   const RowLayout& rows() const { return rows_; }
   int size() const { return rows_.size(); }
   int nonZeros() const { return non_zeros_; }
   const ConstraintTerms& terms() const { return terms_; }
-  Discretization discretization() const { return discretization_; }
+  const Formulation& formulation() const { return formulation_; }
+  Discretization discretization() const { return formulation_.discretization; }
   // Some term's rows go through the momentum rate (ConstraintTerm::throughAcceleration).
   bool throughAcceleration() const;
   void setProblem(const PlanningProblem& problem);
@@ -51,7 +52,7 @@ class ConstraintSet {
   }
 
  private:
-  Discretization discretization_;
+  Formulation formulation_;
   ConstraintTerms terms_;
   RowLayout rows_;
   int non_zeros_ = 0;

@@ -45,6 +45,9 @@ class ConstraintTerm {
   // Rows through ḣ = A(q) q̈ + Ȧ(q, q̇) q̇ (the knot's kinematics then include the momentum rate):
   // quadratic in q̇, with a (q̇, q̇) curvature the Hessian takes from their (q̈, q) block.
   virtual bool throughAcceleration() const { return false; }
+  // Rows whose curvature the Hessian leaves out (Gauss-Newton on them): inequalities whose
+  // multipliers are zero except where a limit is active.
+  virtual bool curvatureOmitted() const { return false; }
   virtual void addKinematicGradient(const KnotKinematics&, const double* /*lambda*/, double* /*grad*/) const {}
 
   const RowBlock& block() const { return block_; }

@@ -24,7 +24,7 @@ struct NlpSolution {
 
 class IpoptAdapter : public Ipopt::TNLP {
  public:
-  IpoptAdapter(const Model& model, int intervals, Discretization discretization, int threads);
+  IpoptAdapter(const Model& model, int intervals, const Formulation& formulation, int threads);
 
   TrajectoryProblem& problem() { return problem_; }
   const TrajectoryProblem& problem() const { return problem_; }

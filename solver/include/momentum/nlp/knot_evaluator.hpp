@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "momentum/algorithms/centroidal.hpp"
+#include "momentum/algorithms/dynamics.hpp"
 #include "momentum/model/data.hpp"
 #include "momentum/nlp/variable_layout.hpp"
 
@@ -19,7 +20,8 @@ struct KnotKinematics {
   std::vector<Matrix6X> end_effector_jacobian;
   std::vector<Matrix4X> end_effector_quaternion_jacobian;
   std::vector<Eigen::Quaterniond> end_effector_quaternion;
-  MomentumRate momentum_rate;  // at (q, q̇, q̈), when the evaluation includes q̈
+  MomentumRate momentum_rate;                   // at (q, q̇, q̈), when the evaluation includes q̈
+  InverseDynamicsDerivatives inverse_dynamics;  // at (q, q̇, q̈), when the evaluator computes it
 };
 
 // Centroidal quantities with their derivatives and every end effector's pose and Jacobians at (q, q̇).
@@ -31,13 +33,18 @@ void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>&
 
 class KnotEvaluator {
  public:
-  // with_momentum_rate: each knot's kinematics include the momentum rate at its (q, q̇, q̈).
-  KnotEvaluator(const Model& model, int knots, int threads, bool with_momentum_rate);
+  // with_momentum_rate: each knot's kinematics include the momentum rate at its (q, q̇, q̈);
+  // with_inverse_dynamics: and the inverse dynamics with its derivatives.
+  KnotEvaluator(const Model& model, int knots, int threads, bool with_momentum_rate, bool with_inverse_dynamics);
   ~KnotEvaluator();
   KnotEvaluator(const KnotEvaluator&) = delete;
   KnotEvaluator& operator=(const KnotEvaluator&) = delete;
 
   void evaluate(const VariableLayout& layout, const double* x);
+  // The inverse dynamics' derivatives at x, the x of the last evaluate (once per x): 2 nq + 2 rnea and
+  // crba evaluations a knot, so they are computed for the Jacobian only, not at every trial point
+  // (evaluate computes the torques themselves).
+  void evaluateDerivatives(const VariableLayout& layout, const double* x);
   const KnotKinematics& knot(int k) const { return knots_[static_cast<size_t>(k)]; }
 
   // Runs task(context, begin, end, thread) over the knots, split between the worker (thread 1)
@@ -48,11 +55,13 @@ class KnotEvaluator {
 
  private:
   void evaluateRange(int begin, int end);
+  void evaluateDerivativesRange(int begin, int end);
   void workerLoop();
 
   const Model& model_;
   std::vector<KnotKinematics> knots_;
-  bool with_momentum_rate_;
+  bool with_momentum_rate_, with_inverse_dynamics_;
+  bool derivatives_current_ = false;
   const VariableLayout* layout_ = nullptr;
   const double* x_ = nullptr;
 

@@ -29,6 +29,14 @@ enum class HessianMode { kExact, kGaussNewton, kLimitedMemory };
 // with the momentum stepped by its own rate variables.
 enum class Discretization { kCubic, kBackwardEuler };
 
+// What fixes the NLP's structure (its terms and rows): a planner builds a new NLP when it changes.
+struct Formulation {
+  Discretization discretization = Discretization::kCubic;
+  // Every knot's arm joint torques (full inverse dynamics) within the URDF's effort limits.
+  bool arm_torque_limits = false;
+  bool operator==(const Formulation&) const = default;
+};
+
 // What a task's unset (zero) optional fields mean, in one place: PlanningProblem's initial values, task
 // validation (planner/task_validation.hpp, applyTaskDefaults) and the tools read these.
 struct TaskDefaults {
@@ -55,7 +63,7 @@ struct PlanningProblem {
   double terminal_weight = TaskDefaults::terminal_weight;  // multiplier of the goal terms at the last knot
 
   HessianMode hessian = HessianMode::kExact;
-  Discretization discretization = Discretization::kCubic;
+  Formulation formulation;
   double time_budget = TaskDefaults::time_budget;  // CPU seconds
   int max_iterations = TaskDefaults::max_iterations;
   double tolerance = TaskDefaults::tolerance;

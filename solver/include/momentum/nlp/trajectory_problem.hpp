@@ -13,7 +13,7 @@ namespace momentum {
 
 class TrajectoryProblem {
  public:
-  TrajectoryProblem(const Model& model, int intervals, Discretization discretization, int threads);
+  TrajectoryProblem(const Model& model, int intervals, const Formulation& formulation, int threads);
 
   // Goals, weights, dt and the initial state; the horizon and discretization must match.
   void setProblem(const PlanningProblem& problem);
@@ -46,7 +46,7 @@ class TrajectoryProblem {
   void costGradient(const double* x, double* grad);
   void constraintValues(const double* x, double* g) const;
   void jacobianStructure(int* rows, int* cols) const;
-  void jacobianValues(const double* x, double* values) const;
+  void jacobianValues(const double* x, double* values);
   void hessianStructure(int* rows, int* cols) const { hessian_.structure(rows, cols); }
   // False if a term wrote outside the Hessian's sparsity.
   bool hessianValues(const double* x, double sigma, const double* lambda, bool predictor, double* values);
