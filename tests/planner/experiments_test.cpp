@@ -200,6 +200,12 @@ TEST_F(Experiments, TheTimeBudgetCountsPerSolve) {
   for (int i = 0; i < 50; ++i) {
     task.mutable_base()->set_x(0.2 + 0.01 * i);
     const plan::Plan plan = planner.plan(task);
+    // A slow machine (ASan) may use up a solve's own budget; a budget counted across solves would
+    // end a later one that had used almost none of it.
+    if (plan.statistics().status() == plan::TIMEOUT) {
+      EXPECT_GE(plan.statistics().cpu_time(), 0.9) << "solve " << i << " ran out of a budget it had not used";
+      continue;
+    }
     ASSERT_EQ(plan.statistics().status(), plan::OK) << "solve " << i << ": " << plan.statistics().message();
   }
   task.mutable_solver()->set_time_budget(0.001);
