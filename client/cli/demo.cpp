@@ -4,6 +4,7 @@
 // momentumd through the client library (all three submitted at once); with --execute one at a time,
 // each executed by a running momentum-controller, whose tracking figures are printed too.
 // Otherwise an in-process planner makes them.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -39,7 +40,9 @@ std::string trackingText(const momentum_msgs::msg::dds_::TrackingSummary_& s) {
   out << std::fixed << std::setprecision(2) << "  executed: " << (s.fallen() ? "FALLEN" : "balanced") << ", max lean "
       << s.max_lean() * 180.0 / M_PI << " deg, ball (" << std::setprecision(3) << s.final_ball_x() << ", "
       << s.final_ball_y() << ") m";
-  for (size_t i = 0; i < s.final_errors().size(); ++i) {
+  // From a topic: the three lists need not have the same length.
+  const size_t n = std::min({s.final_errors().size(), s.rms_errors().size(), s.end_effector_names().size()});
+  for (size_t i = 0; i < n; ++i) {
     out << std::setprecision(2) << ", " << s.end_effector_names()[i] << " tracking rms " << s.rms_errors()[i] * 100
         << " cm, final " << s.final_errors()[i] * 100 << " cm";
   }

@@ -62,7 +62,18 @@ void TrackingMonitor::accumulate(const TrackingSample& s, bool during_plan) {
 
 TrackingSummary TrackingMonitor::summary(const std::vector<std::string>& names) const {
   TrackingSummary out;
-  out.end_effector_names = names;
+  // A plan from a JointTrajectory names no end effector: name them as the model does.
+  if (names.size() == links_.size()) {
+    out.end_effector_names = names;
+  } else {
+    for (size_t i = 0; i < links_.size(); ++i) {
+      std::string name = links_[i];
+      for (const auto& ee : model_.end_effectors) {
+        if (ee.frame == frames_[i]) name = ee.name;
+      }
+      out.end_effector_names.push_back(name);
+    }
+  }
   for (size_t i = 0; i < links_.size(); ++i) {
     out.rms_error.push_back(count_ > 0 ? std::sqrt(sum_sq_[i] / count_) : 0.0);
     out.max_error.push_back(max_[i]);

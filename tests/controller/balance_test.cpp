@@ -95,6 +95,18 @@ TEST(Balance, WithoutTheLeanLoopItFalls) {
   EXPECT_GT(balance(config, 3.0).max_lean, 0.3);
 }
 
+// A plan from a JointTrajectory names no end effector; the summary still names each of its rows
+// (momentum demo --execute indexed the names by the rows and crashed on an empty list).
+TEST(TrackingMonitor, NamesItsEndEffectorsWhenThePlanDoesNot) {
+  const Model& model = test::ballbot();
+  const TrackingMonitor monitor(model, endEffectorLinks(model));
+  const TrackingSummary s = monitor.summary({});
+  ASSERT_EQ(s.end_effector_names.size(), model.end_effectors.size());
+  ASSERT_EQ(s.rms_error.size(), model.end_effectors.size());
+  for (size_t i = 0; i < model.end_effectors.size(); ++i)
+    EXPECT_EQ(s.end_effector_names[i], model.end_effectors[i].name);
+}
+
 TEST(ControllerConfig, MistakesAreNamed) {
   auto expectRefused = [](const std::string& text, const std::string& fragment) {
     const std::string path = ::testing::TempDir() + "/controller_bad.pbtxt";
