@@ -71,6 +71,8 @@ ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& la
 ConstraintSet::ConstraintSet(const Model& model, const VariableLayout& layout, const Formulation& formulation,
                              const KnotEvaluator& structure_eval)
     : formulation_(formulation), terms_(makeConstraintTerms(model, layout, formulation)), rows_(layout.knots()) {
+  through_acceleration_ =
+      std::any_of(terms_.begin(), terms_.end(), [](const auto& term) { return term->throughAcceleration(); });
   for (auto& term : terms_) {
     term->setBlock(term->perInterval() ? rows_.addIntervalBlock(term->rows()) : rows_.addKnotBlock(term->rows()));
   }
@@ -78,10 +80,6 @@ ConstraintSet::ConstraintSet(const Model& model, const VariableLayout& layout, c
   const TermContext c{model, layout, zero.data(), structure_eval};
   forEachBlock(
       [&](const ConstraintTerm& term, int k, int) { term.calcDiff(c, k, [&](int, int, double) { ++non_zeros_; }); });
-}
-
-bool ConstraintSet::throughAcceleration() const {
-  return std::any_of(terms_.begin(), terms_.end(), [](const auto& term) { return term->throughAcceleration(); });
 }
 
 void ConstraintSet::setProblem(const PlanningProblem& problem) {

@@ -27,7 +27,7 @@ class ConstraintSet {
   const Formulation& formulation() const { return formulation_; }
   Discretization discretization() const { return formulation_.discretization; }
   // Some term's rows go through the momentum rate (ConstraintTerm::throughAcceleration).
-  bool throughAcceleration() const;
+  bool throughAcceleration() const { return through_acceleration_; }
   void setProblem(const PlanningProblem& problem);
 
   void bounds(double* lower, double* upper) const;
@@ -56,6 +56,7 @@ class ConstraintSet {
   ConstraintTerms terms_;
   RowLayout rows_;
   int non_zeros_ = 0;
+  bool through_acceleration_ = false;  // read per knot by the Hessian: computed once
 };
 
 }  // namespace momentum

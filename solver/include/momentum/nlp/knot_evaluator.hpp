@@ -51,7 +51,6 @@ class KnotEvaluator {
   // and the caller (thread 0); without a worker the caller runs all of them as thread 0.
   using RangeTask = void (*)(void* context, int begin, int end, int thread);
   void parallelFor(RangeTask task, void* context);
-  bool withMomentumRate() const { return with_momentum_rate_; }
 
  private:
   void evaluateRange(int begin, int end);
