@@ -38,7 +38,6 @@ void ClosedLoop::schedule(std::shared_ptr<const PlanReference> plan, double star
 
 void ClosedLoop::start(double t) {
   if (active_) endPlan(true, false);
-  previous_ = std::move(active_);  // kept alive while the controller blends out of it
   active_ = std::move(pending_);
   if (options_.on_plan_start) {
     options_.on_plan_start(*active_);
@@ -61,7 +60,7 @@ void ClosedLoop::endPlan(bool preempted, bool final_sample) {
   if (options_.on_plan_end) options_.on_plan_end(last_summary_, preempted);
   if (!preempted) {
     controller_.hold(active_->finalPose());
-    previous_ = std::move(active_);
+    active_.reset();
   }
 }
 

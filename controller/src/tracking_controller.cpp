@@ -49,36 +49,51 @@ TrackingController::TrackingController(const Model& model, const ControllerConfi
       q_prev_(model.neutral_pose),
       qd_prev_(VectorX::Zero(model.nq())),
       u_prev_(VectorX::Zero(model.nu())),
+      q_offset_(VectorX::Zero(model.nq())),
+      qd_offset_(VectorX::Zero(model.nq())),
+      u_offset_(VectorX::Zero(model.nu())),
       gravity_(VectorX::Zero(model.nq())),
       mass_ldlt_(model.nq()),
       identity_(MatrixX::Identity(model.nq(), model.nq())),
       mass_inverse_(model.nq(), model.nq()) {}
 
 void TrackingController::follow(const PlanReference* plan, double start) {
-  previous_ = plan_;
-  previous_start_ = start_;
-  switched_at_ = start;
+  beginSwitch(start);
   plan_ = plan;
   start_ = start;
 }
 
 void TrackingController::reset() {
-  plan_ = previous_ = nullptr;
-  start_ = previous_start_ = 0.0;
+  plan_ = nullptr;
+  start_ = 0.0;
   switched_at_ = -1e9;
+  offset_pending_ = false;
   integral_[0] = integral_[1] = 0.0;
   last_t_ = -1.0;
 }
 
 void TrackingController::hold(const VectorX& q) {
   hold_q_ = q;
-  previous_ = plan_;
-  previous_start_ = start_;
+  beginSwitch(last_t_ < 0.0 ? -1e9 : last_t_);
   plan_ = nullptr;
-  switched_at_ = last_t_ < 0.0 ? -1e9 : last_t_;
+}
+
+void TrackingController::beginSwitch(double at) {
+  switched_at_ = at;
+  from_plan_ = plan_ != nullptr;
+  // Before the first tick there is no set-point to continue from.
+  offset_pending_ = last_t_ >= 0.0;
 }
 
 void TrackingController::sampleReference(double t) {
+  // Until the switch is blended, q_ref_, qd_ref_, u_ff_ still hold the last tick's reference.
+  const bool take_offset = offset_pending_ && t >= switched_at_;
+  if (take_offset) {
+    q_prev_ = q_ref_;
+    qd_prev_ = qd_ref_;
+    u_prev_ = u_ff_;
+    offset_pending_ = false;
+  }
   if (plan_ != nullptr) {
     plan_->sample(t - start_, q_ref_, qd_ref_, u_ff_);
   } else {
@@ -88,19 +103,26 @@ void TrackingController::sampleReference(double t) {
   }
   const double since = t - switched_at_;
   if (since >= kBlendTime) return;
-  // Blend from what the previous reference would have been, with a smooth step.
-  if (previous_ != nullptr) {
-    previous_->sample(t - previous_start_, q_prev_, qd_prev_, u_prev_);
-  } else {
-    q_prev_ = hold_q_;
-    qd_prev_.setZero();
-    u_prev_ = u_ff_;
+  if (take_offset) {
+    // The new reference is shifted to start where the last one was, and the shift decays: the
+    // set-points never jump, and the new plan's motion is followed from the switch on. Blending the
+    // two references instead made the robot lag a plan that starts where it stands.
+    q_offset_ = q_prev_ - q_ref_;
+    qd_offset_ = qd_prev_ - qd_ref_;
+    u_offset_ = u_prev_ - u_ff_;
+    if (!from_plan_) {
+      // Holding, the lean set-point is not where the robot balances (the loop's integral finds
+      // that), and there is no feed-forward: take the plan's own.
+      q_offset_[kLeanX] = q_offset_[kLeanY] = 0.0;
+      qd_offset_[kLeanX] = qd_offset_[kLeanY] = 0.0;
+      u_offset_.setZero();
+    }
   }
   const double s = std::clamp(since / kBlendTime, 0.0, 1.0);
-  const double a = s * s * (3.0 - 2.0 * s);
-  q_ref_ = a * q_ref_ + (1.0 - a) * q_prev_;
-  qd_ref_ = a * qd_ref_ + (1.0 - a) * qd_prev_;
-  u_ff_ = a * u_ff_ + (1.0 - a) * u_prev_;
+  const double remaining = 1.0 - s * s * (3.0 - 2.0 * s);
+  q_ref_ += remaining * q_offset_;
+  qd_ref_ += remaining * qd_offset_;
+  u_ff_ += remaining * u_offset_;
 }
 
 void TrackingController::balanceAxis(int axis, const AxisGains& g, double dt, const VectorX& q, const VectorX& qd,

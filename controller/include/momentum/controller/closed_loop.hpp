@@ -1,7 +1,6 @@
 #pragma once
 // The one closed loop of controller and plant at the control rate, used by `momentum-controller
-// run`, `serve` and `bench` and by the tests: it switches to a new plan at its start time (the
-// previous one kept alive while the controller blends out of it), samples the run for the
+// run`, `serve` and `bench` and by the tests: it switches to a new plan at its start time, samples the run for the
 // monitor at the report rate, ends a plan after its settle time (or when the robot falls, or when
 // a newer plan preempts it) with a summary, and can pace plant time to the wall clock.
 #include <chrono>
@@ -57,7 +56,7 @@ class ClosedLoop {
   TrackingController& controller_;
   TrackingMonitor& monitor_;
   ClosedLoopOptions options_;
-  std::shared_ptr<const PlanReference> active_, previous_, pending_;
+  std::shared_ptr<const PlanReference> active_, pending_;
   double pending_start_ = 0.0, plan_start_ = 0.0, next_sample_ = 0.0;
   std::chrono::steady_clock::time_point pace_wall_;
   double pace_plant_ = 0.0;

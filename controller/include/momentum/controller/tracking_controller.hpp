@@ -5,8 +5,9 @@
 //   plus the plan's ball-drive input as feed-forward; yaw by PD;
 // - arms: torque impedance, eq. (23): K_P e + K_D ė + G(q) from our model, plus the plan's
 //   inverse-dynamics torques beyond gravity as feed-forward.
-// A new plan takes over from the running one by blending the two references over blend_time, so
-// the set-points never jump. compute() allocates nothing and logs nothing.
+// A new plan (or the hold at a plan's end) takes over at once, its reference shifted to start from
+// the last set-points and the shift decaying to zero over kBlendTime, so the set-points never jump. compute() allocates
+// nothing and logs nothing.
 #include <Eigen/Cholesky>
 
 #include "momentum/controller/plan_reference.hpp"
@@ -37,6 +38,7 @@ class TrackingController {
   static constexpr double kBlendTime = 0.3;  // s
 
  private:
+  void beginSwitch(double at);
   void sampleReference(double t);
   void balanceAxis(int axis, const AxisGains& g, double dt, const VectorX& q, const VectorX& qd, VectorX& u);
 
@@ -47,11 +49,12 @@ class TrackingController {
 
   const PlanReference* plan_ = nullptr;
   double start_ = 0.0;
-  const PlanReference* previous_ = nullptr;  // blended out after a switch
-  double previous_start_ = 0.0, switched_at_ = -1e9;
+  double switched_at_ = -1e9;
+  bool from_plan_ = false;       // the switch left a plan (not the hold)
+  bool offset_pending_ = false;  // the shift is taken at the first tick at or after switched_at_
   VectorX hold_q_;
 
-  VectorX q_ref_, qd_ref_, u_ff_, q_prev_, qd_prev_, u_prev_, gravity_;
+  VectorX q_ref_, qd_ref_, u_ff_, q_prev_, qd_prev_, u_prev_, q_offset_, qd_offset_, u_offset_, gravity_;
   Eigen::LDLT<MatrixX> mass_ldlt_;
   MatrixX identity_, mass_inverse_;
   double integral_[2] = {0.0, 0.0};
