@@ -1,5 +1,4 @@
 #include "momentum/nlp/constraints/arm_torque.hpp"
-#include <cstdlib>
 
 namespace momentum {
 
@@ -8,8 +7,8 @@ ArmTorqueConstraint::ArmTorqueConstraint(const Model& model)
 
 void ArmTorqueConstraint::bounds(double* lower, double* upper) const {
   for (int i = 0; i < rows(); ++i) {
-    lower[i] = -limit_[i] * std::atof(std::getenv("TLF") ? std::getenv("TLF") : "1");
-    upper[i] = limit_[i] * std::atof(std::getenv("TLF") ? std::getenv("TLF") : "1");
+    lower[i] = -limit_[i];
+    upper[i] = limit_[i];
   }
 }
 
