@@ -57,6 +57,16 @@ BENCHMARK_F(ModelFixture, Crba)(benchmark::State& st) {
   }
 }
 
+// The analytic derivatives of rnea over q, q̇ and q̈ (the arm torque rows' Jacobian, and per
+// direction of the exact Hessian's sweep).
+BENCHMARK_F(ModelFixture, InverseDynamicsDerivatives)(benchmark::State& st) {
+  InverseDynamicsDerivatives out(model);
+  for (auto _ : st) {
+    computeInverseDynamicsDerivatives(model, state_.q, state_.qd, state_.qdd, out);
+    benchmark::DoNotOptimize(out.dq.data());
+  }
+}
+
 }  // namespace
 }  // namespace momentum
 

@@ -128,6 +128,45 @@ TEST_F(DartCrossCheck, InverseDynamics) {
   }
 }
 
+// Our analytic derivatives of inverse dynamics against central differences of DART's own inverse
+// dynamics (the ball's spin, constant in the mass matrix, drops out of the q and q̇ derivatives).
+TEST_F(DartCrossCheck, InverseDynamicsDerivatives) {
+  constexpr double kStep = 1e-6;
+  InverseDynamicsDerivatives ours(model_);
+  const auto dartTau = [&](const VectorX& q, const VectorX& qd, const VectorX& qdd) {
+    setDartState({q, qd, qdd});
+    skel_->computeInverseDynamics(false, false, false);
+    VectorX tau = fromDart(skel_->getForces());
+    tau[kBallX] += spin() * qdd[kBallX];
+    tau[kBallY] += spin() * qdd[kBallY];
+    return tau;
+  };
+  for (int i = 0; i < 20; ++i) {
+    const auto s = test::randomState(model_, rng_);
+    computeInverseDynamicsDerivatives(model_, s.q, s.qd, s.qdd, ours);
+    MatrixX dq(model_.nq(), model_.nq()), dqd(model_.nq(), model_.nq()), dqdd(model_.nq(), model_.nq());
+    for (int k = 0; k < model_.nq(); ++k) {
+      VectorX plus = s.q, minus = s.q;
+      plus[k] += kStep;
+      minus[k] -= kStep;
+      dq.col(k) = (dartTau(plus, s.qd, s.qdd) - dartTau(minus, s.qd, s.qdd)) / (2.0 * kStep);
+      plus = s.qd;
+      minus = s.qd;
+      plus[k] += kStep;
+      minus[k] -= kStep;
+      dqd.col(k) = (dartTau(s.q, plus, s.qdd) - dartTau(s.q, minus, s.qdd)) / (2.0 * kStep);
+      plus = s.qdd;
+      minus = s.qdd;
+      plus[k] += kStep;
+      minus[k] -= kStep;
+      dqdd.col(k) = (dartTau(s.q, s.qd, plus) - dartTau(s.q, s.qd, minus)) / (2.0 * kStep);
+    }
+    ASSERT_LE(test::relativeError(ours.dq, dq), 1e-6) << i;
+    ASSERT_LE(test::relativeError(ours.dqd, dqd), 1e-6) << i;
+    ASSERT_LE(test::relativeError(ours.dqdd, dqdd), 1e-6) << i;
+  }
+}
+
 TEST_F(DartCrossCheck, CentroidalMomentumFromDartBodies) {
   for (int i = 0; i < kStates; ++i) {
     const auto s = test::randomState(model_, rng_);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "momentum/algorithms/centroidal.hpp"
+#include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
 #include "support/random_state.hpp"
 
@@ -32,6 +33,27 @@ class Derivatives : public ::testing::Test {
   Data data{model};
   std::mt19937 rng{42};
 };
+
+TEST_F(Derivatives, InverseDynamicsWithRespectToConfigurationVelocityAndAcceleration) {
+  InverseDynamicsDerivatives analytic(model);
+  for (int i = 0; i < kStates; ++i) {
+    const auto s = test::randomState(model, rng);
+    computeInverseDynamicsDerivatives(model, s.q, s.qd, s.qdd, analytic);
+    rnea(model, data, s.q, s.qd, s.qdd);
+    ASSERT_LE(test::relativeError(analytic.tau, data.tau), 1e-14) << "state " << i;
+    Data d(model);
+    const auto tau = [&](const VectorX& q, const VectorX& qd, const VectorX& qdd) {
+      rnea(model, d, q, qd, qdd);
+      return VectorX(d.tau);
+    };
+    const MatrixX dq = numericJacobian(s.q, [&](const VectorX& q) { return tau(q, s.qd, s.qdd); });
+    const MatrixX dqd = numericJacobian(s.qd, [&](const VectorX& qd) { return tau(s.q, qd, s.qdd); });
+    const MatrixX dqdd = numericJacobian(s.qdd, [&](const VectorX& qdd) { return tau(s.q, s.qd, qdd); });
+    ASSERT_LE(test::relativeError(analytic.dq, dq), kTolerance) << "state " << i;
+    ASSERT_LE(test::relativeError(analytic.dqd, dqd), kTolerance) << "state " << i;
+    ASSERT_LE(test::relativeError(analytic.dqdd, dqdd), kTolerance) << "state " << i;
+  }
+}
 
 TEST_F(Derivatives, ComJacobian) {
   for (int i = 0; i < kStates; ++i) {

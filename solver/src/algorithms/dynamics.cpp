@@ -115,24 +115,86 @@ InverseDynamicsDerivatives::InverseDynamicsDerivatives(const Model& model)
       dqd(MatrixX::Zero(model.nq(), model.nq())),
       dqdd(MatrixX::Zero(model.nq(), model.nq())),
       scratch(model),
-      shifted(model.nq()) {}
+      momentum(static_cast<size_t>(model.nq()), Vector6::Zero()),
+      inertia_acceleration(static_cast<size_t>(model.nq()), Vector6::Zero()),
+      d_force(static_cast<size_t>(model.nq()), Vector6::Zero()) {}
+
+namespace {
+
+// Column j of dτ from the derivatives of the bodies' own forces in j's subtree (`d_force` holds
+// them on entry): summed from the leaves to the root, each joint's τ_k = S_k · F_k changes with F_k
+// and, for k in j's subtree, with S_k itself (`motion_moves`).
+void sumToTheRoot(const Model& model, const Data& d, int j, bool motion_moves, std::vector<Vector6>& d_force,
+                  Eigen::Ref<VectorX> column) {
+  const int n = model.nq();
+  for (int k = n - 1; k >= 0; --k) {
+    const auto ku = static_cast<size_t>(k);
+    column[k] = d.joint_motion[ku].dot(d_force[ku]);
+    if (motion_moves && model.isAncestorOrSelf(j, k)) {
+      column[k] += crossMotion(d.joint_motion[static_cast<size_t>(j)], d.joint_motion[ku]).dot(d.body_force[ku]);
+    }
+    const int parent = model.joints[ku].parent;
+    if (parent >= 0) d_force[static_cast<size_t>(parent)] += d_force[ku];
+  }
+}
+
+}  // namespace
 
 void computeInverseDynamicsDerivatives(const Model& model, const Eigen::Ref<const VectorX>& q,
                                        const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd,
                                        InverseDynamicsDerivatives& out) {
-  constexpr double kStep = 1e-7;
   Data& d = out.scratch;
-  rnea(model, d, q, qd, qdd);
+  const int n = model.nq();
+  rnea(model, d, q, qd, qdd);  // leaves each body's v, a, I and the subtree forces F in d
   out.tau = d.tau;
-  for (int j = 0; j < model.nq(); ++j) {
-    out.shifted = q;
-    out.shifted[j] += kStep;
-    rnea(model, d, out.shifted, qd, qdd);
-    out.dq.col(j) = (d.tau - out.tau) / kStep;
-    out.shifted = qd;
-    out.shifted[j] += kStep;
-    rnea(model, d, q, out.shifted, qdd);
-    out.dqd.col(j) = (d.tau - out.tau) / kStep;
+  for (int l = 0; l < n; ++l) {
+    const auto lu = static_cast<size_t>(l);
+    out.momentum[lu] = d.body_inertia[lu] * d.body_velocity[lu];
+    out.inertia_acceleration[lu] = d.body_inertia[lu] * d.body_acceleration[lu];
+  }
+  Vector6 gravity = Vector6::Zero();
+  gravity[2] = model.gravity;
+  for (int j = 0; j < n; ++j) {
+    const auto ju = static_cast<size_t>(j);
+    const int parent = model.joints[ju].parent;
+    const Vector6 v_parent = parent < 0 ? Vector6::Zero() : d.body_velocity[static_cast<size_t>(parent)];
+    const Vector6 a_parent = parent < 0 ? gravity : d.body_acceleration[static_cast<size_t>(parent)];
+    const Vector6& s = d.joint_motion[ju];
+    const Vector6 s_x_vp = crossMotion(s, v_parent);
+    const int end = model.subtree_end[ju];
+
+    // Over q_j the subtree [j, end) moves rigidly by the screw S_j: its world-frame motions m change
+    // by S_j × (m − m_parent), an inertia by S_j ×* I − I S_j ×, and the velocity-product term of
+    // each acceleration also by −(S_j × v_parent) × (v − v_parent). Collected, the force
+    // f = I a + v ×* I v changes by S_j ×* I a + I w_a + dv ×* I v + v ×* (S_j ×* I v + I w_v)
+    // with w_a = −S_j × a_parent − (S_j × v_parent) × (v − v_parent) and w_v = −S_j × v_parent.
+    const Vector6 w_v = -s_x_vp;
+    const Vector6 s_x_ap = crossMotion(s, a_parent);
+    for (auto& f : out.d_force) f.setZero();
+    for (int l = j; l < end; ++l) {
+      const auto lu = static_cast<size_t>(l);
+      const Matrix6& inertia = d.body_inertia[lu];
+      const Vector6& v = d.body_velocity[lu];
+      const Vector6 relative = v - v_parent;
+      const Vector6 dv = crossMotion(s, relative);
+      const Vector6 w_a = -s_x_ap - crossMotion(s_x_vp, relative);
+      const Vector6& h = out.momentum[lu];
+      out.d_force[lu] = crossForce(s, out.inertia_acceleration[lu]) + inertia * w_a + crossForce(dv, h) +
+                        crossForce(v, crossForce(s, h) + inertia * w_v);
+    }
+    sumToTheRoot(model, d, j, true, out.d_force, out.dq.col(j));
+
+    // Over q̇_j: every velocity in the subtree changes by S_j, every acceleration by
+    // S_j × (v − 2 v_parent) (the Coriolis terms of the joints from j down).
+    for (auto& f : out.d_force) f.setZero();
+    for (int l = j; l < end; ++l) {
+      const auto lu = static_cast<size_t>(l);
+      const Matrix6& inertia = d.body_inertia[lu];
+      const Vector6& v = d.body_velocity[lu];
+      out.d_force[lu] =
+          inertia * crossMotion(s, v - 2.0 * v_parent) + crossForce(s, out.momentum[lu]) + crossForce(v, inertia * s);
+    }
+    sumToTheRoot(model, d, j, false, out.d_force, out.dqd.col(j));
   }
   crba(model, d, q);
   out.dqdd = d.mass_matrix;

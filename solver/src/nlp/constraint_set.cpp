@@ -73,6 +73,8 @@ ConstraintSet::ConstraintSet(const Model& model, const VariableLayout& layout, c
     : formulation_(formulation), terms_(makeConstraintTerms(model, layout, formulation)), rows_(layout.knots()) {
   through_acceleration_ =
       std::any_of(terms_.begin(), terms_.end(), [](const auto& term) { return term->throughAcceleration(); });
+  through_inverse_dynamics_ =
+      std::any_of(terms_.begin(), terms_.end(), [](const auto& term) { return term->throughInverseDynamics(); });
   for (auto& term : terms_) {
     term->setBlock(term->perInterval() ? rows_.addIntervalBlock(term->rows()) : rows_.addKnotBlock(term->rows()));
   }

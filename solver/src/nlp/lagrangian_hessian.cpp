@@ -11,7 +11,9 @@ LagrangianHessian::Workspace::Workspace(const Model& model)
       q(VectorX::Zero(model.nq())),
       plus(static_cast<size_t>(3 * model.nq()), 0.0),
       at_x(static_cast<size_t>(3 * model.nq()), 0.0),
-      hessian(MatrixX::Zero(3 * model.nq(), model.nq())) {}
+      hessian(MatrixX::Zero(3 * model.nq(), model.nq())),
+      torque_multipliers(VectorX::Zero(model.nq())),
+      metric_derivative(MatrixX::Zero(model.nq(), model.nq())) {}
 
 LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& layout, const ConstraintSet& constraints,
                                      KnotEvaluator& eval)
@@ -126,15 +128,30 @@ void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* bloc
   // Forward differences along each q_j of the analytic gradient, from the knot's kinematics at x
   // (already evaluated): half the kinematics evaluations of central differences, the same
   // iteration counts on the paper's experiments. The gradient is linear in q̇ except through the
-  // momentum rate, so one sweep over q gives the q-q, q̇-q and q̈-q blocks; the rate's q̇-q̇ block
-  // follows from its q̈-q block: with M_ij = λᵀ ∂A_i/∂q_j, λᵀ Ȧ q̇ = q̇ᵀ M q̇ and λᵀ A q̈ has q̈-q block M.
+  // momentum rate and the inverse dynamics, so one sweep over q gives the q-q, q̇-q and q̈-q blocks;
+  // the q̇-q̇ block follows from the q̈-q block B: with B_ij = λᵀ ∂A_i/∂q_j, λᵀ Ȧ q̇ = q̇ᵀ B q̇ and
+  // λᵀ A q̈ has q̈-q block B; for τ, whose q̇ part is q̇ᵀ Γ q̇ with Christoffel symbols
+  // Γ_ijk = ½ (∂_k M_ij + ∂_j M_ik − ∂_i M_jk), it is B + Bᵀ − Σ_i λ_i ∂_i M, and ∂_i M comes with
+  // the same sweep (the inverse dynamics' q̈ derivative is M).
   const int nq = layout_.nq();
   constexpr double kStep = 1e-7;  // about √ε for joint angles of order one
   const Eigen::Map<const VectorX> qd(x_ + layout_.qd(k), nq);
   const Eigen::Map<const VectorX> qdd(x_ + layout_.qdd(k), nq);
   const bool rate = constraints_.throughAcceleration();
+  const bool dynamics = constraints_.throughInverseDynamics();
   work.q = Eigen::Map<const VectorX>(x_ + layout_.q(k), nq);
-  kinematicGradient(k, eval_.knot(k), work, work.at_x.data());
+  const KnotKinematics& at_x = eval_.knot(k);
+  kinematicGradient(k, at_x, work, work.at_x.data());
+  if (dynamics) {
+    work.torque_multipliers.setZero();
+    for (const auto& term : constraints_.terms()) {
+      if (term->throughInverseDynamics()) {
+        term->addInverseDynamicsMultipliers(lambda_ + constraints_.rows().row(term->block(), k),
+                                            work.torque_multipliers.data());
+      }
+    }
+    work.metric_derivative.setZero();
+  }
   const int rows = rate ? 3 * nq : 2 * nq;
   for (int j = 0; j < nq; ++j) {
     const double q0 = work.q[j];
@@ -143,6 +160,11 @@ void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* bloc
       evaluateKnotKinematics(model_, work.q, qd, qdd, work.kinematics);
     } else {
       evaluateKnotKinematics(model_, work.q, qd, work.kinematics);
+    }
+    if (dynamics) {
+      computeInverseDynamicsDerivatives(model_, work.q, qd, qdd, work.kinematics.inverse_dynamics);
+      work.metric_derivative +=
+          (work.torque_multipliers[j] / kStep) * (work.kinematics.inverse_dynamics.dqdd - at_x.inverse_dynamics.dqdd);
     }
     kinematicGradient(k, work.kinematics, work, work.plus.data());
     work.q[j] = q0;
@@ -159,7 +181,9 @@ void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* bloc
   for (int i = 0; i < nq; ++i) {
     for (int j = 0; j < nq; ++j) block[slot(qddot + i, q + j)] += work.hessian(2 * nq + i, j);
     for (int j = 0; j <= i; ++j) {
-      block[slot(qdot + i, qdot + j)] += work.hessian(2 * nq + i, j) + work.hessian(2 * nq + j, i);
+      double v = work.hessian(2 * nq + i, j) + work.hessian(2 * nq + j, i);
+      if (dynamics) v -= 0.5 * (work.metric_derivative(i, j) + work.metric_derivative(j, i));
+      block[slot(qdot + i, qdot + j)] += v;
     }
   }
 }

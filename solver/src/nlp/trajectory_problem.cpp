@@ -141,6 +141,8 @@ void TrajectoryProblem::jacobianValues(const double* x, double* values) {
 
 bool TrajectoryProblem::hessianValues(const double* x, double sigma, const double* lambda, bool predictor,
                                       double* values) {
+  // The rows through the inverse dynamics need its derivatives at x (computed once per x).
+  if (lambda != nullptr) evaluator_.evaluateDerivatives(layout_, x);
   return hessian_.values(x, sigma, lambda, predictor ? predictor_ : cost_, predictor, problem_.hessian, values);
 }
 

@@ -2,6 +2,8 @@
 // Full rigid-body dynamics of the 19-DOF model, M(q) q̈ + C(q, q̇) q̇ + G(q) = S(q) u + contact,
 // with the rolling ball's spin inertia included. Used to check plans (actuator torques) and by
 // the controller; the planner itself uses the centroidal model.
+#include <vector>
+
 #include "momentum/model/data.hpp"
 
 namespace momentum {
@@ -23,16 +25,18 @@ void gravityVector(const Model& model, Data& data, const Eigen::Ref<const Vector
 // yaw angles through the body's angular-velocity Jacobian. The yaw motor acts on the yaw angle.
 void actuationMatrix(const Model& model, const Eigen::Ref<const VectorX>& q, Eigen::Ref<MatrixX> s);
 
-// Inverse dynamics τ = M q̈ + C q̇ + G with its Jacobians: over q̈ it is M(q) (crba); over q and q̇
-// forward differences of rnea (step 1e-7, about √ε: relative error near 1e-7 over q, and over q̇,
-// where τ is quadratic, exactly the step times the curvature). Not the analytic derivatives of
-// Carpentier & Mansard (RSS 2018): 2 nq + 2 evaluations of rnea and crba.
+// Inverse dynamics τ = M q̈ + C q̇ + G with its Jacobians, analytic (after Carpentier & Mansard,
+// "Analytical derivatives of rigid body dynamics algorithms", RSS 2018, in the inertial frame): one
+// rnea pass, then per coordinate j the change of every body force in j's subtree as that subtree
+// turns about (or slides along) S_j, summed back to the root; over q̈ it is M(q) (crba).
 struct InverseDynamicsDerivatives {
   explicit InverseDynamicsDerivatives(const Model& model);
   VectorX tau;
   MatrixX dq, dqd, dqdd;
   Data scratch;
-  VectorX shifted;
+  std::vector<Vector6> momentum;              // I_k v_k
+  std::vector<Vector6> inertia_acceleration;  // I_k a_k
+  std::vector<Vector6> d_force;               // the subtree force's derivative along one coordinate
 };
 void computeInverseDynamicsDerivatives(const Model& model, const Eigen::Ref<const VectorX>& q,
                                        const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd,

@@ -28,6 +28,8 @@ class ConstraintSet {
   Discretization discretization() const { return formulation_.discretization; }
   // Some term's rows go through the momentum rate (ConstraintTerm::throughAcceleration).
   bool throughAcceleration() const { return through_acceleration_; }
+  // Some term's rows go through the inverse dynamics (ConstraintTerm::throughInverseDynamics).
+  bool throughInverseDynamics() const { return through_inverse_dynamics_; }
   void setProblem(const PlanningProblem& problem);
 
   void bounds(double* lower, double* upper) const;
@@ -56,7 +58,9 @@ class ConstraintSet {
   ConstraintTerms terms_;
   RowLayout rows_;
   int non_zeros_ = 0;
-  bool through_acceleration_ = false;  // read per knot by the Hessian: computed once
+  // Read per knot by the Hessian: computed once.
+  bool through_acceleration_ = false;
+  bool through_inverse_dynamics_ = false;
 };
 
 }  // namespace momentum

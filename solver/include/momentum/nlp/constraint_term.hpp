@@ -45,6 +45,12 @@ class ConstraintTerm {
   // Rows through ḣ = A(q) q̈ + Ȧ(q, q̇) q̇ (the knot's kinematics then include the momentum rate):
   // quadratic in q̇, with a (q̇, q̇) curvature the Hessian takes from their (q̈, q) block.
   virtual bool throughAcceleration() const { return false; }
+  // Rows through the full model's inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q) (the Hessian's
+  // sweep then computes its derivatives too): quadratic in q̇ with Christoffel symbols of M, so their
+  // (q̇, q̇) curvature is the (q̈, q) block B's B + Bᵀ less Σ_i λ_i ∂M/∂q_i. The term gives the
+  // multipliers per coordinate, λ_i of the row of τ_i, added to per_coordinate[0 .. nq).
+  virtual bool throughInverseDynamics() const { return false; }
+  virtual void addInverseDynamicsMultipliers(const double* /*lambda*/, double* /*per_coordinate*/) const {}
   // Rows whose curvature the Hessian leaves out (Gauss-Newton on them): inequalities whose
   // multipliers are zero except where a limit is active.
   virtual bool curvatureOmitted() const { return false; }

@@ -37,7 +37,9 @@ class LagrangianHessian {
     KnotKinematics kinematics;
     VectorX q;
     std::vector<double> plus, at_x;  // the kinematic gradient over (q, q̇) at q + h e_j and at q
-    MatrixX hessian;                 // 2 nq × nq: rows (q, q̇), columns q
+    MatrixX hessian;                 // 3 nq × nq: rows (q, q̇, q̈), columns q
+    VectorX torque_multipliers;      // λ per coordinate of the rows through the inverse dynamics
+    MatrixX metric_derivative;       // Σ_i λ_i ∂M/∂q_i
     CostSum::Data cost, predictor;   // the two costs' term data
     int outside = 0;                 // entries refused in this eval_h
   };

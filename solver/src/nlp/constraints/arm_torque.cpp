@@ -32,4 +32,22 @@ void ArmTorqueConstraint::calcDiff(const TermContext& c, int k, EntrySink emit) 
   }
 }
 
+void ArmTorqueConstraint::addKinematicGradient(const KnotKinematics& kk, const double* lambda, double* grad) const {
+  const InverseDynamicsDerivatives& d = kk.inverse_dynamics;
+  const int nq = static_cast<int>(d.tau.size());
+  for (int i = 0; i < rows(); ++i) {
+    const int row = kBaseDofs + i;
+    const double l = lambda[i];
+    for (int j = 0; j < nq; ++j) {
+      grad[j] += l * d.dq(row, j);
+      grad[nq + j] += l * d.dqd(row, j);
+      grad[2 * nq + j] += l * d.dqdd(row, j);
+    }
+  }
+}
+
+void ArmTorqueConstraint::addInverseDynamicsMultipliers(const double* lambda, double* per_coordinate) const {
+  for (int i = 0; i < rows(); ++i) per_coordinate[kBaseDofs + i] += lambda[i];
+}
+
 }  // namespace momentum
