@@ -85,7 +85,7 @@ wire::TaskSpec_ toWire(const task::Task& task) {
   s.tolerance(task.solver().tolerance());
   s.warm_start(task.solver().warm_start());
   s.discretization(static_cast<uint8_t>(task.solver().discretization()));
-  s.arm_torque_limits(task.arm_torque_limits());
+  s.actuator_limits(static_cast<uint8_t>(task.actuator_limits()));
   return s;
 }
 
@@ -126,7 +126,9 @@ task::Task fromWire(const wire::TaskSpec_& s) {
   t.mutable_solver()->set_max_iterations(s.max_iterations());
   t.mutable_solver()->set_tolerance(s.tolerance());
   t.mutable_solver()->set_warm_start(s.warm_start());
-  t.set_arm_torque_limits(s.arm_torque_limits());
+  const int limits = s.actuator_limits();
+  t.set_actuator_limits(task::Task::ActuatorLimits_IsValid(limits) ? static_cast<task::Task::ActuatorLimits>(limits)
+                                                                   : task::Task::ACTUATOR_LIMITS_DEFAULT);
   const int discretization = s.discretization();
   t.mutable_solver()->set_discretization(task::SolverOptions::Discretization_IsValid(discretization)
                                              ? static_cast<task::SolverOptions::Discretization>(discretization)

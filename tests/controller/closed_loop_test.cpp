@@ -1,7 +1,9 @@
-// Acceptance of the planner and the controller together: each of the paper's experiments planned,
-// then executed on the DART-simulated robot. The robot never falls (|lean| < 15°), ends within
-// 3 cm of the plan's end-effector goals, base_goal's ball ends within 5 cm of (1, 1), and the
-// momentum settles after the plan. The figures are printed for the record.
+// Acceptance of the planner and the controller together: each of the paper's experiments planned
+// within the actuator limits, then executed on the DART-simulated robot with the plant's torque and
+// drive limits on (config/controller.pbtxt). The robot never falls (|lean| < 15°), each end
+// effector stays within 2 cm of its plan throughout, the robot ends within 3 cm of the plan's
+// end-effector goals, base_goal's ball ends within 5 cm of (1, 1), and the momentum settles after
+// the plan. The figures are printed for the record.
 #include <gtest/gtest.h>
 
 #include "dart_plant.hpp"
@@ -30,6 +32,7 @@ Executed planAndExecute(const std::string& name) {
   e.plan = planner.plan(task);
   EXPECT_EQ(e.plan.statistics().status(), plan::OK) << e.plan.statistics().message();
   const ControllerConfig config = readControllerConfig(std::string(MOMENTUM_CONFIG_DIR) + "/controller.pbtxt");
+  EXPECT_TRUE(config.simulation().torque_limits()) << "the shipped plant runs with its limits on";
   DartPlant plant(model, std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/ballbot.urdf", config.simulation());
   const PlanReference reference(e.plan, model.nq(), model.nu());
   TrackingController controller(model, config);
@@ -50,8 +53,8 @@ Executed planAndExecute(const std::string& name) {
             << ", " << e.summary.final_ball_y << ") m, |h| " << e.summary.final_linear_momentum << " kg m/s, "
             << e.summary.final_angular_momentum << " kg m^2/s";
   for (size_t i = 0; i < e.summary.rms_error.size(); ++i) {
-    std::cout << ", " << e.summary.end_effector_names[i] << " rms " << e.summary.rms_error[i] * 100 << " cm, final "
-              << e.summary.final_error[i] * 100 << " cm";
+    std::cout << ", " << e.summary.end_effector_names[i] << " rms " << e.summary.rms_error[i] * 100 << " cm, max "
+              << e.summary.max_error[i] * 100 << " cm, final " << e.summary.final_error[i] * 100 << " cm";
   }
   for (double g : e.goal_errors) std::cout << ", goal error " << g * 100 << " cm";
   std::cout << "\n";
@@ -63,6 +66,10 @@ void expectBalanced(const TrackingSummary& s) {
   EXPECT_LT(s.max_lean, 15.0 * M_PI / 180.0);
   EXPECT_LT(s.final_linear_momentum, 2.0) << "kg m/s, 2 s after the plan";
   EXPECT_LT(s.final_angular_momentum, 1.0) << "kg m^2/s, 2 s after the plan";
+  ASSERT_FALSE(s.max_error.empty());
+  for (size_t i = 0; i < s.max_error.size(); ++i) {
+    EXPECT_LT(s.max_error[i], 0.02) << s.end_effector_names[i] << ": m from its plan, at worst";
+  }
 }
 
 TEST(ClosedLoop, ReachSingle) {

@@ -54,6 +54,9 @@ void expectBalancedAndFeasible(const plan::Plan& plan) {
   // the measure on DART) balances about the contact within 2 N m at every knot and midpoint; the
   // paper's backward Euler left 43-161 N m there.
   EXPECT_LE(plan.statistics().reference_dynamic_consistency(), 2.0);
+  // The task files plan within the actuators' limits: every knot's inputs from the full model's
+  // inverse dynamics (actuator_check, least squares on S(q) u = τ) within them.
+  EXPECT_LE(plan.actuator_check().max_ratio(), 1.0 + 1e-6) << plan.actuator_check().worst_input();
   // Friction cone and unilateral contact at every knot.
   for (const auto& k : plan.knots()) {
     const Vector3 f = toVector(k.contact_force());
@@ -86,15 +89,15 @@ TEST_F(Experiments, ReachDoubleMeetsPositionAndOrientation) {
   }
 }
 
-TEST_F(Experiments, WithArmTorqueLimitsTheArmsStayWithinTheirEffortLimits) {
-  // Without the limits reach_single's plan asks 1.19x the URDF's 30 N m of an arm joint. With them
-  // every knot's arm torques, from the full model's inverse dynamics (actuator_check), stay within.
+TEST_F(Experiments, WithoutActuatorLimitsTheReachingArmExceedsItsEffortLimit) {
+  // Why the actuator limits are on by default: without them reach_single's plan asks about 1.2x the
+  // URDF's 30 N m of an arm joint (the shoulder holding the outstretched arm).
   task::Task task = loadTask("reach_single");
-  task.set_arm_torque_limits(true);
+  task.set_actuator_limits(task::Task::IGNORE_LIMITS);
   const plan::Plan plan = planner.plan(task);
-  expectBalancedAndFeasible(plan);
-  EXPECT_LE(plan.actuator_check().max_ratio(), 1.0 + 1e-6) << plan.actuator_check().worst_input();
-  EXPECT_LE(plan.goal_errors().end_effectors(0).position_error(), 0.01);
+  ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();
+  EXPECT_GT(plan.actuator_check().max_ratio(), 1.1);
+  EXPECT_EQ(plan.actuator_check().worst_input().substr(0, 3), "JRA");
 }
 
 TEST_F(Experiments, BaseGoalReachesTheGoalByLeaning) {
@@ -151,21 +154,21 @@ void checkWarmReplan(Planner& planner, const std::string& name, int max_iteratio
   if (task.end_effectors_size() == 0) {
     EXPECT_LE(warm.goal_errors().base_position_error(), 0.01);
   }
-  // Regression bounds (iteration counts do not vary from run to run). Without the predictor Hessian
-  // (IpoptAdapter::predictor_cost_) reach_single takes 6.
+  // Regression bounds (iteration counts do not vary from run to run; measured 9 / 9 / 6 with the
+  // actuator limits, 4 / 4 / 3 without them).
   EXPECT_LE(warm.statistics().iterations(), max_iterations);
   expectNoWorseThanCold(task, warm);
 }
 
 TEST_F(Experiments, WarmReplansAfterMovingTheGoal) {
-  checkWarmReplan(planner, "reach_single", 5);
-  checkWarmReplan(planner, "reach_double", 7);
-  checkWarmReplan(planner, "base_goal", 4);
+  checkWarmReplan(planner, "reach_single", 10);
+  checkWarmReplan(planner, "reach_double", 10);
+  checkWarmReplan(planner, "base_goal", 7);
 }
 
 TEST_F(Experiments, WarmReplansAlongThePlan) {
   // Re-planned from the plan's own state 0.1 s in, same goals: what a robot re-planning online does.
-  for (const auto& [name, max_iterations] : {std::pair{"reach_single", 6}, {"reach_double", 5}, {"base_goal", 5}}) {
+  for (const auto& [name, max_iterations] : {std::pair{"reach_single", 8}, {"reach_double", 13}, {"base_goal", 9}}) {
     SCOPED_TRACE(name);
     task::Task task = loadTask(name);
     const plan::Plan first = planner.plan(task);
@@ -178,7 +181,7 @@ TEST_F(Experiments, WarmReplansAlongThePlan) {
     expectBalancedAndFeasible(next);
     EXPECT_TRUE(next.statistics().warm_started());
     for (int j = 0; j < next.knots(0).q_size(); ++j) EXPECT_DOUBLE_EQ(next.knots(0).q(j), first.knots(1).q(j));
-    // Regression bounds: starting from the previous plan shifted by the knot, base_goal took 8.
+    // Regression bounds: measured 7 / 12 / 8 with the actuator limits (4 / 4 / 4 without).
     EXPECT_LE(next.statistics().iterations(), max_iterations);
     expectNoWorseThanCold(task, next);
   }

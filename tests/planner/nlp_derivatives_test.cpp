@@ -19,7 +19,7 @@ struct Fixture {
     task::Task task;
     readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + task_name + ".pbtxt", &task);
     task.set_intervals(3);
-    task.set_arm_torque_limits(true);  // every row, the inverse dynamics' included
+    task.set_actuator_limits(task::Task::WITHIN_LIMITS);  // every row, the inverse dynamics' included
     problem = std::get<PlanningProblem>(validateTask(test::ballbot(), task));
     problem.hessian = mode;
     nlp = new IpoptAdapter(test::ballbot(), problem.intervals, problem.formulation, 2);

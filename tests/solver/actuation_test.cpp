@@ -47,5 +47,24 @@ TEST(Actuation, TheActuationMatrixDrivesEachInputsCoordinate) {
   }
 }
 
+// actuatorInputs inverts S(q) on the actuated rows: the inputs it finds for τ = S(q) u are u,
+// whatever the lean (which turns the drive's reaction onto the yaw coordinate).
+TEST(Actuation, ActuatorInputsRecoverTheInputsFromTheirGeneralizedForces) {
+  const Model& model = test::ballbot();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  MatrixX a(model.nq(), model.nu());
+  VectorX u(model.nu()), found(model.nu());
+  for (int trial = 0; trial < 50; ++trial) {
+    auto s = test::randomState(model, rng);
+    s.q[kLeanX] = 0.4 * unit(rng);
+    s.q[kLeanY] = 0.4 * unit(rng);
+    for (int i = 0; i < model.nu(); ++i) u[i] = 50.0 * unit(rng);
+    actuationMatrix(model, s.q, a);
+    actuatorInputs(model, s.q, a * u, found);
+    EXPECT_LE((found - u).cwiseAbs().maxCoeff(), 1e-12) << "trial " << trial;
+  }
+}
+
 }  // namespace
 }  // namespace momentum

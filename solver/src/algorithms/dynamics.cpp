@@ -109,8 +109,20 @@ void actuationMatrix(const Model& model, const Eigen::Ref<const VectorX>& q, Eig
   for (int k = kYaw; k < n; ++k) s(k, Model::inputOf(k)) = 1.0;
 }
 
+void actuatorInputs(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& tau,
+                    Eigen::Ref<VectorX> u) {
+  MOMENTUM_CHECK_ARGUMENT_SIZE(q.size(), model.nq(), "q");
+  MOMENTUM_CHECK_ARGUMENT_SIZE(tau.size(), model.nq(), "tau");
+  MOMENTUM_CHECK_ARGUMENT_SIZE(u.size(), model.nu(), "u");
+  for (int i = 0; i < model.nu(); ++i) u[i] = tau[Model::coordinateOf(i)];
+  // S(yaw, f) = −(Eᵀ τ_of_f)'s yaw row (actuationMatrix): r (sin φx cos φy, sin φy).
+  const double r = model.ball_radius;
+  u[2] -= r * std::sin(q[kLeanX]) * std::cos(q[kLeanY]) * tau[kBallX] + r * std::sin(q[kLeanY]) * tau[kBallY];
+}
+
 InverseDynamicsDerivatives::InverseDynamicsDerivatives(const Model& model)
-    : tau(VectorX::Zero(model.nq())),
+    : q(VectorX::Zero(model.nq())),
+      tau(VectorX::Zero(model.nq())),
       dq(MatrixX::Zero(model.nq(), model.nq())),
       dqd(MatrixX::Zero(model.nq(), model.nq())),
       dqdd(MatrixX::Zero(model.nq(), model.nq())),
@@ -146,6 +158,7 @@ void computeInverseDynamicsDerivatives(const Model& model, const Eigen::Ref<cons
   Data& d = out.scratch;
   const int n = model.nq();
   rnea(model, d, q, qd, qdd);  // leaves each body's v, a, I and the subtree forces F in d
+  out.q = q;
   out.tau = d.tau;
   for (int l = 0; l < n; ++l) {
     const auto lu = static_cast<size_t>(l);

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "momentum/nlp/constraints/arm_torque.hpp"
+#include "momentum/nlp/constraints/actuator_limits.hpp"
 #include "momentum/nlp/constraints/centroidal_dynamics.hpp"
 #include "momentum/nlp/constraints/com_dynamics.hpp"
 #include "momentum/nlp/constraints/com_position.hpp"
@@ -59,7 +59,7 @@ ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& la
   if (cubic) terms.push_back(std::make_unique<MomentumRateConstraint>());
   terms.push_back(std::make_unique<ComPositionConstraint>());  // (17)
   terms.push_back(std::make_unique<FrictionConeConstraint>());
-  if (formulation.arm_torque_limits) terms.push_back(std::make_unique<ArmTorqueConstraint>(model));
+  if (formulation.actuator_limits) terms.push_back(std::make_unique<ActuatorLimitConstraint>(model));
   if (cubic) {
     addCubicSteps(layout, terms);
   } else {

@@ -68,6 +68,7 @@ void KnotEvaluator::evaluateRange(int begin, int end) {
     }
     if (with_inverse_dynamics_) {
       rnea(model_, kk.inverse_dynamics.scratch, q, qd, qdd);
+      kk.inverse_dynamics.q = q;
       kk.inverse_dynamics.tau = kk.inverse_dynamics.scratch.tau;
     }
   }

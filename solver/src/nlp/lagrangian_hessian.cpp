@@ -146,7 +146,7 @@ void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* bloc
     work.torque_multipliers.setZero();
     for (const auto& term : constraints_.terms()) {
       if (term->throughInverseDynamics()) {
-        term->addInverseDynamicsMultipliers(lambda_ + constraints_.rows().row(term->block(), k),
+        term->addInverseDynamicsMultipliers(at_x, lambda_ + constraints_.rows().row(term->block(), k),
                                             work.torque_multipliers.data());
       }
     }

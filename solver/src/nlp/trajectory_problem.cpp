@@ -19,7 +19,7 @@ TrajectoryProblem::TrajectoryProblem(const Model& model, int intervals, const Fo
     : model_(model),
       layout_(model.nq(), intervals + 1),
       evaluator_(model, intervals + 1, threads, formulation.discretization == Discretization::kCubic,
-                 formulation.arm_torque_limits),
+                 formulation.actuator_limits),
       constraints_(model, layout_, formulation, evaluator_),
       hessian_(model, layout_, constraints_, evaluator_),
       cost_(layout_),

@@ -103,7 +103,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
   // always): 25 % fewer back-solves, the same iterations.
   options->SetIntegerValue("min_refinement_steps", 0);
   options->SetNumericValue("residual_ratio_max", 1e-8);
-  options->SetNumericValue("constr_viol_tol", 1e-7);
+  options->SetNumericValue("constr_viol_tol", 1e-9);
   options->SetNumericValue("acceptable_tol", 1e-4);
   options->SetNumericValue("acceptable_constr_viol_tol", 1e-6);
   options->SetNumericValue("max_cpu_time", 1e9);  // the budget is the NLP's own (setCpuBudget)

@@ -179,7 +179,9 @@ PlanningProblem build(const Model& model, const task::Task& given) {
   p.formulation.discretization = s.discretization() == task::SolverOptions::BACKWARD_EULER
                                      ? Discretization::kBackwardEuler
                                      : Discretization::kCubic;
-  p.formulation.arm_torque_limits = task.arm_torque_limits();
+  p.formulation.actuator_limits = task.actuator_limits() == task::Task::ACTUATOR_LIMITS_DEFAULT
+                                      ? TaskDefaults::actuator_limits
+                                      : task.actuator_limits() == task::Task::WITHIN_LIMITS;
   return p;
 }
 

@@ -25,12 +25,19 @@ void gravityVector(const Model& model, Data& data, const Eigen::Ref<const Vector
 // yaw angles through the body's angular-velocity Jacobian. The yaw motor acts on the yaw angle.
 void actuationMatrix(const Model& model, const Eigen::Ref<const VectorX>& q, Eigen::Ref<MatrixX> s);
 
+// The actuator inputs u that produce the generalized forces τ on the actuated coordinates (the ball,
+// yaw and the arms; S(q)'s rows there are triangular): f = τ_ball, the yaw torque τ_yaw less the
+// drive's reaction on yaw, the arm torques τ_arm. The lean rows are left to the dynamics.
+void actuatorInputs(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& tau,
+                    Eigen::Ref<VectorX> u);
+
 // Inverse dynamics τ = M q̈ + C q̇ + G with its Jacobians, analytic (after Carpentier & Mansard,
 // "Analytical derivatives of rigid body dynamics algorithms", RSS 2018, in the inertial frame): one
 // rnea pass, then per coordinate j the change of every body force in j's subtree as that subtree
 // turns about (or slides along) S_j, summed back to the root; over q̈ it is M(q) (crba).
 struct InverseDynamicsDerivatives {
   explicit InverseDynamicsDerivatives(const Model& model);
+  VectorX q;  // where they were evaluated
   VectorX tau;
   MatrixX dq, dqd, dqdd;
   Data scratch;

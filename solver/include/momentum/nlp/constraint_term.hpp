@@ -48,9 +48,11 @@ class ConstraintTerm {
   // Rows through the full model's inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q) (the Hessian's
   // sweep then computes its derivatives too): quadratic in q̇ with Christoffel symbols of M, so their
   // (q̇, q̇) curvature is the (q̈, q) block B's B + Bᵀ less Σ_i λ_i ∂M/∂q_i. The term gives the
-  // multipliers per coordinate, λ_i of the row of τ_i, added to per_coordinate[0 .. nq).
+  // multipliers per coordinate (λᵀ g as Σ_i w_i τ_i at `kk`), added to per_coordinate[0 .. nq); a
+  // term whose weights w depend on q corrects the (q̇, q̇) block in its own addHessian.
   virtual bool throughInverseDynamics() const { return false; }
-  virtual void addInverseDynamicsMultipliers(const double* /*lambda*/, double* /*per_coordinate*/) const {}
+  virtual void addInverseDynamicsMultipliers(const KnotKinematics&, const double* /*lambda*/,
+                                             double* /*per_coordinate*/) const {}
   // Rows whose curvature the Hessian leaves out (Gauss-Newton on them): inequalities whose
   // multipliers are zero except where a limit is active.
   virtual bool curvatureOmitted() const { return false; }

@@ -29,14 +29,6 @@ enum class HessianMode { kExact, kGaussNewton, kLimitedMemory };
 // with the momentum stepped by its own rate variables.
 enum class Discretization { kCubic, kBackwardEuler };
 
-// What fixes the NLP's structure (its terms and rows): a planner builds a new NLP when it changes.
-struct Formulation {
-  Discretization discretization = Discretization::kCubic;
-  // Every knot's arm joint torques (full inverse dynamics) within the URDF's effort limits.
-  bool arm_torque_limits = false;
-  bool operator==(const Formulation&) const = default;
-};
-
 // What a task's unset (zero) optional fields mean, in one place: PlanningProblem's initial values, task
 // validation (planner/task_validation.hpp, applyTaskDefaults) and the tools read these.
 struct TaskDefaults {
@@ -46,6 +38,15 @@ struct TaskDefaults {
   static constexpr double time_budget = 10.0;  // CPU seconds
   static constexpr int max_iterations = 3000;
   static constexpr double tolerance = 1e-6;  // Ipopt's tol
+  static constexpr bool actuator_limits = true;
+};
+
+// What fixes the NLP's structure (its terms and rows): a planner builds a new NLP when it changes.
+struct Formulation {
+  Discretization discretization = Discretization::kCubic;
+  // Every knot's actuator inputs (full inverse dynamics) within their limits.
+  bool actuator_limits = TaskDefaults::actuator_limits;
+  bool operator==(const Formulation&) const = default;
 };
 
 struct PlanningProblem {

@@ -1,0 +1,119 @@
+#include "momentum/nlp/constraints/actuator_limits.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "momentum/algorithms/dynamics.hpp"
+
+namespace momentum {
+namespace {
+
+constexpr int kYawInput = 2;
+
+// The drive's reaction on the yaw coordinate per unit of f: S(q)'s (yaw, f_x) and (yaw, f_y)
+// entries (actuationMatrix), and their derivatives over the lean angles.
+struct YawReaction {
+  double x, y;                  // S(yaw, f_x), S(yaw, f_y)
+  double x_dlean_x, x_dlean_y;  // ∂S(yaw, f_x)/∂φ_x, ∂/∂φ_y
+  double y_dlean_y;             // ∂S(yaw, f_y)/∂φ_y (it does not depend on φ_x)
+};
+
+YawReaction yawReaction(const Model& model, const Eigen::Ref<const VectorX>& q) {
+  const double r = model.ball_radius;
+  const double sx = std::sin(q[kLeanX]), cx = std::cos(q[kLeanX]);
+  const double sy = std::sin(q[kLeanY]), cy = std::cos(q[kLeanY]);
+  return {r * sx * cy, r * sy, r * cx * cy, -r * sx * sy, r * cy};
+}
+
+}  // namespace
+
+ActuatorLimitConstraint::ActuatorLimitConstraint(const Model& model) : model_(model), limit_(model.nu()) {
+  for (int i = 0; i < model.nu(); ++i) limit_[i] = model.limits.effort_max[Model::coordinateOf(i)];
+}
+
+void ActuatorLimitConstraint::bounds(double* lower, double* upper) const {
+  for (int i = 0; i < rows(); ++i) {
+    lower[i] = -limit_[i];
+    upper[i] = limit_[i];
+  }
+}
+
+void ActuatorLimitConstraint::rowScaling(const TypicalMagnitudes&, double* scaling) const {
+  for (int i = 0; i < rows(); ++i) scaling[i] = 1.0 / limit_[i];
+}
+
+void ActuatorLimitConstraint::calc(const TermContext& c, int k, double* g) const {
+  const Eigen::Map<const VectorX> q(c.x + c.layout.q(k), c.layout.nq());
+  actuatorInputs(model_, q, c.eval.knot(k).inverse_dynamics.tau, Eigen::Map<VectorX>(g, rows()));
+}
+
+template <class Add>
+void ActuatorLimitConstraint::forEachWeight(const Eigen::Ref<const VectorX>& q, const double* lambda, Add add) const {
+  for (int i = 0; i < rows(); ++i) add(Model::coordinateOf(i), lambda[i]);
+  const YawReaction s = yawReaction(model_, q);
+  add(kBallX, -lambda[kYawInput] * s.x);
+  add(kBallY, -lambda[kYawInput] * s.y);
+}
+
+void ActuatorLimitConstraint::calcDiff(const TermContext& c, int k, EntrySink emit) const {
+  const InverseDynamicsDerivatives& d = c.eval.knot(k).inverse_dynamics;
+  const int nq = c.layout.nq(), q = c.layout.q(k), qd = c.layout.qd(k), qdd = c.layout.qdd(k);
+  const Eigen::Map<const VectorX> at(c.x + q, nq);
+  const YawReaction s = yawReaction(model_, at);
+  for (int i = 0; i < rows(); ++i) {
+    const int row = Model::coordinateOf(i);
+    // u_yaw = τ_yaw − S(yaw, f_x) τ_x − S(yaw, f_y) τ_y; every other input is its coordinate's τ.
+    auto of = [&](const MatrixX& m, int j) {
+      return i == kYawInput ? m(row, j) - s.x * m(kBallX, j) - s.y * m(kBallY, j) : m(row, j);
+    };
+    for (int j = 0; j < nq; ++j) {
+      double v = of(d.dq, j);
+      if (i == kYawInput && j == kLeanX) v -= s.x_dlean_x * d.tau[kBallX];
+      if (i == kYawInput && j == kLeanY) v -= s.x_dlean_y * d.tau[kBallX] + s.y_dlean_y * d.tau[kBallY];
+      emit(i, q + j, v);
+    }
+    for (int j = 0; j < nq; ++j) emit(i, qd + j, of(d.dqd, j));
+    for (int j = 0; j < nq; ++j) emit(i, qdd + j, of(d.dqdd, j));
+  }
+}
+
+void ActuatorLimitConstraint::addKinematicGradient(const KnotKinematics& kk, const double* lambda, double* grad) const {
+  const InverseDynamicsDerivatives& d = kk.inverse_dynamics;
+  const int nq = model_.nq();
+  forEachWeight(d.q, lambda, [&](int row, double w) {
+    for (int j = 0; j < nq; ++j) {
+      grad[j] += w * d.dq(row, j);
+      grad[nq + j] += w * d.dqd(row, j);
+      grad[2 * nq + j] += w * d.dqdd(row, j);
+    }
+  });
+  const YawReaction s = yawReaction(model_, d.q);
+  grad[kLeanX] -= lambda[kYawInput] * s.x_dlean_x * d.tau[kBallX];
+  grad[kLeanY] -= lambda[kYawInput] * (s.x_dlean_y * d.tau[kBallX] + s.y_dlean_y * d.tau[kBallY]);
+}
+
+void ActuatorLimitConstraint::addInverseDynamicsMultipliers(const KnotKinematics& kk, const double* lambda,
+                                                            double* per_coordinate) const {
+  forEachWeight(kk.inverse_dynamics.q, lambda, [&](int row, double w) { per_coordinate[row] += w; });
+}
+
+void ActuatorLimitConstraint::addHessian(const TermContext& c, int k, const double* lambda, EntrySink add) const {
+  // The Hessian's rule for the (q̇, q̇) block (from the (q̈, q) block, see ConstraintTerm) takes the
+  // weights on τ as constant; the yaw row's weights on the ball rows turn with the lean, which adds
+  // E_ij = Σ_c ∂_j w_c M_ci to its (q̈, q) block and must not reach (q̇, q̇): subtract E + Eᵀ there.
+  const InverseDynamicsDerivatives& d = c.eval.knot(k).inverse_dynamics;
+  const YawReaction s = yawReaction(model_, d.q);
+  const double l = lambda[kYawInput];
+  const int qd = c.layout.qd(k);
+  for (int i = 0; i < model_.nq(); ++i) {
+    const double e_x = -l * s.x_dlean_x * d.dqdd(kBallX, i);
+    const double e_y = -l * (s.x_dlean_y * d.dqdd(kBallX, i) + s.y_dlean_y * d.dqdd(kBallY, i));
+    for (const auto& [j, e] : {std::pair{kLeanX, e_x}, std::pair{kLeanY, e_y}}) {
+      add(qd + std::max(i, j), qd + std::min(i, j), -e);
+      if (i == j) add(qd + i, qd + i, -e);
+    }
+  }
+}
+
+}  // namespace momentum
