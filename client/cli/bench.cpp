@@ -1,6 +1,6 @@
-// `momentum bench [--runs N] [--threads 1|2] [--hessian ...]`: for each paper experiment at N = 40, dt = 0.1, the cold
-// solve, a warm re-solve after moving the goal 5 cm (base_goal: the ball goal), and a warm re-plan along the plan
-// (from its state 0.1 s in, same goals: what a robot re-planning online does), as medians over runs.
+// `momentum bench [--runs N] [--threads 1|2] [--hessian ...] [--ignore-limits]`: for each paper experiment at N = 40,
+// dt = 0.1, the cold solve, a warm re-solve after moving the goal 5 cm (base_goal: the ball goal), and a warm re-plan
+// along the plan (from its state 0.1 s in, same goals: what a robot re-planning online does), as medians over runs.
 // `--sweep`: instead, per experiment, eight successive goal moves of 4–10 cm (runs times), each re-planned warm
 // from the last: iterations and milliseconds of each.
 #include <algorithm>
@@ -74,6 +74,7 @@ int bench(const std::vector<std::string>& args) {
   int threads = 2;
   std::string hessian;
   bool sweep_goals = false;
+  bool ignore_limits = false;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--runs") {
       runs = static_cast<int>(parseNumber(requireValue(args, i, "--runs"), "--runs"));
@@ -81,6 +82,8 @@ int bench(const std::vector<std::string>& args) {
     } else if (args[i] == "--threads") {
       threads = static_cast<int>(parseNumber(requireValue(args, i, "--threads"), "--threads"));
       if (threads < 1 || threads > 2) throw UsageError("--threads must be 1 or 2");
+    } else if (args[i] == "--ignore-limits") {
+      ignore_limits = true;  // the tasks with actuator_limits: IGNORE_LIMITS, to compare
     } else if (args[i] == "--sweep") {
       sweep_goals = true;
     } else if (args[i] == "--hessian") {
@@ -102,6 +105,7 @@ int bench(const std::vector<std::string>& args) {
     task::Task task = loadExperiment(name);
     if (hessian == "limited-memory") task.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
     if (hessian == "gauss-newton") task.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
+    if (ignore_limits) task.set_actuator_limits(task::Task::IGNORE_LIMITS);
     Sample cold, warm, along;
     for (int r = 0; r < runs; ++r) {
       Planner planner(model, threads);

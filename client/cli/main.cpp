@@ -19,7 +19,7 @@ constexpr const char* kUsage =
     "  demo [--out DIR] [--daemon | --execute] [--domain D] [--profile XML] [--timeout S]\n"
     "      plan the paper's three experiments on the CMU ballbot, in-process or through momentumd\n"
     "      (--execute: and have momentum-controller execute each on the simulated robot)\n"
-    "  bench [--runs N] [--threads 1|2] [--hessian exact|gauss-newton|limited-memory]\n"
+    "  bench [--runs N] [--threads 1|2] [--hessian exact|gauss-newton|limited-memory] [--ignore-limits]\n"
     "      cold and warm solve medians of the three experiments\n"
     "  submit TASK_FILE [--domain D] [--profile XML] [--timeout S] [--cancel-after S] [-o PLAN]\n"
     "      send a task to a running momentumd over DDS and wait for its plan\n"

@@ -170,6 +170,33 @@ std::string reportData(const Model& model, const std::string& urdf_xml, const pl
     });
     j.raw("}");
   });
+  // Actuator inputs (from the full model's inverse dynamics, in the plan) as fractions of their
+  // limits: the base's (ball drive, yaw motor) and each arm's.
+  struct InputGroup {
+    std::string name;
+    int first, count;
+  };
+  const std::vector<InputGroup> groups = {
+      {"base", 0, 3}, {"left arm", 3, per_arm}, {"right arm", 3 + per_arm, per_arm}};
+  const std::vector<std::string> base_inputs = {"ball drive f_x", "ball drive f_y", "yaw motor"};
+  j.raw(",").key("actuators").array(groups, [&](const InputGroup& g) {
+    std::vector<int> inputs(static_cast<size_t>(g.count));
+    for (int i = 0; i < g.count; ++i) inputs[static_cast<size_t>(i)] = g.first + i;
+    j.raw("{").key("name").str(g.name).raw(",").key("inputs").array(inputs, [&](int u) {
+      const int c = Model::coordinateOf(u);
+      const double limit = model.limits.effort_max[c];
+      j.raw("{")
+          .key("name")
+          .str(u < 3 ? base_inputs[static_cast<size_t>(u)] : joint_names[static_cast<size_t>(c)])
+          .raw(",")
+          .key("fraction")
+          .array(knots, [&](const plan::Knot& k) {
+            j.num(u < k.actuator_inputs_size() ? k.actuator_inputs(u) / limit : 0.0);
+          });
+      j.raw("}");
+    });
+    j.raw("}");
+  });
   const auto& s = plan.statistics();
   j.raw(",").key("statistics").raw("{");
   j.key("status").str(plan::Status_Name(s.status())).raw(",").key("ipopt status").str(s.ipopt_status()).raw(",");
@@ -182,6 +209,8 @@ std::string reportData(const Model& model, const std::string& urdf_xml, const pl
   }
   j.key("base position error (m)").num(plan.goal_errors().base_position_error()).raw(",");
   j.key("max |actuator input| / limit").num(plan.actuator_check().max_ratio()).raw(",");
+  j.key("final max |joint velocity| (rad/s, m/s)").num(plan.goal_errors().final_max_velocity()).raw(",");
+  j.key("balance residual on the tracked reference (N m)").num(s.reference_dynamic_consistency()).raw(",");
   j.key("worst input").str(plan.actuator_check().worst_input());
   j.raw("},").key("scene").raw("{").key("visuals").array(shapes, [&](const VisualShape& v) {
     j.raw("{").key("link").str(v.link).raw(",").key("type").str(v.type).raw(",").key("size");

@@ -46,6 +46,20 @@ for (const arm of data.arms) {
   plots.push(linePlot(arms, `${arm.name} arm`, 'fraction of range', arm.joints.map((j) => ({ name: j.name, t: data.t, values: j.fraction }))));
 }
 
+// Actuator inputs against their limits (the full model's inverse dynamics): −1 and 1 are the limits.
+const actuators = section('Actuator inputs against their limits (−1, 1 = the limit)');
+const overLimit = data.statistics['max |actuator input| / limit'] > 1 + 1e-6;
+if (overLimit) {
+  const warning = document.createElement('p');
+  warning.className = 'warning';
+  warning.textContent = `This plan asks ${data.statistics['max |actuator input| / limit'].toFixed(2)}× the limit of ` +
+    `${data.statistics['worst input']}: the robot cannot execute it as planned.`;
+  actuators.appendChild(warning);
+}
+for (const group of data.actuators) {
+  plots.push(linePlot(actuators, `${group.name} inputs`, 'fraction of limit', group.inputs.map((u) => ({ name: u.name, t: data.t, values: u.fraction }))));
+}
+
 // Contact.
 const contact = section('Contact force and friction cone');
 plots.push(linePlot(contact, 'contact force (ground on ball)', 'N', axes.map((a, j) => ({ name: `F${a}`, t: data.t, values: S.contact_force.map((v) => v[j]) }))));

@@ -38,7 +38,8 @@ try {
   })));
   check(plots.length >= 11, `${plots.length} plots drawn`);
   for (const title of ['right end effector', 'linear momentum', 'angular momentum', 'ball position', 'ball velocity',
-    'body lean and yaw', 'left arm', 'contact force (ground on ball)', 'friction-cone margin μF_z − |F_xy|']) {
+    'body lean and yaw', 'left arm', 'contact force (ground on ball)', 'friction-cone margin μF_z − |F_xy|',
+    'base inputs', 'right arm inputs']) {
     const p = plots.find((x) => x.title === title);
     check(p !== undefined && p.points >= 40, `plot '${title}' has its curves`);
   }
