@@ -1,5 +1,5 @@
 // `momentum load [--clients K] [--jobs M] [--seed S] [--max-offset M] [--domain D] [--profile XML]
-// [--timeout S]`: K concurrent clients, each with its own DDS participant, submit M jobs one after
+// [--timeout S] [--ignore-limits]`: K concurrent clients, each with its own DDS participant, submit M jobs one after
 // another (the paper's experiments in turn, goals moved by a random offset); prints throughput,
 // latency percentiles, counts per status and lost requests (no reply within the timeout).
 #include <atomic>
@@ -24,6 +24,7 @@ int load(const std::vector<std::string>& args) {
   int clients = 8, jobs = 100;
   unsigned seed = 1;
   double max_offset = 0.05;
+  bool ignore_limits = false;
   for (size_t i = 0; i < args.size(); ++i) {
     if (connectionOption(args, i, c)) continue;
     if (args[i] == "--clients") {
@@ -37,12 +38,17 @@ int load(const std::vector<std::string>& args) {
     } else if (args[i] == "--max-offset") {
       max_offset = parseNumber(requireValue(args, i, "--max-offset"), "--max-offset");
       if (max_offset < 0.0 || max_offset > 0.3) throw UsageError("--max-offset must be in [0, 0.3] m");
+    } else if (args[i] == "--ignore-limits") {
+      ignore_limits = true;  // the tasks with actuator_limits: IGNORE_LIMITS (cheaper solves)
     } else {
       throw UsageError("load: unknown argument '" + args[i] + "'");
     }
   }
   std::vector<task::Task> experiments;
-  for (const auto& name : experimentNames()) experiments.push_back(loadExperiment(name));
+  for (const auto& name : experimentNames()) {
+    experiments.push_back(loadExperiment(name));
+    if (ignore_limits) experiments.back().set_actuator_limits(task::Task::IGNORE_LIMITS);
+  }
   const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
 
   std::mutex mutex;

@@ -9,6 +9,7 @@ set -u
 daemon_bin=$1 cli=$2 config=$3 domain=$4 probe=$5
 profile=$config/fastdds/loopback.xml
 source "$(dirname "$0")/../support/checks.sh"
+transport_tasks "$config"
 
 
 start_daemon() {  # start_daemon CONFIG LOG [args]
@@ -34,7 +35,7 @@ probe_pid=$!
 for _ in $(seq 100); do grep -q listening "$work/trajectory.out" && break; sleep 0.1; done
 sleep 1  # let the probe's reader be discovered
 for t in reach_single reach_double base_goal; do
-  submit "$config/tasks/$t.pbtxt" "$work/$t.out" -o "$work/$t.json"
+  submit "$work/tasks/$t.pbtxt" "$work/$t.out" -o "$work/$t.json"
   check "$t over DDS" "$work/$t.out" "^$t: OK \(Solve_Succeeded\)"
 done
 wait "$probe_pid"
@@ -52,24 +53,24 @@ check "NaN goal → INVALID_REQUEST" "$work/nan.out" "INVALID_REQUEST \(end_effe
 "$probe" oversized "$domain" "$profile" > "$work/oversized.out" 2>&1
 check "garbage written to the request topic" "$work/garbage.out" "^garbage samples sent: [1-9]"
 check "oversized request written" "$work/oversized.out" "^oversized request sent: yes"
-submit "$config/tasks/base_goal.pbtxt" "$work/after_bad.out"
+submit "$work/tasks/base_goal.pbtxt" "$work/after_bad.out"
 check "still serving after bad requests and garbage" "$work/after_bad.out" "^base_goal: OK"
 check "garbage dropped with a log line" "$work/daemon.log" "dropped [0-9]+ malformed sample\(s\) on rt/momentum/plan_request"
 check "oversized request rejected" "$work/daemon.log" "id=oversized-1 client=dds_probe status=INVALID_REQUEST reason=\"name is 1048576 characters long"
 
 # Cancel: a running job stops with CANCELLED.
-submit "$config/tasks/reach_double.pbtxt" "$work/cancel.out" --cancel-after 0.4
+submit "$work/tasks/reach_double.pbtxt" "$work/cancel.out" --cancel-after 0.4
 check "cancelled job answered CANCELLED" "$work/cancel.out" "^reach_double: CANCELLED"
 check "cancel logged" "$work/daemon.log" "cancel requested while running"
 
 # 2. Concurrent clients each get their own plan.
 clients=()
-for t in reach_single base_goal reach_double; do submit "$config/tasks/$t.pbtxt" "$work/c_$t.out" & clients+=($!); done
+for t in reach_single base_goal reach_double; do submit "$work/tasks/$t.pbtxt" "$work/c_$t.out" & clients+=($!); done
 wait "${clients[@]}"
 for t in reach_single base_goal reach_double; do check "concurrent $t gets its own plan" "$work/c_$t.out" "^$t: OK"; done
 
 # 3. SIGTERM while a job runs: the client gets an explicit status, the daemon exits 0.
-submit "$config/tasks/reach_double.pbtxt" "$work/term.out" &
+submit "$work/tasks/reach_double.pbtxt" "$work/term.out" &
 client_pid=$!
 started=$(grep -c "started on worker" "$work/daemon.log")
 for _ in $(seq 600); do  # until a worker has taken this job
@@ -90,7 +91,7 @@ sed -e 's/^queue_limit: .*/queue_limit: 1/' "$work/momentumd.pbtxt" > "$work/bus
 start_daemon "$work/busy.pbtxt" "$work/busy.log" --workers 1 --daemon-id e2e-busy
 "$cli" status --domain "$domain" > /dev/null 2>&1
 clients=()
-for i in 1 2 3 4; do submit "$config/tasks/reach_single.pbtxt" "$work/busy_$i.out" & clients+=($!); done
+for i in 1 2 3 4; do submit "$work/tasks/reach_single.pbtxt" "$work/busy_$i.out" & clients+=($!); done
 wait "${clients[@]}"
 cat "$work"/busy_*.out > "$work/busy_all"
 check "overflow answered BUSY" "$work/busy_all" "BUSY"
@@ -103,7 +104,7 @@ start_daemon "$work/momentumd.pbtxt" "$work/b.log" --workers 1 --daemon-id e2e-b
 start_daemon "$work/momentumd.pbtxt" "$work/c.log" --workers 1 --daemon-id e2e-c; pid_c=$daemon_pid
 for _ in $(seq 100); do "$cli" status --domain "$domain" 2>/dev/null | grep -q e2e-b && "$cli" status --domain "$domain" | grep -q e2e-c && break; done
 clients=()
-for i in 1 2 3 4; do submit "$config/tasks/base_goal.pbtxt" "$work/two_$i.out" & clients+=($!); sleep 0.3; done
+for i in 1 2 3 4; do submit "$work/tasks/base_goal.pbtxt" "$work/two_$i.out" & clients+=($!); sleep 0.3; done
 wait "${clients[@]}"
 cat "$work"/two_*.out > "$work/two_all"
 check "two daemons: every job OK" <(grep -c "^base_goal: OK" "$work/two_all") "^4$"
@@ -113,7 +114,7 @@ grep -ho "job id=[^ ]* client=[^ ]* status=OK" "$work/b.log" "$work/c.log" | sor
 check "no job planned twice" <(wc -l < "$work/twice") "^0$"
 
 # 6. kill -9 of the daemon running a job: the client moves the request to the other daemon.
-submit "$config/tasks/reach_double.pbtxt" "$work/killed.out" &
+submit "$work/tasks/reach_double.pbtxt" "$work/killed.out" &
 client_pid=$!
 victim=""
 for _ in $(seq 600); do
@@ -138,7 +139,7 @@ wait
 start_daemon "$work/momentumd.pbtxt" "$work/d.log" --workers 1 --daemon-id e2e-d; pid_d=$daemon_pid
 for _ in $(seq 100); do "$cli" status --domain "$domain" 2>/dev/null | grep -q e2e-d && break; done
 clients=()
-for i in 1 2 3 4 5; do submit "$config/tasks/reach_double.pbtxt" "$work/roll_$i.out" & clients+=($!); done
+for i in 1 2 3 4 5; do submit "$work/tasks/reach_double.pbtxt" "$work/roll_$i.out" & clients+=($!); done
 for _ in $(seq 600); do  # until e2e-d has acknowledged all five (each client prints "queued/running on e2e-d")
   [ "$(cat "$work"/roll_*.out 2>/dev/null | grep -cE "^(queued|running) on e2e-d")" -ge 5 ] && break
   sleep 0.05

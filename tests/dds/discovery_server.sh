@@ -5,6 +5,7 @@
 set -u
 daemon_bin=$1 cli=$2 config=$3 domain=$4 port=$5
 source "$(dirname "$0")/../support/checks.sh"
+transport_tasks "$config"
 # The server binary itself: `fastdds discovery` is a Python wrapper whose child outlives a kill.
 command -v fast-discovery-server > /dev/null || { echo "fast-discovery-server (Debian fastdds-tools) is missing"; exit 1; }
 
@@ -23,7 +24,7 @@ done
 check "the client sees both daemons through the server" "$work/status" "fleet-b"
 clients=()
 for i in 1 2 3 4; do
-  "$cli" submit "$config/tasks/base_goal.pbtxt" --domain "$domain" --profile "$work/client.xml" --timeout 600 > "$work/job_$i" 2>&1 &
+  "$cli" submit "$work/tasks/base_goal.pbtxt" --domain "$domain" --profile "$work/client.xml" --timeout 600 > "$work/job_$i" 2>&1 &
   clients+=($!)
   sleep 0.3
 done

@@ -9,6 +9,7 @@
 set -u
 daemon_bin=$1 cli=$2 probe=$3 config=$4 domain=$5 identities=$6
 source "$(dirname "$0")/../support/checks.sh"
+transport_tasks "$config"
 
 sec=$work/sec
 "$identities" init "$sec" > "$work/identities.log" 2>&1 &&
@@ -47,10 +48,10 @@ for who in "${!intruder[@]}"; do
   probes+=($!)
 done
 sleep 2
-"$cli" submit "$config/tasks/base_goal.pbtxt" --domain "$domain" --profile "$sec/identities/alice/profile.xml" \
+"$cli" submit "$work/tasks/base_goal.pbtxt" --domain "$domain" --profile "$sec/identities/alice/profile.xml" \
   --timeout 600 > "$work/alice.out" 2>&1
 check "the permitted client gets its plan" "$work/alice.out" "^base_goal: OK"
-"$cli" submit "$config/tasks/base_goal.pbtxt" --domain "$domain" --profile "$bob/profile.xml" --timeout 8 \
+"$cli" submit "$work/tasks/base_goal.pbtxt" --domain "$domain" --profile "$bob/profile.xml" --timeout 8 \
   > "$work/bob.out" 2>&1
 check "the revoked client gets no answer" "$work/bob.out" "no momentumd answered"
 wait "${probes[@]}"
@@ -68,7 +69,7 @@ check "the daemon logs the refused participants ($refused)" <(echo "$refused") "
 
 if command -v tcpdump > /dev/null && [ "$(id -u)" = 0 ]; then
   # The same request twice, once secure and once not, over UDP only (shared memory is not on the wire).
-  sed 's/^name: .*/name: "plaintext-marker-4711"/' "$config/tasks/base_goal.pbtxt" > "$work/marker.pbtxt"
+  sed 's/^name: .*/name: "plaintext-marker-4711"/' "$work/tasks/base_goal.pbtxt" > "$work/marker.pbtxt"
   sed '/<userTransports>/,/<\/userTransports>/{/secure_shm/d}' "$sec/identities/alice/profile.xml" > "$work/alice_udp.xml"
   capture() {  # capture NAME PROFILE DOMAIN
     tcpdump -i lo -U -w "$work/$1.pcap" udp > /dev/null 2>&1 &

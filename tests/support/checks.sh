@@ -5,6 +5,9 @@
 #   check NAME FILE REGEX / check_not NAME FILE REGEX
 #   daemon_config CONFIG_DIR PROFILE OUT   the shipped momentumd.pbtxt with absolute paths and a CPU
 #                                          budget that also holds under the sanitizers
+#   transport_tasks CONFIG_DIR             $work/tasks/: the paper's task files with the actuator
+#                                          limits off, for tests of the transport and the job logic
+#                                          (not of the plans' physics): 2-3x cheaper solves under ASan
 #   finish    prints the count and exits non-zero on any failure
 work=$(mktemp -d)
 pids=()
@@ -22,6 +25,13 @@ check_not() {
 daemon_config() {
   sed -e "s#^model: .*#model: \"$1/ballbot/model.pbtxt\"#" -e "s#^fastdds_profile: .*#fastdds_profile: \"$2\"#" \
       -e "s#^default_time_budget: .*#default_time_budget: 600#" "$1/momentumd.pbtxt" > "$3"
+}
+
+transport_tasks() {
+  mkdir -p "$work/tasks"
+  for t in reach_single reach_double base_goal; do
+    { cat "$1/tasks/$t.pbtxt"; echo "actuator_limits: IGNORE_LIMITS"; } > "$work/tasks/$t.pbtxt"
+  done
 }
 
 finish() {
