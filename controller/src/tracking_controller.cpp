@@ -81,8 +81,11 @@ void TrackingController::hold(const VectorX& q) {
 void TrackingController::beginSwitch(double at) {
   switched_at_ = at;
   from_plan_ = plan_ != nullptr;
-  // Before the first tick there is no set-point to continue from.
+  // Before the first tick (or after a reset) there is no set-point to continue from: no shift.
   offset_pending_ = last_t_ >= 0.0;
+  q_offset_.setZero();
+  qd_offset_.setZero();
+  u_offset_.setZero();
 }
 
 void TrackingController::sampleReference(double t) {

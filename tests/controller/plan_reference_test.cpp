@@ -1,8 +1,11 @@
 // The reference trajectory: passes through every knot, its velocity is the derivative of its
-// position, it holds the ends, and malformed plans are refused with the reason.
+// position, it holds the ends, and malformed plans are refused with the reason; and the controller
+// that follows it switches plans without carrying anything over a reset.
 #include <gtest/gtest.h>
 
+#include "momentum/controller/controller_config.hpp"
 #include "momentum/controller/plan_reference.hpp"
+#include "momentum/controller/tracking_controller.hpp"
 #include "support/random_state.hpp"
 
 namespace momentum::controller {
@@ -89,6 +92,40 @@ TEST(PlanReference, RefusesMalformedPlans) {
   p = randomPlan(3, rng);
   p.mutable_knots(0)->set_qd(3, std::nan(""));
   expectRefused(p, "knot 0 qd is not finite");
+}
+
+// momentum-controller serve --reset-each-plan resets the controller between plans: the next plan
+// is then followed exactly as by a fresh controller, with nothing of the last switch's shift left.
+TEST(TrackingController, AfterAResetAPlanIsFollowedAsByAFreshController) {
+  const Model& model = test::ballbot();
+  const ControllerConfig config = readControllerConfig(std::string(MOMENTUM_CONFIG_DIR) + "/controller.pbtxt");
+  std::mt19937 rng(8);
+  const PlanReference first(randomPlan(6, rng), model.nq(), model.nu());
+  const PlanReference second(randomPlan(6, rng), model.nq(), model.nu());
+  const auto s = test::randomState(model, rng);
+  VectorX u(model.nu());
+  VectorX q0(model.nq()), qd0(model.nq()), u0(model.nu());
+  second.sample(0.0, q0, qd0, u0);
+
+  TrackingController fresh(model, config);
+  fresh.hold(q0);
+  fresh.follow(&second, 0.0);
+
+  TrackingController used(model, config);
+  used.follow(&first, 0.0);
+  for (int k = 0; k < 400; ++k) used.compute(0.002 * k, s.q, s.qd, u);  // into the first plan
+  used.hold(first.finalPose());                                         // its end: the switch to the hold takes a shift
+  used.compute(0.802, s.q, s.qd, u);
+  used.reset();
+  used.hold(q0);
+  used.follow(&second, 0.0);
+  VectorX u_fresh(model.nu());
+  for (int k = 0; k < 100; ++k) {
+    fresh.compute(0.002 * k, s.q, s.qd, u_fresh);
+    used.compute(0.002 * k, s.q, s.qd, u);
+    ASSERT_LE((used.referencePosition() - fresh.referencePosition()).cwiseAbs().maxCoeff(), 1e-12) << "tick " << k;
+    ASSERT_LE((u - u_fresh).cwiseAbs().maxCoeff(), 1e-9) << "tick " << k;
+  }
 }
 
 }  // namespace
