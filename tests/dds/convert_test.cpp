@@ -16,6 +16,7 @@ TEST(PlanOverTheWire, StatisticsKnotsAndGoalErrorsRoundTrip) {
   task::Task task;
   readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/base_goal.pbtxt", &task);
   task.set_intervals(8);
+  task.mutable_solver()->set_time_budget(600.0);  // CPU seconds that hold under ASan on a loaded machine
   Planner planner(test::ballbot(), 1);
   const plan::Plan plan = planner.plan(task);
   ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();

@@ -58,6 +58,7 @@ TEST_P(NlpScaling, RowsAreOfOrderOneAtTheStartAndAtTheSolution) {
   task::Task task;
   readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + GetParam() + ".pbtxt", &task);
   task.set_intervals(10);
+  task.mutable_solver()->set_time_budget(600.0);  // CPU seconds that hold under ASan on a loaded machine
   const PlanningProblem problem = std::get<PlanningProblem>(validateTask(test::ballbot(), task));
   Planner planner(test::ballbot(), 1);
   const plan::Plan plan = planner.plan(problem);
