@@ -109,15 +109,21 @@ void actuationMatrix(const Model& model, const Eigen::Ref<const VectorX>& q, Eig
   for (int k = kYaw; k < n; ++k) s(k, Model::inputOf(k)) = 1.0;
 }
 
+DriveYawReaction driveYawReaction(const Model& model, const Eigen::Ref<const VectorX>& q) {
+  const double r = model.ball_radius;
+  const double sx = std::sin(q[kLeanX]), cx = std::cos(q[kLeanX]);
+  const double sy = std::sin(q[kLeanY]), cy = std::cos(q[kLeanY]);
+  return {r * sx * cy, r * sy, r * cx * cy, -r * sx * sy, r * cy};
+}
+
 void actuatorInputs(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& tau,
                     Eigen::Ref<VectorX> u) {
   MOMENTUM_CHECK_ARGUMENT_SIZE(q.size(), model.nq(), "q");
   MOMENTUM_CHECK_ARGUMENT_SIZE(tau.size(), model.nq(), "tau");
   MOMENTUM_CHECK_ARGUMENT_SIZE(u.size(), model.nu(), "u");
   for (int i = 0; i < model.nu(); ++i) u[i] = tau[Model::coordinateOf(i)];
-  // S(yaw, f) = −(Eᵀ τ_of_f)'s yaw row (actuationMatrix): r (sin φx cos φy, sin φy).
-  const double r = model.ball_radius;
-  u[2] -= r * std::sin(q[kLeanX]) * std::cos(q[kLeanY]) * tau[kBallX] + r * std::sin(q[kLeanY]) * tau[kBallY];
+  const DriveYawReaction s = driveYawReaction(model, q);
+  u[2] -= s.x * tau[kBallX] + s.y * tau[kBallY];
 }
 
 InverseDynamicsDerivatives::InverseDynamicsDerivatives(const Model& model)

@@ -25,6 +25,15 @@ void gravityVector(const Model& model, Data& data, const Eigen::Ref<const Vector
 // yaw angles through the body's angular-velocity Jacobian. The yaw motor acts on the yaw angle.
 void actuationMatrix(const Model& model, const Eigen::Ref<const VectorX>& q, Eigen::Ref<MatrixX> s);
 
+// The ball drive's reaction on the yaw coordinate per unit of its force f: S(q)'s (yaw, f_x) and
+// (yaw, f_y) entries, r (sin φx cos φy, sin φy), and their derivatives over the lean angles.
+struct DriveYawReaction {
+  double x, y;                  // S(yaw, f_x), S(yaw, f_y)
+  double x_dlean_x, x_dlean_y;  // ∂S(yaw, f_x)/∂φ_x, ∂/∂φ_y
+  double y_dlean_y;             // ∂S(yaw, f_y)/∂φ_y (it does not depend on φ_x)
+};
+DriveYawReaction driveYawReaction(const Model& model, const Eigen::Ref<const VectorX>& q);
+
 // The actuator inputs u that produce the generalized forces τ on the actuated coordinates (the ball,
 // yaw and the arms; S(q)'s rows there are triangular): f = τ_ball, the yaw torque τ_yaw less the
 // drive's reaction on yaw, the arm torques τ_arm. The lean rows are left to the dynamics.

@@ -1,7 +1,6 @@
 #include "momentum/nlp/constraints/actuator_limits.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <utility>
 
 #include "momentum/algorithms/dynamics.hpp"
@@ -10,21 +9,6 @@ namespace momentum {
 namespace {
 
 constexpr int kYawInput = 2;
-
-// The drive's reaction on the yaw coordinate per unit of f: S(q)'s (yaw, f_x) and (yaw, f_y)
-// entries (actuationMatrix), and their derivatives over the lean angles.
-struct YawReaction {
-  double x, y;                  // S(yaw, f_x), S(yaw, f_y)
-  double x_dlean_x, x_dlean_y;  // ∂S(yaw, f_x)/∂φ_x, ∂/∂φ_y
-  double y_dlean_y;             // ∂S(yaw, f_y)/∂φ_y (it does not depend on φ_x)
-};
-
-YawReaction yawReaction(const Model& model, const Eigen::Ref<const VectorX>& q) {
-  const double r = model.ball_radius;
-  const double sx = std::sin(q[kLeanX]), cx = std::cos(q[kLeanX]);
-  const double sy = std::sin(q[kLeanY]), cy = std::cos(q[kLeanY]);
-  return {r * sx * cy, r * sy, r * cx * cy, -r * sx * sy, r * cy};
-}
 
 }  // namespace
 
@@ -51,7 +35,7 @@ void ActuatorLimitConstraint::calc(const TermContext& c, int k, double* g) const
 template <class Add>
 void ActuatorLimitConstraint::forEachWeight(const Eigen::Ref<const VectorX>& q, const double* lambda, Add add) const {
   for (int i = 0; i < rows(); ++i) add(Model::coordinateOf(i), lambda[i]);
-  const YawReaction s = yawReaction(model_, q);
+  const DriveYawReaction s = driveYawReaction(model_, q);
   add(kBallX, -lambda[kYawInput] * s.x);
   add(kBallY, -lambda[kYawInput] * s.y);
 }
@@ -60,7 +44,7 @@ void ActuatorLimitConstraint::calcDiff(const TermContext& c, int k, EntrySink em
   const InverseDynamicsDerivatives& d = c.eval.knot(k).inverse_dynamics;
   const int nq = c.layout.nq(), q = c.layout.q(k), qd = c.layout.qd(k), qdd = c.layout.qdd(k);
   const Eigen::Map<const VectorX> at(c.x + q, nq);
-  const YawReaction s = yawReaction(model_, at);
+  const DriveYawReaction s = driveYawReaction(model_, at);
   for (int i = 0; i < rows(); ++i) {
     const int row = Model::coordinateOf(i);
     // u_yaw = τ_yaw − S(yaw, f_x) τ_x − S(yaw, f_y) τ_y; every other input is its coordinate's τ.
@@ -88,7 +72,7 @@ void ActuatorLimitConstraint::addKinematicGradient(const KnotKinematics& kk, con
       grad[2 * nq + j] += w * d.dqdd(row, j);
     }
   });
-  const YawReaction s = yawReaction(model_, d.q);
+  const DriveYawReaction s = driveYawReaction(model_, d.q);
   grad[kLeanX] -= lambda[kYawInput] * s.x_dlean_x * d.tau[kBallX];
   grad[kLeanY] -= lambda[kYawInput] * (s.x_dlean_y * d.tau[kBallX] + s.y_dlean_y * d.tau[kBallY]);
 }
@@ -103,7 +87,7 @@ void ActuatorLimitConstraint::addHessian(const TermContext& c, int k, const doub
   // weights on τ as constant; the yaw row's weights on the ball rows turn with the lean, which adds
   // E_ij = Σ_c ∂_j w_c M_ci to its (q̈, q) block and must not reach (q̇, q̇): subtract E + Eᵀ there.
   const InverseDynamicsDerivatives& d = c.eval.knot(k).inverse_dynamics;
-  const YawReaction s = yawReaction(model_, d.q);
+  const DriveYawReaction s = driveYawReaction(model_, d.q);
   const double l = lambda[kYawInput];
   const int qd = c.layout.qd(k);
   for (int i = 0; i < model_.nq(); ++i) {
