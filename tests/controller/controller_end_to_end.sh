@@ -37,7 +37,7 @@ base { x: 0.3 y: 0.5 weight_x: 100 weight_y: 100 }
 balance { momentum_rate_linear { x: 0.01 y: 0.01 z: 0.01 } momentum_rate_angular { x: 0.1 y: 0.1 z: 0.1 } com_over_contact: 0.001 }
 joint_acceleration_weight: 1
 friction_coefficient: 0.8
-terminal_weight: 100
+terminal_weight: 10
 TASK
 submit "$work/from_robot.pbtxt" "$work/second.out"
 check "planned from the robot's state" "$work/second.out" "^from_robot: OK"

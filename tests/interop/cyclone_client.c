@@ -48,7 +48,7 @@ static void fill_request(momentum_msgs_msg_dds__PlanRequest_* r) {
   t->joint_acceleration_weight._buffer = &qdd_weight;
   t->joint_acceleration_weight._length = t->joint_acceleration_weight._maximum = 1;
   t->friction_coefficient = 0.8;
-  t->terminal_weight = 100.0;
+  t->terminal_weight = 10.0;
 }
 
 int main(int argc, char** argv) {

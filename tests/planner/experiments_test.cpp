@@ -127,6 +127,42 @@ TEST_F(Experiments, BaseGoalReachesTheGoalByLeaning) {
             << " rad\n";
 }
 
+TEST_F(Experiments, ARefinedGridPlansTheSameMotion) {
+  // The running cost is an integral over time (nlp/cost_sum.hpp): halving dt over the same horizon
+  // refines the motion instead of doubling the running cost's weight against the terminal one. With
+  // the cost a sum over knots, reach_double's hands ended 0.52 cm from their goals at dt 0.1 and
+  // 0.78 cm at dt 0.05; as an integral 0.52 and 0.56 cm. The quadrature does not depend on the
+  // actuator limits, which are left off here for speed (the README has the figures with them).
+  task::Task coarse = loadTask("reach_double");
+  coarse.set_actuator_limits(task::Task::IGNORE_LIMITS);
+  task::Task fine = coarse;
+  fine.set_intervals(2 * coarse.intervals());
+  fine.set_dt(coarse.dt() / 2.0);
+  const plan::Plan a = planner.plan(coarse);
+  Planner fine_planner(test::ballbot());
+  const plan::Plan b = fine_planner.plan(fine);
+  ASSERT_EQ(a.statistics().status(), plan::OK) << a.statistics().message();
+  ASSERT_EQ(b.statistics().status(), plan::OK) << b.statistics().message();
+  ASSERT_EQ(b.knots_size(), 2 * a.knots_size() - 1);
+  for (int e = 0; e < 2; ++e) {
+    const auto &ea = a.goal_errors().end_effectors(e), &eb = b.goal_errors().end_effectors(e);
+    EXPECT_LE(eb.position_error(), 0.01) << eb.name();
+    EXPECT_NEAR(eb.position_error(), ea.position_error(), 0.001) << eb.name();
+  }
+  // The same motion: the hands' paths at the coarse plan's knots agree within 1 cm.
+  double worst = 0.0;
+  for (int k = 0; k < a.knots_size(); ++k) {
+    for (int e = 0; e < 2; ++e) {
+      const auto &pa = a.knots(k).end_effectors(e).position(), &pb = b.knots(2 * k).end_effectors(e).position();
+      worst = std::max(worst, (toVector(pa) - toVector(pb)).norm());
+    }
+  }
+  EXPECT_LE(worst, 0.01);
+  std::cout << "reach_double at dt 0.1 and 0.05: goal errors " << a.goal_errors().end_effectors(1).position_error()
+            << " / " << b.goal_errors().end_effectors(1).position_error() << " m, paths apart by at most " << worst
+            << " m\n";
+}
+
 // A warm re-plan ends at an optimum at least as good as a cold solve's of the same task, not at a
 // worse local one its start led it to.
 void expectNoWorseThanCold(task::Task task, const plan::Plan& warm) {
@@ -154,8 +190,8 @@ void checkWarmReplan(Planner& planner, const std::string& name, int max_iteratio
   if (task.end_effectors_size() == 0) {
     EXPECT_LE(warm.goal_errors().base_position_error(), 0.01);
   }
-  // Regression bounds (iteration counts do not vary from run to run; measured 9 / 9 / 6 with the
-  // actuator limits, 4 / 4 / 3 without them).
+  // Regression bounds (iteration counts do not vary from run to run; measured 9 / 9 / 9 with the
+  // actuator limits and the costs as integrals, 9 / 9 / 6 when they were sums over the knots).
   EXPECT_LE(warm.statistics().iterations(), max_iterations);
   expectNoWorseThanCold(task, warm);
 }
@@ -163,12 +199,12 @@ void checkWarmReplan(Planner& planner, const std::string& name, int max_iteratio
 TEST_F(Experiments, WarmReplansAfterMovingTheGoal) {
   checkWarmReplan(planner, "reach_single", 10);
   checkWarmReplan(planner, "reach_double", 10);
-  checkWarmReplan(planner, "base_goal", 7);
+  checkWarmReplan(planner, "base_goal", 10);
 }
 
 TEST_F(Experiments, WarmReplansAlongThePlan) {
   // Re-planned from the plan's own state 0.1 s in, same goals: what a robot re-planning online does.
-  for (const auto& [name, max_iterations] : {std::pair{"reach_single", 8}, {"reach_double", 13}, {"base_goal", 9}}) {
+  for (const auto& [name, max_iterations] : {std::pair{"reach_single", 8}, {"reach_double", 13}, {"base_goal", 11}}) {
     SCOPED_TRACE(name);
     task::Task task = loadTask(name);
     const plan::Plan first = planner.plan(task);
@@ -181,7 +217,8 @@ TEST_F(Experiments, WarmReplansAlongThePlan) {
     expectBalancedAndFeasible(next);
     EXPECT_TRUE(next.statistics().warm_started());
     for (int j = 0; j < next.knots(0).q_size(); ++j) EXPECT_DOUBLE_EQ(next.knots(0).q(j), first.knots(1).q(j));
-    // Regression bounds: measured 7 / 12 / 8 with the actuator limits (4 / 4 / 4 without).
+    // Regression bounds: measured 7 / 12 / 10 with the actuator limits (7 / 12 / 8 when the costs
+    // were sums over the knots).
     EXPECT_LE(next.statistics().iterations(), max_iterations);
     expectNoWorseThanCold(task, next);
   }

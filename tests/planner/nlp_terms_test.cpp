@@ -225,10 +225,10 @@ TEST(NlpTerms, AHessianEntryOutsideTheSparsityIsRefusedAndWritesNoOtherSlot) {
   ASSERT_LT(hessian.slot(f.layout.force(0), f.layout.qdd(0)), 0) << "the test needs an entry outside the sparsity";
 
   CostSum inside(f.layout), outside(f.layout);
-  inside.setTerms(makeCostTerms(model, f.layout, everyTerm(model)), 1.0);
+  inside.setTerms(makeCostTerms(model, f.layout, everyTerm(model)), 0.1, 1.0);
   CostTerms terms = makeCostTerms(model, f.layout, everyTerm(model));
   terms.push_back(std::make_unique<OutsideThePatternCost>(f.layout));
-  outside.setTerms(std::move(terms), 1.0);
+  outside.setTerms(std::move(terms), 0.1, 1.0);
 
   std::vector<double> expected(static_cast<size_t>(hessian.nonZeros())), got(expected.size());
   hessian.setCost(inside, false);

@@ -2,8 +2,9 @@
 
 namespace momentum {
 
-void CostSum::setTerms(CostTerms terms, double terminal_weight) {
+void CostSum::setTerms(CostTerms terms, double dt, double terminal_weight) {
   terms_ = std::move(terms);
+  dt_ = dt;
   terminal_weight_ = terminal_weight;
 }
 

@@ -36,7 +36,7 @@ LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& l
   // Every cost term's Gauss-Newton entries, and the constraint terms' own curvature, collected
   // from the terms at knot 0 (the same entries at every knot).
   CostSum every(layout);
-  every.setTerms(makeEveryCostTerm(model, layout), 1.0);
+  every.setTerms(makeEveryCostTerm(model, layout), 1.0, 1.0);
   CostSum::Data data = every.createData();
   const std::vector<double> x(static_cast<size_t>(layout.size()), 0.0);
   const std::vector<double> lambda(static_cast<size_t>(constraints.rows().knotRows()), 1.0);

@@ -1,7 +1,9 @@
 #pragma once
-// The cost of the whole trajectory: the sum of its terms over the knots, the goal terms counted
-// terminal_weight times at the last knot. Evaluates values, gradients and Gauss-Newton Hessian
-// blocks on a caller's CostSum::Data (one per thread).
+// The cost of the whole trajectory: the running terms integrated over time (weight dt at every
+// knot, dt / 2 at the last), so that a finer grid refines the same motion instead of weighing it
+// more; plus the terminal cost, the goal terms at the last knot times terminal_weight (Crocoddyl's
+// integrated running model and terminal model). Evaluates values, gradients and Gauss-Newton
+// Hessian blocks on a caller's CostSum::Data (one per thread).
 #include "momentum/nlp/cost_term.hpp"
 #include "momentum/nlp/entry_sink.hpp"
 
@@ -15,7 +17,8 @@ class CostSum {
 
   explicit CostSum(const VariableLayout& layout) : layout_(layout) {}
 
-  void setTerms(CostTerms terms, double terminal_weight);
+  // dt: the interval's length (s); terminal_weight: the goal terms' multiplier at the last knot.
+  void setTerms(CostTerms terms, double dt, double terminal_weight);
   const CostTerms& terms() const { return terms_; }
   Data createData() const;
 
@@ -29,14 +32,21 @@ class CostSum {
   // scale · the gradient over q of knot k's kinematic terms at kinematics `kk`, added to grad_q.
   void addKinematicGradient(const double* x, const KnotKinematics& kk, int k, double scale, Data& data,
                             double* grad_q) const;
+  // The term's weight at knot k: its quadrature weight, and the terminal weight for a goal at the end.
+  // The trapezoid's, but the first knot weighs a whole dt: its q̈ is the plan's to choose, and with
+  // dt / 2 on it base_goal's re-plan 0.1 s along its plan took 60 iterations instead of 10 (and 83
+  // cold); the rule still converges, its sum over the knots is the horizon plus dt / 2.
   double knotWeight(const CostTerm& term, int k) const {
-    return term.goal() && k == layout_.knots() - 1 ? terminal_weight_ : 1.0;
+    const bool last = k == layout_.knots() - 1;
+    const double running = last ? 0.5 * dt_ : dt_;
+    return term.goal() && last ? running + terminal_weight_ : running;
   }
 
  private:
   const VariableLayout& layout_;
   CostTerms terms_;
-  double terminal_weight_ = 1.0;
+  double dt_ = 0.0;
+  double terminal_weight_ = 0.0;
 };
 
 }  // namespace momentum

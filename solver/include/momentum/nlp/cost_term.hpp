@@ -23,7 +23,7 @@ class CostTerm {
   CostTerm& operator=(const CostTerm&) = delete;
 
   virtual const char* name() const = 0;
-  // Goal terms count PlanningProblem::terminal_weight times at the last knot.
+  // Goal terms also make the terminal cost: PlanningProblem::terminal_weight times at the last knot.
   virtual bool goal() const { return false; }
   // The residual goes through the kinematic model (nonlinear in q): the exact Hessian differences
   // its gradient, Gauss-Newton leaves its curvature out. Otherwise it is linear in the variables

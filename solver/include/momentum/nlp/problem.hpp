@@ -33,7 +33,7 @@ enum class Discretization { kCubic, kBackwardEuler };
 // validation (planner/task_validation.hpp, applyTaskDefaults) and the tools read these.
 struct TaskDefaults {
   static constexpr double friction_coefficient = 0.8;
-  static constexpr double terminal_weight = 1.0;  // the paper's cost: the last knot counts once
+  static constexpr double terminal_weight = 0.0;  // s; no terminal cost: the paper's, integrated
   static constexpr double joint_acceleration_weight = 1.0;
   static constexpr double time_budget = 10.0;  // CPU seconds
   static constexpr int max_iterations = 3000;
@@ -61,7 +61,7 @@ struct PlanningProblem {
   double com_weight = 0.0;
   VectorX joint_acceleration_weight;  // nq
   double friction_coefficient = TaskDefaults::friction_coefficient;
-  double terminal_weight = TaskDefaults::terminal_weight;  // multiplier of the goal terms at the last knot
+  double terminal_weight = TaskDefaults::terminal_weight;  // s: the goal terms' multiplier at the last knot
 
   HessianMode hessian = HessianMode::kExact;
   Formulation formulation;
