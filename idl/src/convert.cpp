@@ -118,21 +118,15 @@ task::Task fromWire(const wire::TaskSpec_& s) {
   fill(s.joint_acceleration_weight(), t.mutable_joint_acceleration_weight());
   t.set_friction_coefficient(s.friction_coefficient());
   t.set_terminal_weight(s.terminal_weight());
-  const int hessian = s.hessian();
-  t.mutable_solver()->set_hessian(task::SolverOptions::Hessian_IsValid(hessian)
-                                      ? static_cast<task::SolverOptions::Hessian>(hessian)
-                                      : task::SolverOptions::HESSIAN_DEFAULT);
+  // The enums go through as numbers, unknown ones too: validation (planner/task_validation.hpp)
+  // rejects them by name, as it does a task file's, instead of a silent default here.
+  t.mutable_solver()->set_hessian(static_cast<task::SolverOptions::Hessian>(s.hessian()));
   t.mutable_solver()->set_time_budget(s.time_budget());
   t.mutable_solver()->set_max_iterations(s.max_iterations());
   t.mutable_solver()->set_tolerance(s.tolerance());
   t.mutable_solver()->set_warm_start(s.warm_start());
-  const int limits = s.actuator_limits();
-  t.set_actuator_limits(task::Task::ActuatorLimits_IsValid(limits) ? static_cast<task::Task::ActuatorLimits>(limits)
-                                                                   : task::Task::ACTUATOR_LIMITS_DEFAULT);
-  const int discretization = s.discretization();
-  t.mutable_solver()->set_discretization(task::SolverOptions::Discretization_IsValid(discretization)
-                                             ? static_cast<task::SolverOptions::Discretization>(discretization)
-                                             : task::SolverOptions::DISCRETIZATION_DEFAULT);
+  t.set_actuator_limits(static_cast<task::Task::ActuatorLimits>(s.actuator_limits()));
+  t.mutable_solver()->set_discretization(static_cast<task::SolverOptions::Discretization>(s.discretization()));
   return t;
 }
 

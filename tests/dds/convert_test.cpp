@@ -57,6 +57,21 @@ TEST(TaskOverTheWire, EveryFieldRoundTrips) {
   EXPECT_EQ(differences(task, back), "");
 }
 
+// An enum number the schema does not know arrives as that number, for validation to refuse by name
+// (task_validation_test), not as a silent default.
+TEST(TaskOverTheWire, UnknownEnumNumbersArriveAsThemselves) {
+  task::Task task;
+  test::fillEveryField(&task);
+  auto spec = transport::toWire(task);
+  spec.hessian(200);
+  spec.discretization(7);
+  spec.actuator_limits(255);
+  const task::Task back = transport::fromWire(spec);
+  EXPECT_EQ(static_cast<int>(back.solver().hessian()), 200);
+  EXPECT_EQ(static_cast<int>(back.solver().discretization()), 7);
+  EXPECT_EQ(static_cast<int>(back.actuator_limits()), 255);
+}
+
 // Every field of a plan crosses the wire but those that do not travel on purpose (named here).
 TEST(PlanOverTheWire, EveryFieldRoundTrips) {
   const std::set<std::string> not_on_the_wire = {

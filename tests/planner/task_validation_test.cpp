@@ -121,6 +121,16 @@ TEST(TaskValidation, WeightsAndInitialState) {
   task = reachSingle();
   task.set_terminal_weight(-5.0);
   expectInvalid(task, "terminal_weight must be in [0, 1e8]");
+  // Enum numbers the schema does not know (a binary task, the wire's uint8): refused by name.
+  task = reachSingle();
+  task.mutable_solver()->set_hessian(static_cast<task::SolverOptions::Hessian>(9));
+  expectInvalid(task, "solver.hessian has no value 9");
+  task = reachSingle();
+  task.mutable_solver()->set_discretization(static_cast<task::SolverOptions::Discretization>(200));
+  expectInvalid(task, "solver.discretization has no value 200");
+  task = reachSingle();
+  task.set_actuator_limits(static_cast<task::Task::ActuatorLimits>(3));
+  expectInvalid(task, "actuator_limits has no value 3");
   task = reachSingle();
   auto* q = task.mutable_initial_state()->mutable_q();
   for (int i = 0; i < 19; ++i) q->Add(0.0);

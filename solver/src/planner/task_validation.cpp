@@ -156,6 +156,13 @@ PlanningProblem build(const Model& model, const task::Task& given) {
   p.terminal_weight = task.terminal_weight();
 
   const auto& s = task.solver();
+  // A binary or wire task may carry an enum number the schema does not know: name it, do not guess.
+  check(task::SolverOptions::Hessian_IsValid(s.hessian()),
+        "solver.hessian has no value " + std::to_string(s.hessian()));
+  check(task::SolverOptions::Discretization_IsValid(s.discretization()),
+        "solver.discretization has no value " + std::to_string(s.discretization()));
+  check(task::Task::ActuatorLimits_IsValid(task.actuator_limits()),
+        "actuator_limits has no value " + std::to_string(task.actuator_limits()));
   switch (s.hessian()) {
     case task::SolverOptions::LIMITED_MEMORY:
       p.hessian = HessianMode::kLimitedMemory;
