@@ -18,6 +18,7 @@ momentum_test(derivatives_test solver/derivatives_test.cpp)
 momentum_test(invariants_test solver/invariants_test.cpp)
 momentum_test(actuation_test solver/actuation_test.cpp)
 momentum_test(argument_check_test solver/argument_check_test.cpp)
+momentum_test(collision_test solver/collision_test.cpp)
 momentum_test(dart_crosscheck_test solver/dart_crosscheck_test.cpp)
 target_link_libraries(dart_crosscheck_test PRIVATE momentum_sim)
 

@@ -28,7 +28,8 @@ std::string planSummary(const plan::Plan& plan) {
   out << std::scientific << ", violation " << s.constraint_violation() << ", |h_N| " << g.final_momentum_norm()
       << ", consistency " << s.dynamic_consistency() << " N m (" << s.reference_dynamic_consistency()
       << " on the tracked reference), final max |qd| " << g.final_max_velocity() << ", max |u|/limit "
-      << plan.actuator_check().max_ratio();
+      << plan.actuator_check().max_ratio() << ", min self-collision distance "
+      << 100.0 * plan.collision_check().min_distance() << " cm (" << plan.collision_check().closest_pair() << ")";
   return out.str();
 }
 

@@ -211,6 +211,8 @@ std::string reportData(const Model& model, const std::string& urdf_xml, const pl
   j.key("max |actuator input| / limit").num(plan.actuator_check().max_ratio()).raw(",");
   j.key("final max |joint velocity| (rad/s, m/s)").num(plan.goal_errors().final_max_velocity()).raw(",");
   j.key("balance residual on the tracked reference (N m)").num(s.reference_dynamic_consistency()).raw(",");
+  j.key("min self-collision distance (m)").num(plan.collision_check().min_distance()).raw(",");
+  j.key("closest collision pair").str(plan.collision_check().closest_pair()).raw(",");
   j.key("worst input").str(plan.actuator_check().worst_input());
   j.raw("},").key("scene").raw("{").key("visuals").array(shapes, [&](const VisualShape& v) {
     j.raw("{").key("link").str(v.link).raw(",").key("type").str(v.type).raw(",").key("size");

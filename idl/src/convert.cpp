@@ -86,6 +86,7 @@ wire::TaskSpec_ toWire(const task::Task& task) {
   s.warm_start(task.solver().warm_start());
   s.discretization(static_cast<uint8_t>(task.solver().discretization()));
   s.actuator_limits(static_cast<uint8_t>(task.actuator_limits()));
+  s.self_collision(static_cast<uint8_t>(task.self_collision()));
   return s;
 }
 
@@ -126,6 +127,7 @@ task::Task fromWire(const wire::TaskSpec_& s) {
   t.mutable_solver()->set_tolerance(s.tolerance());
   t.mutable_solver()->set_warm_start(s.warm_start());
   t.set_actuator_limits(static_cast<task::Task::ActuatorLimits>(s.actuator_limits()));
+  t.set_self_collision(static_cast<task::Task::SelfCollision>(s.self_collision()));
   t.mutable_solver()->set_discretization(static_cast<task::SolverOptions::Discretization>(s.discretization()));
   return t;
 }
@@ -193,6 +195,9 @@ wire::PlanResult_ toWire(const plan::Plan& p) {
   r.actuator_check().max_ratio(p.actuator_check().max_ratio());
   r.actuator_check().worst_input(p.actuator_check().worst_input());
   r.actuator_check().worst_knot(p.actuator_check().worst_knot());
+  r.collision_check().min_distance(p.collision_check().min_distance());
+  r.collision_check().closest_pair(p.collision_check().closest_pair());
+  r.collision_check().closest_time(p.collision_check().closest_time());
   return r;
 }
 
@@ -261,6 +266,9 @@ plan::Plan fromWire(const wire::PlanResult_& r) {
   p.mutable_actuator_check()->set_max_ratio(r.actuator_check().max_ratio());
   p.mutable_actuator_check()->set_worst_input(r.actuator_check().worst_input());
   p.mutable_actuator_check()->set_worst_knot(r.actuator_check().worst_knot());
+  p.mutable_collision_check()->set_min_distance(r.collision_check().min_distance());
+  p.mutable_collision_check()->set_closest_pair(r.collision_check().closest_pair());
+  p.mutable_collision_check()->set_closest_time(r.collision_check().closest_time());
   return p;
 }
 

@@ -103,11 +103,13 @@ kill -TERM "$daemon_pid"; wait "$daemon_pid"
 start_daemon "$work/momentumd.pbtxt" "$work/b.log" --workers 1 --daemon-id e2e-b; pid_b=$daemon_pid
 start_daemon "$work/momentumd.pbtxt" "$work/c.log" --workers 1 --daemon-id e2e-c; pid_c=$daemon_pid
 for _ in $(seq 100); do "$cli" status --domain "$domain" 2>/dev/null | grep -q e2e-b && "$cli" status --domain "$domain" | grep -q e2e-c && break; done
+# Eight jobs: each client breaks a tie between equally loaded daemons at random (heartbeats come once
+# a second); with four, all four went to one daemon in a CI run (a tie broken alike four times: 1 in 8).
 clients=()
-for i in 1 2 3 4; do submit "$work/tasks/base_goal.pbtxt" "$work/two_$i.out" & clients+=($!); sleep 0.3; done
+for i in 1 2 3 4 5 6 7 8; do submit "$work/tasks/base_goal.pbtxt" "$work/two_$i.out" & clients+=($!); sleep 0.3; done
 wait "${clients[@]}"
 cat "$work"/two_*.out > "$work/two_all"
-check "two daemons: every job OK" <(grep -c "^base_goal: OK" "$work/two_all") "^4$"
+check "two daemons: every job OK" <(grep -c "^base_goal: OK" "$work/two_all") "^8$"
 check "e2e-b planned some" "$work/b.log" "status=OK"
 check "e2e-c planned some" "$work/c.log" "status=OK"
 grep -ho "job id=[^ ]* client=[^ ]* status=OK" "$work/b.log" "$work/c.log" | sort | uniq -d > "$work/twice"

@@ -33,9 +33,10 @@ void expectBalancedAndFeasible(const plan::Plan& plan) {
   EXPECT_LE(h, 1e-6);
   EXPECT_LE(hd, 1e-6);
   EXPECT_LE(plan.goal_errors().final_com_offset(), 0.01);
-  // Cold, with the NLP's own scaling (nlp/scaling.hpp): 20–31 iterations; Ipopt's gradient-based
-  // scaling took 41–46.
-  EXPECT_LE(plan.statistics().iterations(), 35);
+  // Cold, with the NLP's own scaling (nlp/scaling.hpp): 16–40 iterations (base_goal 40, its left
+  // hand held off the body by the self-collision rows; 34 without them); Ipopt's gradient-based
+  // scaling took 41–46 without the limits.
+  EXPECT_LE(plan.statistics().iterations(), 40);
   // At rest at the end for the robot, not only for the h variables: every joint stopped.
   EXPECT_LE(plan.goal_errors().final_max_velocity(), 1e-6);
   // One momentum: at every knot the plan's h and ṙ are the full model's A(q) q̇ and J_com(q) q̇
@@ -57,6 +58,10 @@ void expectBalancedAndFeasible(const plan::Plan& plan) {
   // The task files plan within the actuators' limits: every knot's inputs from the full model's
   // inverse dynamics (actuator_check, least squares on S(q) u = τ) within them.
   EXPECT_LE(plan.actuator_check().max_ratio(), 1.0 + 1e-6) << plan.actuator_check().worst_input();
+  // No self-collision: the arms keep the model's 2 cm margin at every knot, and the tracked curve
+  // between knots dips at most a few millimetres below it.
+  EXPECT_GE(plan.collision_check().min_distance(), test::ballbot().collision_margin - 0.005)
+      << plan.collision_check().closest_pair() << " at t = " << plan.collision_check().closest_time();
   // Friction cone and unilateral contact at every knot.
   for (const auto& k : plan.knots()) {
     const Vector3 f = toVector(k.contact_force());
@@ -127,6 +132,23 @@ TEST_F(Experiments, BaseGoalReachesTheGoalByLeaning) {
             << " rad\n";
 }
 
+TEST_F(Experiments, ReachBehindGoesAroundTheBody) {
+  // The right hand to a point behind the left shoulder: the straight way passes through the body.
+  task::Task task = loadTask("reach_behind");
+  const plan::Plan plan = planner.plan(task);
+  expectBalancedAndFeasible(plan);
+  EXPECT_LE(plan.goal_errors().end_effectors(0).position_error(), 0.01);
+  // Without the self-collision rows the optimum puts the hand about 20 cm inside the body.
+  task.set_self_collision(task::Task::ALLOW_COLLISION);
+  Planner unconstrained(test::ballbot());
+  const plan::Plan through = unconstrained.plan(task);
+  ASSERT_EQ(through.statistics().status(), plan::OK) << through.statistics().message();
+  EXPECT_LT(through.collision_check().min_distance(), -0.05) << through.collision_check().closest_pair();
+  std::cout << "reach_behind: min distance " << plan.collision_check().min_distance() << " m ("
+            << plan.collision_check().closest_pair() << "), without the constraints "
+            << through.collision_check().min_distance() << " m (" << through.collision_check().closest_pair() << ")\n";
+}
+
 TEST_F(Experiments, ARefinedGridPlansTheSameMotion) {
   // The running cost is an integral over time (nlp/cost_sum.hpp): halving dt over the same horizon
   // refines the motion instead of doubling the running cost's weight against the terminal one. With
@@ -190,8 +212,9 @@ void checkWarmReplan(Planner& planner, const std::string& name, int max_iteratio
   if (task.end_effectors_size() == 0) {
     EXPECT_LE(warm.goal_errors().base_position_error(), 0.01);
   }
-  // Regression bounds (iteration counts do not vary from run to run; measured 9 / 9 / 9 with the
-  // actuator limits and the costs as integrals, 9 / 9 / 6 when they were sums over the knots).
+  // Regression bounds (iteration counts do not vary from run to run; measured 9 / 9 / 11 with the
+  // actuator limits, the costs as integrals and the self-collision rows; base_goal 9 without
+  // those rows, 6 with the costs as sums over the knots).
   EXPECT_LE(warm.statistics().iterations(), max_iterations);
   expectNoWorseThanCold(task, warm);
 }
@@ -199,12 +222,12 @@ void checkWarmReplan(Planner& planner, const std::string& name, int max_iteratio
 TEST_F(Experiments, WarmReplansAfterMovingTheGoal) {
   checkWarmReplan(planner, "reach_single", 10);
   checkWarmReplan(planner, "reach_double", 10);
-  checkWarmReplan(planner, "base_goal", 10);
+  checkWarmReplan(planner, "base_goal", 12);
 }
 
 TEST_F(Experiments, WarmReplansAlongThePlan) {
   // Re-planned from the plan's own state 0.1 s in, same goals: what a robot re-planning online does.
-  for (const auto& [name, max_iterations] : {std::pair{"reach_single", 8}, {"reach_double", 13}, {"base_goal", 11}}) {
+  for (const auto& [name, max_iterations] : {std::pair{"reach_single", 8}, {"reach_double", 13}, {"base_goal", 25}}) {
     SCOPED_TRACE(name);
     task::Task task = loadTask(name);
     const plan::Plan first = planner.plan(task);
@@ -217,8 +240,8 @@ TEST_F(Experiments, WarmReplansAlongThePlan) {
     expectBalancedAndFeasible(next);
     EXPECT_TRUE(next.statistics().warm_started());
     for (int j = 0; j < next.knots(0).q_size(); ++j) EXPECT_DOUBLE_EQ(next.knots(0).q(j), first.knots(1).q(j));
-    // Regression bounds: measured 7 / 12 / 10 with the actuator limits (7 / 12 / 8 when the costs
-    // were sums over the knots).
+    // Regression bounds: measured 7 / 12 / 23 with the actuator limits and the self-collision rows
+    // (base_goal: 10 without those rows, 8 with the costs as sums over the knots).
     EXPECT_LE(next.statistics().iterations(), max_iterations);
     expectNoWorseThanCold(task, next);
   }

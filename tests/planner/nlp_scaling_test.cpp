@@ -38,10 +38,21 @@ RowSpread rowSpread(IpoptAdapter& nlp, const std::vector<double>& x, bool scaled
   nlp.eval_jac_g(n, x.data(), true, m, nnz, rows.data(), cols.data(), nullptr);
   nlp.eval_jac_g(n, x.data(), true, m, nnz, nullptr, nullptr, values.data());
   std::vector<double> row_max(static_cast<size_t>(m), 0.0);
+  // Not the self-collision rows (metres, scaled by 10 cm): their gradient goes through zero
+  // wherever their closest pair is at a stationary distance, as the two shoulders' first links are
+  // at the start (1.7e-7 m/rad), whatever the scaling.
+  std::vector<bool> skip(static_cast<size_t>(m), false);
+  const ConstraintSet& set = nlp.problem().constraints();
+  for (const auto& term : set.terms()) {
+    if (std::string(term->name()) != "self_collision") continue;
+    for (int k = 0; k < nlp.layout().knots(); ++k) {
+      for (int i = 0; i < term->rows(); ++i) skip[static_cast<size_t>(set.rows().row(term->block(), k) + i)] = true;
+    }
+  }
   for (int e = 0; e < nnz; ++e) {
     const auto i = static_cast<size_t>(rows[static_cast<size_t>(e)]),
                j = static_cast<size_t>(cols[static_cast<size_t>(e)]);
-    row_max[i] = std::max(row_max[i], std::abs(values[static_cast<size_t>(e)]) * gs[i] / xs[j]);
+    if (!skip[i]) row_max[i] = std::max(row_max[i], std::abs(values[static_cast<size_t>(e)]) * gs[i] / xs[j]);
   }
   RowSpread spread;
   for (double v : row_max) {

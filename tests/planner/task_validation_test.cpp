@@ -25,7 +25,7 @@ void expectInvalid(const task::Task& task, const std::string& fragment) {
 }
 
 TEST(TaskValidation, ThePapersTasksAreValid) {
-  for (const char* name : {"reach_single", "reach_double", "base_goal"}) {
+  for (const char* name : {"reach_single", "reach_double", "base_goal", "reach_behind"}) {
     task::Task task;
     readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
     EXPECT_TRUE(std::holds_alternative<PlanningProblem>(validateTask(test::ballbot(), task))) << name;

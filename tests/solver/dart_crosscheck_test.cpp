@@ -2,11 +2,13 @@
 // the simulated plant's skeleton (ballbot_skeleton.hpp) with the ball's spin left out: DART's tree
 // has no rolling joint, so the spin's analytic terms are added to DART's side.
 #include <gtest/gtest.h>
+#include <dart/collision/fcl/FCLCollisionDetector.hpp>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 
 #include "ballbot_skeleton.hpp"
 #include "momentum/algorithms/centroidal.hpp"
+#include "momentum/algorithms/collision.hpp"
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
 #include "support/random_state.hpp"
@@ -187,6 +189,41 @@ TEST_F(DartCrossCheck, CentroidalMomentumFromDartBodies) {
     ASSERT_LE((data_.momentum.head<3>() - linear).norm(), kTolerance * std::max(1.0, linear.norm())) << i;
     ASSERT_LE((data_.momentum.tail<3>() - angular).norm(), kTolerance * std::max(1.0, angular.norm())) << i;
   }
+}
+
+TEST_F(DartCrossCheck, SelfCollisionDistancesAgainstTheUrdfsShapes) {
+  // DART (FCL) on the URDF's own shapes, posed by DART's kinematics: our capsules contain them, so
+  // where ours are apart DART's are at least as far; for two spheres the distances agree to the
+  // facets of the meshes DART gives FCL for them (FCL's primitive cylinder gave distances of
+  // 1e-321 m here). The ball is DART's carrier without a shape here: its pairs are left out.
+  auto detector = dart::collision::FCLCollisionDetector::create();
+  dart::collision::DistanceOption option;
+  int compared = 0, spheres = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const auto s = test::randomState(model_, rng_);
+    setDartState(s);
+    forwardKinematics(model_, data_, s.q);
+    for (const CollisionPair& pair : model_.collision_pairs) {
+      const CollisionShape& a = model_.collision_shapes[static_cast<size_t>(pair.first)];
+      const CollisionShape& b = model_.collision_shapes[static_cast<size_t>(pair.second)];
+      BodyNode* na = skel_->getBodyNode(a.link);
+      BodyNode* nb = skel_->getBodyNode(b.link);
+      if (na == nullptr || nb == nullptr) continue;
+      const double ours = collisionDistance(model_, data_, pair);
+      if (ours <= 1e-3) continue;
+      auto ga = detector->createCollisionGroup(na), gb = detector->createCollisionGroup(nb);
+      dart::collision::DistanceResult result;
+      const double theirs = detector->distance(ga.get(), gb.get(), option, &result);
+      EXPECT_GE(theirs, ours - 1e-4) << a.link << " / " << b.link;
+      if (a.geometry == "sphere" && b.geometry == "sphere") {
+        EXPECT_LE(theirs - ours, 0.008) << a.link << " / " << b.link;  // measured up to 6.4 mm
+        ++spheres;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_GT(spheres, 50);
 }
 
 }  // namespace

@@ -2,11 +2,14 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
 
 #include "momentum/algorithms/centroidal.hpp"
+#include "momentum/algorithms/collision.hpp"
+#include "momentum/algorithms/kinematics.hpp"
 #include "momentum/common/text_proto.hpp"
 
 #include <Eigen/LU>
@@ -145,6 +148,41 @@ class TreeBuilder {
     f.body = kBallY;
     f.placement = id;
     model_.frames.push_back(f);
+    addCollisionShapes(ball, kBallY, id);
+  }
+
+  // The link's <collision> shapes as capsules in the body's frame (CollisionShape).
+  void addCollisionShapes(const urdf::Link& link, int body, const Eigen::Isometry3d& link_in_body) {
+    for (const auto& collision : link.collision_array) {
+      if (!collision || !collision->geometry) continue;
+      const Eigen::Isometry3d placement = link_in_body * toIsometry(collision->origin);
+      CollisionShape shape;
+      shape.link = link.name;
+      shape.body = body;
+      shape.a = shape.b = placement.translation();
+      const urdf::Geometry& g = *collision->geometry;
+      if (g.type == urdf::Geometry::SPHERE) {
+        shape.geometry = "sphere";
+        shape.radius = static_cast<const urdf::Sphere&>(g).radius;
+      } else if (g.type == urdf::Geometry::CYLINDER) {
+        const auto& c = static_cast<const urdf::Cylinder&>(g);
+        shape.geometry = "cylinder";
+        shape.radius = c.radius;
+        shape.a = placement * Vector3(0, 0, -0.5 * c.length);
+        shape.b = placement * Vector3(0, 0, 0.5 * c.length);
+      } else if (g.type == urdf::Geometry::BOX) {
+        const auto& b = static_cast<const urdf::Box&>(g);
+        shape.geometry = "box";
+        shape.radius = 0.5 * Vector3(b.dim.x, b.dim.y, b.dim.z).norm();
+      } else {
+        throw ModelError("link '" + link.name +
+                         "': mesh collision geometry is not supported for self-collision (spheres, cylinders, boxes)");
+      }
+      if (!(shape.radius >= 0.0) || !std::isfinite(shape.radius) || !shape.a.allFinite() || !shape.b.allFinite()) {
+        throw ModelError("link '" + link.name + "': collision geometry is not finite and >= 0");
+      }
+      model_.collision_shapes.push_back(shape);
+    }
   }
 
   // Index of the first end effector in the subtree of `link`, for ordering children.
@@ -163,6 +201,7 @@ class TreeBuilder {
 
   void addLinkToBody(const urdf::Link& link, int body, const Eigen::Isometry3d& link_in_body) {
     addMass(model_.bodies[static_cast<size_t>(body)], linkMass(link, link_in_body));
+    addCollisionShapes(link, body, link_in_body);
     Frame f;
     f.name = link.name;
     f.body = body;
@@ -240,6 +279,52 @@ void balanceLean(const Model& model, VectorX& q) {
   }
   if (!(q.segment<2>(kLeanX).cwiseAbs().maxCoeff() < model.limits.q_upper[kLeanX])) {
     throw ModelError("model config: the neutral pose cannot be balanced within the lean limits");
+  }
+}
+
+// Which arm moves each collision shape, and the pairs the planner keeps apart (Model's comment).
+void selectCollisionPairs(Model& model) {
+  for (auto& shape : model.collision_shapes) {
+    int k = shape.body;
+    if (k <= model.body_index) continue;
+    while (model.joints[static_cast<size_t>(k)].parent != model.body_index)
+      k = model.joints[static_cast<size_t>(k)].parent;
+    shape.chain = k;
+  }
+  // Poses across the joints' ranges (a fixed sequence, so that a model loads the same every time):
+  // a pair whose distance none of them changes cannot come closer (a shoulder's link turning
+  // about its own centre, against the body) and is left out.
+  std::vector<VectorX> poses;
+  for (int s = 1; s <= 8; ++s) {
+    VectorX q = model.neutral_pose;
+    for (int k = kBaseDofs; k < model.nq(); ++k) {
+      const double lo = model.limits.q_lower[k], hi = model.limits.q_upper[k];
+      const double u = std::fmod(0.618034 * (s * model.nq() + k), 1.0);  // golden-ratio sequence in [0, 1)
+      q[k] = std::isfinite(lo) && std::isfinite(hi) ? lo + u * (hi - lo) : q[k] + 2.0 * (u - 0.5);
+    }
+    poses.push_back(q);
+  }
+  Data data(model), other(model);
+  forwardKinematics(model, data, model.neutral_pose);
+  const int n = static_cast<int>(model.collision_shapes.size());
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const int ci = model.collision_shapes[static_cast<size_t>(i)].chain;
+      const int cj = model.collision_shapes[static_cast<size_t>(j)].chain;
+      if (ci == cj) continue;  // two parts of the base, or of one arm
+      const int bi = model.collision_shapes[static_cast<size_t>(i)].body;
+      const int bj = model.collision_shapes[static_cast<size_t>(j)].body;
+      const auto parent = [&](int b) { return model.joints[static_cast<size_t>(b)].parent; };
+      if (parent(bi) == bj || parent(bj) == bi) continue;          // adjacent links, joined at their joint
+      const CollisionPair pair{ci >= 0 ? i : j, ci >= 0 ? j : i};  // the arm's shape first
+      const double at_rest = collisionDistance(model, data, pair);
+      if (at_rest < model.collision_margin) continue;
+      const bool moves = std::any_of(poses.begin(), poses.end(), [&](const VectorX& q) {
+        forwardKinematics(model, other, q);
+        return std::abs(collisionDistance(model, other, pair) - at_rest) > 1e-9;
+      });
+      if (moves) model.collision_pairs.push_back(pair);
+    }
   }
 }
 
@@ -327,6 +412,9 @@ Model buildModel(const config::ModelConfig& config, const std::string& urdf_xml)
     model.neutral_pose[k] = jv.value();
   }
   balanceLean(model, model.neutral_pose);
+  model.collision_margin = config.collision_margin() == 0.0 ? 0.02 : config.collision_margin();
+  positive(model.collision_margin, "collision_margin");
+  selectCollisionPairs(model);
   return model;
 }
 

@@ -11,6 +11,7 @@
 #include "momentum/nlp/constraints/linear_momentum.hpp"
 #include "momentum/nlp/constraints/momentum.hpp"
 #include "momentum/nlp/constraints/momentum_rate.hpp"
+#include "momentum/nlp/constraints/self_collision.hpp"
 
 namespace momentum {
 namespace {
@@ -60,6 +61,9 @@ ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& la
   terms.push_back(std::make_unique<ComPositionConstraint>());  // (17)
   terms.push_back(std::make_unique<FrictionConeConstraint>());
   if (formulation.actuator_limits) terms.push_back(std::make_unique<ActuatorLimitConstraint>(model));
+  if (formulation.self_collision && !model.collision_pairs.empty()) {
+    terms.push_back(std::make_unique<SelfCollisionConstraint>(model));
+  }
   if (cubic) {
     addCubicSteps(layout, terms);
   } else {

@@ -3,6 +3,7 @@
 #include <Eigen/QR>
 
 #include "momentum/algorithms/centroidal.hpp"
+#include "momentum/algorithms/collision.hpp"
 #include "momentum/algorithms/cubic_hermite.hpp"
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
@@ -16,6 +17,38 @@ Eigen::Map<const VectorX> segment(const double* x, int start, int n) { return {x
 double orientationError(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) { return a.angularDistance(b); }
 
 }  // namespace
+
+void fillCollisionCheck(const Model& model, const VariableLayout& layout, const double* x, double dt,
+                        plan::CollisionCheck* out) {
+  out->Clear();
+  if (model.collision_pairs.empty()) return;
+  Data data(model);
+  const int nq = model.nq();
+  VectorX q(nq), qd(nq);
+  ClosestPair closest;
+  double when = 0.0;
+  auto at = [&](double t) {
+    forwardKinematics(model, data, q);
+    const ClosestPair c = closestCollisionPair(model, data);
+    if (c.distance < closest.distance) {
+      closest = c;
+      when = t;
+    }
+  };
+  for (int k = 0; k < layout.knots(); ++k) {
+    q = segment(x, layout.q(k), nq);
+    at(k * dt);
+    if (k + 1 == layout.knots()) break;
+    cubicHermite(0.5, dt, segment(x, layout.q(k), nq), segment(x, layout.qd(k), nq), segment(x, layout.q(k + 1), nq),
+                 segment(x, layout.qd(k + 1), nq), q, qd);
+    at((k + 0.5) * dt);
+  }
+  const CollisionPair& pair = model.collision_pairs[static_cast<size_t>(closest.pair)];
+  out->set_min_distance(closest.distance);
+  out->set_closest_pair(model.collision_shapes[static_cast<size_t>(pair.first)].link + " / " +
+                        model.collision_shapes[static_cast<size_t>(pair.second)].link);
+  out->set_closest_time(when);
+}
 
 double dynamicConsistency(const Model& model, const VariableLayout& layout, const double* x, double dt) {
   Data data(model);
@@ -149,6 +182,7 @@ void fillPlan(const Model& model, const PlanningProblem& problem, const Variable
   errors->set_final_momentum_rate_norm(((data.momentum - h_before) / problem.dt).norm());
   errors->set_ball_travel((ball_end - ball_start).norm());
   errors->set_final_max_velocity(segment(x, layout.qd(last), nq).cwiseAbs().maxCoeff());
+  fillCollisionCheck(model, layout, x, problem.dt, out->mutable_collision_check());
   out->mutable_statistics()->set_dynamic_consistency(dynamicConsistency(model, layout, x, problem.dt));
   out->mutable_statistics()->set_reference_dynamic_consistency(
       referenceDynamicConsistency(model, layout, x, problem.dt));

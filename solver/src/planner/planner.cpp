@@ -104,6 +104,10 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
   options->SetIntegerValue("min_refinement_steps", 0);
   options->SetNumericValue("residual_ratio_max", 1e-8);
   options->SetNumericValue("constr_viol_tol", 1e-9);
+  // The plan is the iterate whose constraints Ipopt checked. By default Ipopt then moves variables
+  // that sit within its 1e-8 bound relaxation back onto their bounds, after the last evaluation:
+  // with a joint at its limit (reach_behind) that left h and A(q) q̇ 2.4e-8 apart at two knots.
+  options->SetStringValue("honor_original_bounds", "no");
   options->SetNumericValue("acceptable_tol", 1e-4);
   options->SetNumericValue("acceptable_constr_viol_tol", 1e-6);
   options->SetNumericValue("max_cpu_time", 1e9);  // the budget is the NLP's own (setCpuBudget)

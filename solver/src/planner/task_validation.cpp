@@ -163,6 +163,8 @@ PlanningProblem build(const Model& model, const task::Task& given) {
         "solver.discretization has no value " + std::to_string(s.discretization()));
   check(task::Task::ActuatorLimits_IsValid(task.actuator_limits()),
         "actuator_limits has no value " + std::to_string(task.actuator_limits()));
+  check(task::Task::SelfCollision_IsValid(task.self_collision()),
+        "self_collision has no value " + std::to_string(task.self_collision()));
   switch (s.hessian()) {
     case task::SolverOptions::LIMITED_MEMORY:
       p.hessian = HessianMode::kLimitedMemory;
@@ -189,6 +191,9 @@ PlanningProblem build(const Model& model, const task::Task& given) {
   p.formulation.actuator_limits = task.actuator_limits() == task::Task::ACTUATOR_LIMITS_DEFAULT
                                       ? TaskDefaults::actuator_limits
                                       : task.actuator_limits() == task::Task::WITHIN_LIMITS;
+  p.formulation.self_collision = task.self_collision() == task::Task::SELF_COLLISION_DEFAULT
+                                     ? TaskDefaults::self_collision
+                                     : task.self_collision() == task::Task::AVOID_COLLISION;
   return p;
 }
 

@@ -39,6 +39,23 @@ struct EndEffector {
   int frame = 0;
 };
 
+// A collision shape of the URDF's <collision>, as the planner approximates it: a capsule, the points
+// within `radius` of the segment [a, b] in its body's frame (a sphere when a == b). A cylinder becomes
+// the capsule around its whole axis (which contains it), a box its circumscribed sphere.
+struct CollisionShape {
+  std::string link;      // URDF link
+  std::string geometry;  // the URDF's: "sphere", "cylinder" or "box"
+  int body = 0;
+  Vector3 a = Vector3::Zero(), b = Vector3::Zero();
+  double radius = 0.0;
+  int chain = -1;  // the first joint off the body of the arm that moves it; -1: the body or the ball
+};
+
+// Two shapes (indices into Model::collision_shapes) kept apart by the self-collision margin.
+struct CollisionPair {
+  int first = 0, second = 0;
+};
+
 struct Limits {
   VectorX q_lower, q_upper;  // rad or m
   VectorX qd_max;            // symmetric, rad/s or m/s
@@ -71,6 +88,15 @@ struct Model {
   double total_mass = 0.0;
   int body_index = kYaw;  // the body whose pose the Euler angles describe
   VectorX neutral_pose;   // upright at rest, arms in a comfortable pose
+
+  // Self-collision: every arm shape against the body's, the ball's and the other arms' shapes, but
+  // for adjacent links and the pairs closer than the margin in the neutral pose (touching by
+  // construction: a shoulder and the body it is mounted on), as MoveIt's setup assistant disables
+  // "adjacent" and "default" collisions. Pairs of the same two chains (an arm and the base, or two
+  // arms) form a group, in order.
+  std::vector<CollisionShape> collision_shapes;
+  std::vector<CollisionPair> collision_pairs;
+  double collision_margin = 0.0;  // m, between the surfaces of each pair
 
   int nq() const { return static_cast<int>(joints.size()); }
   int nu() const { return nq() - 2; }  // the two lean angles are unactuated

@@ -39,6 +39,7 @@ struct TaskDefaults {
   static constexpr int max_iterations = 3000;
   static constexpr double tolerance = 1e-6;  // Ipopt's tol
   static constexpr bool actuator_limits = true;
+  static constexpr bool self_collision = true;
 };
 
 // What fixes the NLP's structure (its terms and rows): a planner builds a new NLP when it changes.
@@ -46,6 +47,8 @@ struct Formulation {
   Discretization discretization = Discretization::kCubic;
   // Every knot's actuator inputs (full inverse dynamics) within their limits.
   bool actuator_limits = TaskDefaults::actuator_limits;
+  // Every knot's arm collision shapes apart from the body, the ball and the other arm.
+  bool self_collision = TaskDefaults::self_collision;
   bool operator==(const Formulation&) const = default;
 };
 

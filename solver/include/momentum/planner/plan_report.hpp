@@ -21,4 +21,9 @@ double dynamicConsistency(const Model& model, const VariableLayout& layout, cons
 // (N m).
 double referenceDynamicConsistency(const Model& model, const VariableLayout& layout, const double* x, double dt);
 
+// The smallest distance between the model's checked collision shapes (Model::collision_pairs) on
+// the same tracked trajectory, at every knot and interval midpoint: which pair and when.
+void fillCollisionCheck(const Model& model, const VariableLayout& layout, const double* x, double dt,
+                        plan::CollisionCheck* out);
+
 }  // namespace momentum
