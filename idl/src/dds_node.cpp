@@ -25,32 +25,38 @@ namespace {
 
 struct ChannelSpec {
   const char* topic;
-  bool transient_local;
+  // Durability. A transient-local writer keeps its last writer_depth samples for readers that join
+  // later, and serves volatile readers too; a transient-local reader asks for them.
+  bool writer_transient_local, reader_transient_local;
   int writer_depth, reader_depth;
 };
 
 ChannelSpec spec(Channel channel) {
   switch (channel) {
     case Channel::kRequest:
-      return {"rt/momentum/plan_request", false, 256, 256};
+      return {"rt/momentum/plan_request", false, false, 256, 256};
     case Channel::kResult:
       // The writer keeps its last 32 results for re-delivery (each tens of kB): one lost past
       // that is asked again by the client and answered from the daemon's result cache.
-      return {"rt/momentum/plan_result", false, 32, 256};
+      return {"rt/momentum/plan_result", false, false, 32, 256};
     case Channel::kStatus:
-      return {"rt/momentum/planner_status", true, 1, 16};
+      return {"rt/momentum/planner_status", true, true, 1, 16};
     case Channel::kCancel:
-      return {"rt/momentum/cancel", false, 64, 64};
+      return {"rt/momentum/cancel", false, false, 64, 64};
     case Channel::kProgress:
-      return {"rt/momentum/progress", false, 16, 64};
+      return {"rt/momentum/progress", false, false, 16, 64};
     case Channel::kJointTrajectory:
-      return {"rt/momentum/joint_trajectory", false, 16, 16};
+      // The last plan and the last joint state wait for late joiners (RViz, rosbag2, a
+      // @foxglove/ros2 node, whose readers ask transient-local and match no volatile writer);
+      // our own readers stay volatile: a controller that starts must not execute a plan made
+      // before it.
+      return {"rt/momentum/joint_trajectory", true, false, 1, 16};
     case Channel::kJointStates:
-      return {"rt/joint_states", false, 1, 1};
+      return {"rt/joint_states", true, false, 1, 1};
     case Channel::kTrackingReport:
-      return {"rt/momentum/tracking_report", false, 16, 16};
+      return {"rt/momentum/tracking_report", false, false, 16, 16};
     case Channel::kTrackingSummary:
-      return {"rt/momentum/tracking_summary", false, 16, 16};
+      return {"rt/momentum/tracking_summary", false, false, 16, 16};
   }
   throw TransportError("unknown channel");
 }
@@ -102,9 +108,9 @@ TopicDataType* newType(Channel channel, std::atomic<uint64_t>* dropped) {
 }
 
 template <class Qos>
-void configure(Qos& q, const ChannelSpec& s, int depth) {
+void configure(Qos& q, bool transient_local, int depth) {
   q.reliability().kind = RELIABLE_RELIABILITY_QOS;
-  q.durability().kind = s.transient_local ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
+  q.durability().kind = transient_local ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
   q.history().kind = KEEP_LAST_HISTORY_QOS;
   q.history().depth = depth;
 }
@@ -295,7 +301,7 @@ Topic* DdsNode::topic(Channel channel) {
 DataWriter* DdsNode::writer(Channel channel) {
   const ChannelSpec s = spec(channel);
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
-  configure(qos, s, s.writer_depth);
+  configure(qos, s.writer_transient_local, s.writer_depth);
   DataWriter* w = publisher_->create_datawriter(topic(channel), qos);
   if (w == nullptr) {
     throw TransportError(std::string("cannot create a DDS writer on ") + s.topic +
@@ -307,7 +313,7 @@ DataWriter* DdsNode::writer(Channel channel) {
 DataReader* DdsNode::reader(Channel channel, DataReaderListener* listener) {
   const ChannelSpec s = spec(channel);
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
-  configure(qos, s, s.reader_depth);
+  configure(qos, s.reader_transient_local, s.reader_depth);
   DataReader* r = subscriber_->create_datareader(topic(channel), qos, listener);
   if (r == nullptr) {
     throw TransportError(std::string("cannot create a DDS reader on ") + s.topic +

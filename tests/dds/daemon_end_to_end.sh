@@ -41,6 +41,11 @@ done
 wait "$probe_pid"
 check "plan published as a ROS 2 JointTrajectory" "$work/trajectory.out" \
   "^joint_trajectory: 19 joints, 41 points, frame world, first joint ball_x, last point at 4 s 0 ns, 19 positions, 19 efforts"
+# A reader that joins after the plans were sent, transient-local as RViz's and @foxglove/ros2's:
+# it gets the last one.
+"$probe" trajectory "$domain" "$profile" 60 late > "$work/late_trajectory.out" 2>&1
+check "a late transient-local reader gets the last plan" "$work/late_trajectory.out" \
+  "^joint_trajectory: 19 joints, 41 points, frame world"
 check "progress reported while it ran" "$work/reach_double.out" "^running on e2e-a: iteration"
 check "plan file has 41 knots" <(grep -c '"qdd":' "$work/base_goal.json") "^41$"
 printf 'name: "bad"\nintervals: 1\ndt: 0.1\n' > "$work/bad.pbtxt"

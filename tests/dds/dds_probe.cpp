@@ -1,5 +1,7 @@
 // A raw DDS participant for the end-to-end tests, outside the client library:
-//   dds_probe trajectory DOMAIN PROFILE TIMEOUT_S  waits for one JointTrajectory and prints it
+//   dds_probe trajectory DOMAIN PROFILE TIMEOUT_S [late]  waits for one JointTrajectory and prints
+//                                                  it (late: as a reader that joins after it was
+//                                                  sent, transient-local like RViz's)
 //   dds_probe garbage DOMAIN PROFILE                writes random and truncated samples, and ones
 //                                                  whose lengths lie, on the request topic
 //   dds_probe oversized DOMAIN PROFILE              writes a well-formed request of 4 MB
@@ -153,13 +155,14 @@ int oversized(int domain, const std::string& profile) {
   return 0;
 }
 
-int trajectory(int domain, const std::string& profile, double timeout) {
+int trajectory(int domain, const std::string& profile, double timeout, bool late) {
   DomainParticipant* p = participant(domain, profile);
   TypeSupport type(new trajectory_msgs::msg::dds_::JointTrajectory_PubSubType());
   type.register_type(p);
   Topic* topic = p->create_topic("rt/momentum/joint_trajectory", type.get_type_name(), TOPIC_QOS_DEFAULT);
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  if (late) qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
   DataReader* reader = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)->create_datareader(topic, qos);
   std::cout << "listening\n" << std::flush;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(timeout * 1e3));
@@ -288,7 +291,9 @@ int main(int argc, char** argv) {
     return summaries(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]));
   }
   if (args.size() >= 4 && args[0] == "eavesdrop") return eavesdrop(std::stoi(args[1]), args[2], std::stod(args[3]));
-  if (args.size() >= 4 && args[0] == "trajectory") return trajectory(std::stoi(args[1]), args[2], std::stod(args[3]));
+  if (args.size() >= 4 && args[0] == "trajectory") {
+    return trajectory(std::stoi(args[1]), args[2], std::stod(args[3]), args.size() >= 5 && args[4] == "late");
+  }
   std::cerr << "usage: dds_probe garbage|oversized DOMAIN PROFILE | trajectory|eavesdrop DOMAIN PROFILE SECONDS\n";
   return 2;
 }
