@@ -43,6 +43,7 @@ void fillCollisionCheck(const Model& model, const VariableLayout& layout, const 
                  segment(x, layout.qd(k + 1), nq), q, qd);
     at((k + 0.5) * dt);
   }
+  if (closest.pair < 0) return;  // no finite distance (an iterate with NaN)
   const CollisionPair& pair = model.collision_pairs[static_cast<size_t>(closest.pair)];
   out->set_min_distance(closest.distance);
   out->set_closest_pair(model.collision_shapes[static_cast<size_t>(pair.first)].link + " / " +
