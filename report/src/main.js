@@ -45,6 +45,16 @@ const arms = section('Arm joints within their limits (0 = lower limit, 1 = upper
 for (const arm of data.arms) {
   plots.push(linePlot(arms, `${arm.name} arm`, 'fraction of range', arm.joints.map((j) => ({ name: j.name, t: data.t, values: j.fraction }))));
 }
+// Self-collision: the closest pair of collision shapes on the tracked trajectory (a plan made with
+// self_collision: ALLOW_COLLISION may pass an arm through the body).
+const closest = data.statistics['min self-collision distance (m)'];
+if (closest < 0) {
+  const warning = document.createElement('p');
+  warning.className = 'warning';
+  warning.textContent = `The collision shapes of ${data.statistics['closest collision pair']} overlap by ` +
+    `${(-100 * closest).toFixed(1)} cm: the arm passes through them.`;
+  arms.appendChild(warning);
+}
 
 // Actuator inputs against their limits (the full model's inverse dynamics): −1 and 1 are the limits.
 const actuators = section('Actuator inputs against their limits (−1, 1 = the limit)');
