@@ -58,12 +58,16 @@ void sweep(const Model& model, int runs, int threads) {
 }
 
 struct Sample {
-  std::vector<double> wall, eval, linear, iterations;
+  // rest: Ipopt's own time, per solve (the median of the differences; a difference of the medians
+  // of three runs came out negative).
+  std::vector<double> wall, eval, linear, rest, iterations;
   void add(const plan::Plan& p) {
-    wall.push_back(p.statistics().wall_time() * 1e3);
-    eval.push_back(p.statistics().function_evaluation_time() * 1e3);
-    linear.push_back(p.statistics().linear_solver_time() * 1e3);
-    iterations.push_back(p.statistics().iterations());
+    const auto& s = p.statistics();
+    wall.push_back(s.wall_time() * 1e3);
+    eval.push_back(s.function_evaluation_time() * 1e3);
+    linear.push_back(s.linear_solver_time() * 1e3);
+    rest.push_back((s.wall_time() - s.function_evaluation_time() - s.linear_solver_time()) * 1e3);
+    iterations.push_back(s.iterations());
   }
 };
 
@@ -125,7 +129,7 @@ int bench(const std::vector<std::string>& args) {
       const double wall = median(s->wall), ev = median(s->eval), kkt = median(s->linear);
       std::cout << std::left << std::setw(16) << name << std::setw(7) << label << std::right << std::setw(9) << wall
                 << std::setw(12) << median(s->iterations) << std::setw(9) << ev << std::setw(8) << kkt << std::setw(10)
-                << wall - ev - kkt << "\n";
+                << median(s->rest) << "\n";
     }
   }
   return 0;
