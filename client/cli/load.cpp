@@ -1,6 +1,6 @@
 // `momentum load [--clients K] [--jobs M] [--seed S] [--max-offset M] [--domain D] [--profile XML]
-// [--timeout S] [--ignore-limits]`: K concurrent clients, each with its own DDS participant, submit M jobs one after
-// another (the paper's experiments in turn, goals moved by a random offset); prints throughput,
+// [--timeout S] [--ignore-limits] [--allow-collision]`: K concurrent clients, each with its own DDS participant, submit
+// M jobs one after another (the paper's experiments in turn, goals moved by a random offset); prints throughput,
 // latency percentiles, counts per status and lost requests (no reply within the timeout).
 #include <atomic>
 #include <iomanip>
@@ -24,7 +24,7 @@ int load(const std::vector<std::string>& args) {
   int clients = 8, jobs = 100;
   unsigned seed = 1;
   double max_offset = 0.05;
-  bool ignore_limits = false;
+  bool ignore_limits = false, allow_collision = false;
   for (size_t i = 0; i < args.size(); ++i) {
     if (connectionOption(args, i, c)) continue;
     if (args[i] == "--clients") {
@@ -40,6 +40,8 @@ int load(const std::vector<std::string>& args) {
       if (max_offset < 0.0 || max_offset > 0.3) throw UsageError("--max-offset must be in [0, 0.3] m");
     } else if (args[i] == "--ignore-limits") {
       ignore_limits = true;  // the tasks with actuator_limits: IGNORE_LIMITS (cheaper solves)
+    } else if (args[i] == "--allow-collision") {
+      allow_collision = true;  // and self_collision: ALLOW_COLLISION
     } else {
       throw UsageError("load: unknown argument '" + args[i] + "'");
     }
@@ -48,6 +50,7 @@ int load(const std::vector<std::string>& args) {
   for (const auto& name : experimentNames()) {
     experiments.push_back(loadExperiment(name));
     if (ignore_limits) experiments.back().set_actuator_limits(task::Task::IGNORE_LIMITS);
+    if (allow_collision) experiments.back().set_self_collision(task::Task::ALLOW_COLLISION);
   }
   const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
 

@@ -25,7 +25,7 @@ constexpr const char* kUsage =
     "      send a task to a running momentumd over DDS and wait for its plan\n"
     "  status [--domain D] [--profile XML]   list the daemons and their load\n"
     "  load [--clients K] [--jobs M] [--seed S] [--max-offset M] [--domain D] [--profile XML] [--timeout S]\n"
-    "       [--ignore-limits]\n"
+    "       [--ignore-limits] [--allow-collision]\n"
     "      K concurrent clients x M jobs against the daemons: throughput, latency, statuses, lost\n"
     "  bench-daemon [--runs N] [--jobs M] [--domain D] [--profile XML]\n"
     "      the daemon's overhead over an in-process solve, and warm re-plan throughput\n"

@@ -13,7 +13,7 @@ daemon_config "$config" "$profile" "$work/momentumd.pbtxt"
 
 "$daemon_bin" --config "$work/momentumd.pbtxt" --domain "$domain" --workers 2 > "$work/daemon.log" 2>&1 &
 pid=$!; pids+=($pid)
-"$cli" load --clients 4 --jobs 4 --domain "$domain" --profile "$profile" --timeout 600 --ignore-limits > "$work/load" 2>&1
+"$cli" load --clients 4 --jobs 4 --domain "$domain" --profile "$profile" --timeout 600 --ignore-limits --allow-collision > "$work/load" 2>&1
 cat "$work/load"
 check "nothing lost" "$work/load" "^lost: 0$"
 check "every reply for its own request" "$work/load" "^mismatched: 0$"
@@ -23,7 +23,7 @@ kill -TERM $pid; wait $pid
 sed -e 's/^queue_limit: .*/queue_limit: 1/' "$work/momentumd.pbtxt" > "$work/busy.pbtxt"
 "$daemon_bin" --config "$work/busy.pbtxt" --domain "$domain" --workers 1 > "$work/busy.log" 2>&1 &
 pid=$!; pids+=($pid)
-"$cli" load --clients 4 --jobs 2 --domain "$domain" --profile "$profile" --timeout 600 --ignore-limits > "$work/busy" 2>&1
+"$cli" load --clients 4 --jobs 2 --domain "$domain" --profile "$profile" --timeout 600 --ignore-limits --allow-collision > "$work/busy" 2>&1
 cat "$work/busy"
 check "over the limit: BUSY replies" "$work/busy" "^statuses:.* BUSY=[1-9]"
 check "over the limit: still nothing lost" "$work/busy" "^lost: 0$"

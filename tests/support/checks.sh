@@ -6,8 +6,9 @@
 #   daemon_config CONFIG_DIR PROFILE OUT   the shipped momentumd.pbtxt with absolute paths and a CPU
 #                                          budget that also holds under the sanitizers
 #   transport_tasks CONFIG_DIR             $work/tasks/: the paper's task files with the actuator
-#                                          limits off, for tests of the transport and the job logic
-#                                          (not of the plans' physics): 2-3x cheaper solves under ASan
+#                                          limits and self-collision off, for tests of the transport
+#                                          and the job logic (not of the plans' physics): 2-3x cheaper
+#                                          solves under ASan
 #   finish    prints the count and exits non-zero on any failure
 work=$(mktemp -d)
 pids=()
@@ -30,7 +31,8 @@ daemon_config() {
 transport_tasks() {
   mkdir -p "$work/tasks"
   for t in reach_single reach_double base_goal; do
-    { cat "$1/tasks/$t.pbtxt"; echo "actuator_limits: IGNORE_LIMITS"; } > "$work/tasks/$t.pbtxt"
+    { cat "$1/tasks/$t.pbtxt"; echo "actuator_limits: IGNORE_LIMITS"; echo "self_collision: ALLOW_COLLISION"; } \
+      > "$work/tasks/$t.pbtxt"
   done
 }
 
