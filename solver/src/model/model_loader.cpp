@@ -294,7 +294,7 @@ void selectCollisionPairs(Model& model) {
   // Poses across the joints' ranges (a fixed sequence, so that a model loads the same every time):
   // a pair whose distance none of them changes cannot come closer (a shoulder's link turning
   // about its own centre, against the body) and is left out.
-  std::vector<VectorX> poses;
+  std::vector<Data> poses;
   for (int s = 1; s <= 8; ++s) {
     VectorX q = model.neutral_pose;
     for (int k = kBaseDofs; k < model.nq(); ++k) {
@@ -302,9 +302,9 @@ void selectCollisionPairs(Model& model) {
       const double u = std::fmod(0.618034 * (s * model.nq() + k), 1.0);  // golden-ratio sequence in [0, 1)
       q[k] = std::isfinite(lo) && std::isfinite(hi) ? lo + u * (hi - lo) : q[k] + 2.0 * (u - 0.5);
     }
-    poses.push_back(q);
+    forwardKinematics(model, poses.emplace_back(model), q);
   }
-  Data data(model), other(model);
+  Data data(model);
   forwardKinematics(model, data, model.neutral_pose);
   const int n = static_cast<int>(model.collision_shapes.size());
   for (int i = 0; i < n; ++i) {
@@ -319,9 +319,8 @@ void selectCollisionPairs(Model& model) {
       const CollisionPair pair{ci >= 0 ? i : j, ci >= 0 ? j : i};  // the arm's shape first
       const double at_rest = collisionDistance(model, data, pair);
       if (at_rest < model.collision_margin) continue;
-      const bool moves = std::any_of(poses.begin(), poses.end(), [&](const VectorX& q) {
-        forwardKinematics(model, other, q);
-        return std::abs(collisionDistance(model, other, pair) - at_rest) > 1e-9;
+      const bool moves = std::any_of(poses.begin(), poses.end(), [&](const Data& posed) {
+        return std::abs(collisionDistance(model, posed, pair) - at_rest) > 1e-9;
       });
       if (moves) model.collision_pairs.push_back(pair);
     }

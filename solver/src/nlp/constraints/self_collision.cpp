@@ -14,11 +14,13 @@ namespace momentum {
 namespace {
 
 constexpr int kMaxCoordinates = 64;  // calcDiff's gradient lives on the stack
+constexpr int kMaxPairs = 1024;      // and a group's distances
 
 }  // namespace
 
 SelfCollisionConstraint::SelfCollisionConstraint(const Model& model) : model_(model) {
   if (model.nq() > kMaxCoordinates) throw std::invalid_argument("self-collision: more than 64 coordinates");
+  if (model.collision_pairs.size() > kMaxPairs) throw std::invalid_argument("self-collision: more than 1024 pairs");
   std::map<std::pair<int, int>, size_t> group_of;
   for (size_t i = 0; i < model.collision_pairs.size(); ++i) {
     const CollisionPair& pair = model.collision_pairs[i];
@@ -40,21 +42,22 @@ SelfCollisionConstraint::SelfCollisionConstraint(const Model& model) : model_(mo
 
 template <class Add>
 double SelfCollisionConstraint::smoothMinimum(const Data& data, const Group& group, Add add) const {
+  std::array<double, kMaxPairs> distance{};
+  const size_t n = group.pairs.size();
   double closest = kInfinity;
-  for (int p : group.pairs) {
-    closest = std::min(closest, collisionDistance(model_, data, model_.collision_pairs[static_cast<size_t>(p)]));
+  for (size_t i = 0; i < n; ++i) {
+    distance[i] = collisionDistance(model_, data, model_.collision_pairs[static_cast<size_t>(group.pairs[i])]);
+    closest = std::min(closest, distance[i]);
   }
   double sum = 0.0;
-  for (int p : group.pairs) {
-    sum += std::exp(-kSharpness *
-                    (collisionDistance(model_, data, model_.collision_pairs[static_cast<size_t>(p)]) - closest));
-  }
+  for (size_t i = 0; i < n; ++i) sum += std::exp(-kSharpness * (distance[i] - closest));
   if constexpr (!std::is_same_v<Add, std::nullptr_t>) {
-    for (int p : group.pairs) {
-      const CollisionPair& pair = model_.collision_pairs[static_cast<size_t>(p)];
+    for (size_t i = 0; i < n; ++i) {
+      const double weight = std::exp(-kSharpness * (distance[i] - closest)) / sum;
+      if (weight < 1e-12) continue;  // farther than 18 cm beyond the closest: below any tolerance
+      const CollisionPair& pair = model_.collision_pairs[static_cast<size_t>(group.pairs[i])];
       CollisionWitness witness;
-      const double weight = std::exp(-kSharpness * (collisionDistance(model_, data, pair, &witness) - closest)) / sum;
-      if (weight < 1e-12) continue;  // farther than 5 cm beyond the closest: below any tolerance
+      collisionDistance(model_, data, pair, &witness);
       for (int j : group.columns) {
         if (movesPair(model_, pair, j)) add(j, weight * collisionDistanceDerivative(model_, data, pair, witness, j));
       }
