@@ -11,7 +11,8 @@ std::string planSummary(const plan::Plan& plan) {
   out.setf(std::ios::fixed);
   out.precision(3);
   out << plan.task_name() << ": " << plan::Status_Name(s.status());
-  if (s.status() == plan::INVALID_REQUEST) {
+  // No trajectory (refused, busy, handed back, timed out before a solve): the reason is all there is.
+  if (s.status() == plan::INVALID_REQUEST || plan.knots_size() == 0) {
     out << " (" << s.message() << ")";
     return out.str();
   }

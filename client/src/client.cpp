@@ -90,15 +90,30 @@ void Client::resendLoop() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (!stop_.wait_for(lock, std::chrono::milliseconds(100), [&] { return stopping_; })) {
     std::vector<wire::PlanRequest_> to_send;
+    std::vector<std::pair<std::promise<plan::Plan>, plan::Plan>> handed_back;
     const auto now = Clock::now();
-    for (auto& [id, p] : pending_) {
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      Pending& p = it->second;
       const std::string& target = p.request.target_daemon_id();
       if (!target.empty() && !alive(target, now)) {
         // Its daemon is gone (killed, or stopping): the same request id goes to another one.
         const std::string other = pickDaemon();
-        if (other.empty() || other == target) continue;
+        if (other.empty() || other == target) {
+          if (p.handed_back && now - p.handed_back_at >= options_.failover_wait) {
+            p.handed_back->mutable_statistics()->set_message(p.handed_back->statistics().message() +
+                                                             "; no other daemon took the job within " +
+                                                             std::to_string(options_.failover_wait.count()) + " ms");
+            handed_back.emplace_back(std::move(p.promise), std::move(*p.handed_back));
+            it = pending_.erase(it);
+          } else {
+            ++it;
+          }
+          continue;
+        }
         p.request.target_daemon_id(other);
+        p.handed_back.reset();
       } else if (now - p.last_heard < options_.resend_after || now - p.last_sent < options_.resend_after) {
+        ++it;
         continue;
       } else if (target.empty()) {
         p.request.target_daemon_id(pickDaemon());
@@ -106,11 +121,21 @@ void Client::resendLoop() {
       p.last_sent = now;
       ++resends_;
       to_send.push_back(p.request);
+      ++it;
     }
     lock.unlock();
     for (auto& r : to_send) request_writer_->write(&r);
+    // Last: the waiting thread may destroy this Client once a value is set (the destructor joins
+    // this thread, so the loop's next lock is still safe).
+    for (auto& [promise, answer] : handed_back) promise.set_value(std::move(answer));
     lock.lock();
   }
+}
+
+bool Client::awaitingFailover(const std::string& request_id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = pending_.find(request_id);
+  return it != pending_.end() && it->second.handed_back.has_value();
 }
 
 plan::Plan Client::wait(Submission& submission, std::chrono::milliseconds timeout) {
@@ -120,7 +145,8 @@ plan::Plan Client::wait(Submission& submission, std::chrono::milliseconds timeou
     if (submission.plan.wait_for(std::chrono::milliseconds(100)) == std::future_status::ready) {
       return submission.plan.get();
     }
-    if (daemons().empty()) {  // not even a stopping one: nobody left to answer
+    // Not even a stopping one: nobody left to answer (a handed-back job waits out failover_wait).
+    if (daemons().empty() && !awaitingFailover(submission.request_id)) {
       why = "no momentumd alive to answer";
       break;
     }
@@ -256,16 +282,23 @@ void Client::onResult(DataReader* reader) {
       if (it == pending_.end()) continue;  // answered already (a retry's second reply)
       if (r.status() == plan::SHUTTING_DOWN) {
         // A daemon that is stopping hands the job back: it goes to another daemon under the same
-        // id, as after a daemon's death (a rolling restart fails no work); with no other daemon
-        // the client is told.
+        // id, as after a daemon's death (a rolling restart fails no work). With no other daemon
+        // yet, the job waits for one (resendLoop) up to failover_wait before the answer is final.
         const auto d = daemons_.find(r.daemon_id());
         if (d != daemons_.end()) d->second.accepting = false;
         const std::string other = pickDaemon();
         if (!other.empty() && other != r.daemon_id()) {
           it->second.request.target_daemon_id(other);
           it->second.last_sent = it->second.last_heard = Clock::now();
+          it->second.handed_back.reset();
           ++resends_;
           moved = it->second.request;
+        } else {
+          plan::Plan answer = transport::fromWire(r);
+          *answer.mutable_task() = transport::fromWire(it->second.request.task());
+          it->second.handed_back = std::move(answer);
+          it->second.handed_back_at = Clock::now();
+          continue;
         }
       }
       if (!moved) promise = std::move(it->second.promise);

@@ -3,7 +3,8 @@
 # the paper's experiments end to end, bad requests answered while good ones keep succeeding,
 # concurrent clients each receiving their own plan, the ROS 2 JointTrajectory, garbage on the request
 # topic, cancel, queue overflow → BUSY, SIGTERM during a job, two daemons sharing the load, and a
-# daemon killed mid-job whose request the client moves to the other.
+# daemon killed mid-job whose request the client moves to the other, and rolling restarts (the new
+# daemon started before or after the old one stops).
 # usage: daemon_end_to_end.sh MOMENTUMD MOMENTUM CONFIG_DIR DOMAIN DDS_PROBE
 set -u
 daemon_bin=$1 cli=$2 config=$3 domain=$4 probe=$5
@@ -156,10 +157,31 @@ for _ in $(seq 100); do "$cli" status --domain "$domain" 2>/dev/null | grep -q e
 kill -TERM "$pid_d"; wait "$pid_d"
 wait "${clients[@]}"
 cat "$work"/roll_*.out > "$work/roll_all"
-check "rolling restart: every job planned" <(grep -c "^reach_double: OK" "$work/roll_all") "^5$"
+grep -c "^reach_double: OK" "$work/roll_all" > "$work/roll_ok"
+check "rolling restart: every job planned" "$work/roll_ok" "^5$" || cat "$work/roll_all"
 check "rolling restart: the stopped daemon handed jobs back" "$work/d.log" "status=SHUTTING_DOWN"
-check "rolling restart: the new daemon planned them" <(grep -c "status=OK" "$work/e.log") "^[1-5]$"
+grep -c "status=OK" "$work/e.log" > "$work/e_ok"
+check "rolling restart: the new daemon planned them" "$work/e_ok" "^[1-5]$"
 kill -TERM "$pid_e"; wait "$pid_e"
 
-if [ "$failures" -ne 0 ]; then echo "--- daemon logs"; cat "$work"/daemon.log "$work"/busy.log "$work"/b.log "$work"/c.log 2>/dev/null; fi
+# 8. A restart with no other daemon running (stop, then start): the handed-back jobs wait for the
+# new daemon (the client's failover_wait, 10 s) instead of failing.
+start_daemon "$work/momentumd.pbtxt" "$work/f.log" --workers 1 --daemon-id e2e-f; pid_f=$daemon_pid
+for _ in $(seq 100); do "$cli" status --domain "$domain" 2>/dev/null | grep -q e2e-f && break; done
+clients=()
+for i in 1 2; do submit "$work/tasks/reach_single.pbtxt" "$work/restart_$i.out" & clients+=($!); done
+for _ in $(seq 600); do
+  [ "$(cat "$work"/restart_*.out 2>/dev/null | grep -cE "^(queued|running) on e2e-f")" -ge 2 ] && break
+  sleep 0.05
+done
+kill -TERM "$pid_f"; wait "$pid_f"
+start_daemon "$work/momentumd.pbtxt" "$work/g.log" --workers 1 --daemon-id e2e-g; pid_g=$daemon_pid
+wait "${clients[@]}"
+cat "$work"/restart_*.out > "$work/restart_all"
+grep -c "^reach_single: OK" "$work/restart_all" > "$work/restart_ok"
+check "restart: the jobs wait for the new daemon" "$work/restart_ok" "^2$" || cat "$work/restart_all" "$work/f.log"
+check "restart: the new daemon planned them" "$work/g.log" "status=OK"
+kill -TERM "$pid_g"; wait "$pid_g"
+
+if [ "$failures" -ne 0 ]; then echo "--- daemon logs"; cat "$work"/daemon.log "$work"/busy.log "$work"/b.log "$work"/c.log "$work"/d.log "$work"/e.log "$work"/g.log 2>/dev/null; fi
 finish

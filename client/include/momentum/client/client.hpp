@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <string>
 #include <thread>
@@ -54,6 +55,10 @@ struct ClientOptions {
   std::chrono::milliseconds resend_after{2000};
   // A daemon not heard from for this long is taken as gone; its requests move to another.
   std::chrono::milliseconds daemon_timeout{3000};
+  // A job handed back by a stopping daemon (SHUTTING_DOWN) waits this long for another daemon to
+  // take it (the new one of a rolling restart may still be starting, or not yet heard from);
+  // then the SHUTTING_DOWN answer is final.
+  std::chrono::milliseconds failover_wait{10000};
 };
 
 class Client : public eprosima::fastdds::dds::DataReaderListener {
@@ -91,6 +96,9 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
     std::promise<plan::Plan> promise;
     ProgressCallback on_progress;
     std::chrono::steady_clock::time_point last_sent, last_heard;
+    // Set while a stopping daemon's SHUTTING_DOWN answer waits for another daemon to take the job.
+    std::optional<plan::Plan> handed_back;
+    std::chrono::steady_clock::time_point handed_back_at;
   };
 
   void onStatus(eprosima::fastdds::dds::DataReader* reader);
@@ -99,6 +107,7 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
   // The least-loaded accepting daemon ("" if none); caller holds mutex_.
   std::string pickDaemon() const;
   bool alive(const std::string& daemon_id, std::chrono::steady_clock::time_point now) const;
+  bool awaitingFailover(const std::string& request_id) const;
   void resendLoop();
 
   std::unique_ptr<transport::DdsNode> node_;  // destroyed first: no callback outlives the members
