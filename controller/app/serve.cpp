@@ -1,7 +1,8 @@
 // `momentum-controller serve`: executes the plans that momentumd publishes on
 // rt/momentum/joint_trajectory on the simulated robot, each from its receipt (header.stamp zero) or
 // from its stamp; a newer plan preempts the running one (the references blend, nothing jumps);
-// between plans the robot balances in place. Publishes rt/joint_states (sensor_msgs/JointState)
+// between plans the robot balances in place. Publishes rt/joint_states (sensor_msgs/JointState), the
+// tf tree (rt/tf; rt/tf_static once)
 // and rt/momentum/tracking_report at report_rate, and rt/momentum/tracking_summary per plan.
 #include <spdlog/spdlog.h>
 
@@ -16,10 +17,12 @@
 
 #include "commands.hpp"
 #include "dart_plant.hpp"
+#include "momentum/algorithms/kinematics.hpp"
 #include "momentum/common/args.hpp"
 #include "momentum/controller/closed_loop.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/transport/dds_node.hpp"
+#include "momentum/transport/ros_tf.hpp"
 #include "momentum_msgs.h"
 #include "sensor_msgs.h"
 #include "summary_text.hpp"
@@ -91,6 +94,12 @@ class TrajectoryInbox : public eprosima::fastdds::dds::DataReaderListener {
   unsigned long received_ = 0;
 };
 
+transport::RosStamp rosNow() {
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
+  return {static_cast<int32_t>(ns / 1000000000LL), static_cast<uint32_t>(ns % 1000000000LL)};
+}
+
 // The newest robot state and tracking figures, published from its own thread at report_rate so
 // that the control loop never allocates or blocks on DDS.
 class StatePublisher {
@@ -99,12 +108,20 @@ class StatePublisher {
       : model_(model),
         names_(model.jointNames()),
         states_(node.writer(transport::Channel::kJointStates)),
+        tf_(node.writer(transport::Channel::kTf)),
         reports_(node.writer(transport::Channel::kTrackingReport)),
         period_(1.0 / rate),
         q_(VectorX::Zero(model.nq())),
         qd_(VectorX::Zero(model.nq())),
-        u_(VectorX::Zero(model.nu())) {
+        u_(VectorX::Zero(model.nu())),
+        kinematics_(model) {
     sample_.end_effector_errors.assign(model.end_effectors.size(), 0.0);
+    // The transforms across fixed joints, once (transient-local: kept for later readers).
+    forwardKinematics(model_, kinematics_, model_.neutral_pose);
+    tf2_msgs::msg::dds_::TFMessage_ fixed;
+    transport::fillTransforms(model_, kinematics_, true, rosNow(), &fixed);
+    static_tf_ = node.writer(transport::Channel::kTfStatic);
+    static_tf_->write(&fixed);
     thread_ = std::thread([this] { loop(); });
   }
   ~StatePublisher() {
@@ -132,6 +149,7 @@ class StatePublisher {
     sensor_msgs::msg::dds_::JointState_ state;
     state.name(names_);
     state.header().frame_id("world");
+    tf2_msgs::msg::dds_::TFMessage_ transforms;
     momentum_msgs::msg::dds_::TrackingReport_ report;
     for (const auto& e : model_.end_effectors) report.end_effector_names().push_back(e.name);
     std::unique_lock<std::mutex> lock(mutex_);
@@ -143,10 +161,11 @@ class StatePublisher {
       std::vector<double> effort(names_.size(), 0.0);
       for (int i = 0; i < model_.nu(); ++i) effort[static_cast<size_t>(Model::coordinateOf(i))] = u_[i];
       state.effort(std::move(effort));
-      const auto now = std::chrono::system_clock::now().time_since_epoch();
-      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
-      state.header().stamp().sec(static_cast<int32_t>(ns / 1000000000LL));
-      state.header().stamp().nanosec(static_cast<uint32_t>(ns % 1000000000LL));
+      const transport::RosStamp stamp = rosNow();
+      state.header().stamp().sec(stamp.sec);
+      state.header().stamp().nanosec(stamp.nanosec);
+      forwardKinematics(model_, kinematics_, q_);
+      transport::fillTransforms(model_, kinematics_, false, stamp, &transforms);
       report.t(sample_.t);
       report.end_effector_errors(sample_.end_effector_errors);
       report.lean(sample_.lean);
@@ -159,6 +178,7 @@ class StatePublisher {
       const bool tracking = tracking_;
       lock.unlock();
       states_->write(&state);
+      tf_->write(&transforms);
       if (tracking) reports_->write(&report);
       lock.lock();
     }
@@ -167,12 +187,15 @@ class StatePublisher {
   const Model& model_;
   std::vector<std::string> names_;
   eprosima::fastdds::dds::DataWriter* states_;
+  eprosima::fastdds::dds::DataWriter* tf_;
+  eprosima::fastdds::dds::DataWriter* static_tf_ = nullptr;
   eprosima::fastdds::dds::DataWriter* reports_;
   double period_;
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false, fresh_ = false, tracking_ = false;
   VectorX q_, qd_, u_;
+  Data kinematics_;  // the publisher thread's, for the tf tree
   TrackingSample sample_;
   std::thread thread_;
 };

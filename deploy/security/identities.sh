@@ -34,10 +34,11 @@ grant_xml() {  # grant_xml NAME ROLE
   local name=$1 role=$2 pub=() sub=()
   case $role in
     daemon)
-      pub=(rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/joint_trajectory)
+      pub=(rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/joint_trajectory
+           rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/robot_description)
       sub=(rt/momentum/plan_request rt/momentum/cancel rt/joint_states) ;;
     controller)
-      pub=(rt/joint_states rt/momentum/tracking_report rt/momentum/tracking_summary)
+      pub=(rt/joint_states rt/tf rt/tf_static rt/momentum/tracking_report rt/momentum/tracking_summary)
       sub=(rt/momentum/joint_trajectory) ;;
     client)
       pub=(rt/momentum/plan_request rt/momentum/cancel)

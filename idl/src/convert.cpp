@@ -272,28 +272,4 @@ plan::Plan fromWire(const wire::PlanResult_& r) {
   return p;
 }
 
-trajectory_msgs::msg::dds_::JointTrajectory_ toJointTrajectory(const plan::Plan& p, const Model& model) {
-  trajectory_msgs::msg::dds_::JointTrajectory_ t;
-  t.header().frame_id("world");
-  t.joint_names({p.joint_names().begin(), p.joint_names().end()});
-  const size_t n = static_cast<size_t>(p.joint_names_size());
-  for (const auto& k : p.knots()) {
-    trajectory_msgs::msg::dds_::JointTrajectoryPoint_ point;
-    point.positions(toVector(k.q()));
-    point.velocities(toVector(k.qd()));
-    point.accelerations(toVector(k.qdd()));
-    // The two lean coordinates have no actuator: effort 0.
-    if (k.actuator_inputs_size() == model.nu() && n == static_cast<size_t>(model.nq())) {
-      std::vector<double> effort(n, 0.0);
-      for (int i = 0; i < model.nu(); ++i) effort[static_cast<size_t>(Model::coordinateOf(i))] = k.actuator_inputs(i);
-      point.effort(std::move(effort));
-    }
-    const long long ns = std::llround(k.t() * 1e9);
-    point.time_from_start().sec(static_cast<int32_t>(ns / 1000000000LL));
-    point.time_from_start().nanosec(static_cast<uint32_t>(ns % 1000000000LL));
-    t.points().push_back(std::move(point));
-  }
-  return t;
-}
-
 }  // namespace momentum::transport

@@ -15,6 +15,8 @@
 
 #include "momentum_msgsPubSubTypes.h"
 #include "sensor_msgsPubSubTypes.h"
+#include "std_msgsPubSubTypes.h"
+#include "tf2_msgsPubSubTypes.h"
 #include "trajectory_msgsPubSubTypes.h"
 
 namespace momentum::transport {
@@ -51,12 +53,25 @@ ChannelSpec spec(Channel channel) {
       // our own readers stay volatile: a controller that starts must not execute a plan made
       // before it.
       return {"rt/momentum/joint_trajectory", true, false, 1, 16};
+    case Channel::kArmTrajectory:
+      // Where a joint_trajectory_controller named arm_controller listens (its ~/joint_trajectory).
+      return {"rt/arm_controller/joint_trajectory", true, false, 1, 16};
+    case Channel::kBaseTrajectory:
+      return {"rt/momentum/base_trajectory", true, false, 1, 16};
     case Channel::kJointStates:
       return {"rt/joint_states", true, false, 1, 1};
     case Channel::kTrackingReport:
       return {"rt/momentum/tracking_report", false, false, 16, 16};
     case Channel::kTrackingSummary:
       return {"rt/momentum/tracking_summary", false, false, 16, 16};
+    // As tf2's broadcasters and robot_state_publisher: tf volatile, tf_static and the robot
+    // description transient-local, last sample only (each sample carries all of it).
+    case Channel::kTf:
+      return {"rt/tf", false, false, 16, 100};
+    case Channel::kTfStatic:
+      return {"rt/tf_static", true, true, 1, 1};
+    case Channel::kRobotDescription:
+      return {"rt/robot_description", true, true, 1, 1};
   }
   throw TransportError("unknown channel");
 }
@@ -97,12 +112,21 @@ TopicDataType* newType(Channel channel, std::atomic<uint64_t>* dropped) {
       return new CheckedType<m::Progress_PubSubType>(dropped);
     case Channel::kJointTrajectory:
       return new CheckedType<trajectory_msgs::msg::dds_::JointTrajectory_PubSubType>(dropped);
+    case Channel::kArmTrajectory:
+      return new CheckedType<trajectory_msgs::msg::dds_::JointTrajectory_PubSubType>(dropped);
+    case Channel::kBaseTrajectory:
+      return new CheckedType<trajectory_msgs::msg::dds_::MultiDOFJointTrajectory_PubSubType>(dropped);
     case Channel::kJointStates:
       return new CheckedType<sensor_msgs::msg::dds_::JointState_PubSubType>(dropped);
     case Channel::kTrackingReport:
       return new CheckedType<m::TrackingReport_PubSubType>(dropped);
     case Channel::kTrackingSummary:
       return new CheckedType<m::TrackingSummary_PubSubType>(dropped);
+    case Channel::kTf:
+    case Channel::kTfStatic:
+      return new CheckedType<tf2_msgs::msg::dds_::TFMessage_PubSubType>(dropped);
+    case Channel::kRobotDescription:
+      return new CheckedType<std_msgs::msg::dds_::String_PubSubType>(dropped);
   }
   throw TransportError("unknown channel");
 }

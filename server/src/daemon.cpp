@@ -15,6 +15,7 @@
 #include "momentum/planner/task_validation.hpp"
 #include "request_checks.hpp"
 #include "sensor_msgs.h"
+#include "std_msgs.h"
 
 namespace momentum::server {
 
@@ -71,6 +72,7 @@ DaemonOptions readDaemonConfig(const std::string& path, std::string* model_confi
   }
   o.daemon_id = c.daemon_id();
   o.result_cache_size = c.result_cache_size() > 0 ? c.result_cache_size() : 64;
+  o.arm_trajectory_effort = c.arm_trajectory_effort();
   return o;
 }
 
@@ -87,6 +89,16 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
   status_writer_ = node_->writer(transport::Channel::kStatus);
   progress_writer_ = node_->writer(transport::Channel::kProgress);
   trajectory_writer_ = node_->writer(transport::Channel::kJointTrajectory);
+  arm_trajectory_writer_ = node_->writer(transport::Channel::kArmTrajectory);
+  base_trajectory_writer_ = node_->writer(transport::Channel::kBaseTrajectory);
+  if (!options_.robot_description.empty()) {
+    // Once: the writer keeps it for every reader that joins later (transient-local), as
+    // robot_state_publisher does.
+    robot_description_writer_ = node_->writer(transport::Channel::kRobotDescription);
+    std_msgs::msg::dds_::String_ description;
+    description.data(options_.robot_description);
+    robot_description_writer_->write(&description);
+  }
   for (int i = 0; i < options_.workers; ++i) progress_.push_back(std::make_unique<SolveProgress>());
   for (int i = 0; i < options_.workers; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
   cancel_reader_ = node_->reader(transport::Channel::kCancel, this);
@@ -332,8 +344,12 @@ void Daemon::workerLoop(int index) {
     const wire::PlanResult_ sent = reply(to, result);
     if (status == plan::OK) {
       auto trajectory = transport::toJointTrajectory(result, model_);
+      auto arms = transport::toArmTrajectory(result, model_, options_.arm_trajectory_effort);
+      auto base = transport::toBaseTrajectory(result, model_);
       std::lock_guard<std::mutex> write(write_mutex_);
       trajectory_writer_->write(&trajectory);
+      arm_trajectory_writer_->write(&arms);
+      base_trajectory_writer_->write(&base);
     }
     // After reply(): a retry from here on is answered from the cache.
     board_.finish(job->key, job->fingerprint, &sent);

@@ -21,6 +21,7 @@
 #include "momentum/nlp/solve_progress.hpp"
 #include "momentum/transport/convert.hpp"
 #include "momentum/transport/dds_node.hpp"
+#include "momentum/transport/ros_trajectories.hpp"
 
 namespace momentum::server {
 
@@ -32,7 +33,9 @@ struct DaemonOptions {
   int queue_limit = 16;
   double default_time_budget = TaskDefaults::time_budget;  // for tasks that give none
   int result_cache_size = 64;
+  bool arm_trajectory_effort = false;
   std::string model_hash;
+  std::string robot_description;  // the model's URDF, published on rt/robot_description ("" = not)
 };
 
 // Reads config/momentumd.pbtxt-style files; throws with a message naming the bad field.
@@ -89,6 +92,9 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* progress_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* trajectory_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* arm_trajectory_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* base_trajectory_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* robot_description_writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* request_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* cancel_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* joint_state_reader_ = nullptr;

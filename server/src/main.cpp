@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
     if (options.daemon_id.empty()) options.daemon_id = "momentumd-" + std::to_string(getpid());
     const momentum::Model model = momentum::loadModel(model_path);
     options.model_hash = std::to_string(std::hash<std::string>{}(momentum::readFile(model_path)));
+    options.robot_description = momentum::readFile(momentum::modelUrdfPath(model_path));
     momentum::server::Daemon daemon(model, options);
     daemon.run(g_stop);
     return 0;

@@ -44,6 +44,11 @@ check "planned from the robot's state" "$work/second.out" "^from_robot: OK"
 wait "$probe_pid"
 grep tracking_summary "$work/summaries.out" | sed -n 2p > "$work/second_summary"
 check "second plan executed and balanced" "$work/second_summary" "^tracking_summary: balanced"
+# The tf tree of the robot's state, as a late-joining ROS 2 tool sees it (23 URDF links: 7 across
+# fixed joints on tf_static, the body, the ball and 14 arm links on tf).
+"$probe" ros_graph "$domain" "$profile" 60 tf > "$work/tf.out" 2>&1
+check "tf_static: the fixed joints" "$work/tf.out" "^tf_static: 7 transforms$"
+check "tf: world to the body, the ball and the arms" "$work/tf.out" "^tf: 16 transforms, world -> Link_Body$"
 check "the ball went where the second plan said" "$work/second_summary" "ball 0\.(2[5-9]|3[0-4])[0-9]* 0\.(4[5-9]|5[0-4])"
 
 # 3. The controller stops; the daemon is unaffected.

@@ -47,8 +47,16 @@ check "plan published as a ROS 2 JointTrajectory" "$work/trajectory.out" \
 "$probe" trajectory "$domain" "$profile" 60 late > "$work/late_trajectory.out" 2>&1
 check "a late transient-local reader gets the last plan" "$work/late_trajectory.out" \
   "^joint_trajectory: 19 joints, 41 points, frame world"
+# The same plan for ros2_control (the URDF's 14 arm joints, no effort by default) and the base.
+"$probe" ros_trajectories "$domain" "$profile" 60 > "$work/ros_trajectories.out" 2>&1
+check "arm trajectory for a joint_trajectory_controller" "$work/ros_trajectories.out" \
+  "^arm_trajectory: 14 joints, 41 points, first joint JLA1, last joint JRA7, 14 positions, 14 velocities, 14 accelerations, 0 efforts"
+check "base trajectory of the body link" "$work/ros_trajectories.out" \
+  "^base_trajectory: joint Link_Body, 41 points, frame world, last z 0.1[0-9]* m, last rotation norm 1$"
+"$probe" ros_graph "$domain" "$profile" 60 > "$work/ros_graph.out" 2>&1
+check "robot_description for late readers" "$work/ros_graph.out" "^robot_description: [0-9]+ bytes, a URDF"
 check "progress reported while it ran" "$work/reach_double.out" "^running on e2e-a: iteration"
-check "plan file has 41 knots" <(grep -c '"qdd":' "$work/base_goal.json") "^41$"
+check_count "plan file has 41 knots" "$work/base_goal.json" '"qdd":' 41
 printf 'name: "bad"\nintervals: 1\ndt: 0.1\n' > "$work/bad.pbtxt"
 submit "$work/bad.pbtxt" "$work/bad.out"
 check "bad request → INVALID_REQUEST" "$work/bad.out" "^bad: INVALID_REQUEST \(intervals must be in \[2, 1000\], got 1\)"
@@ -102,7 +110,7 @@ wait "${clients[@]}"
 cat "$work"/busy_*.out > "$work/busy_all"
 check "overflow answered BUSY" "$work/busy_all" "BUSY"
 check "accepted jobs still planned" "$work/busy_all" "reach_single: OK"
-check "every request answered" <(grep -cE "^reach_single: (OK|BUSY)" "$work/busy_all") "^4$"
+check_count "every request answered" "$work/busy_all" "^reach_single: (OK|BUSY)" 4
 kill -TERM "$daemon_pid"; wait "$daemon_pid"
 
 # 5. Two daemons share the load: each job planned by exactly one of them.
@@ -115,7 +123,7 @@ clients=()
 for i in 1 2 3 4 5 6 7 8; do submit "$work/tasks/base_goal.pbtxt" "$work/two_$i.out" & clients+=($!); sleep 0.3; done
 wait "${clients[@]}"
 cat "$work"/two_*.out > "$work/two_all"
-check "two daemons: every job OK" <(grep -c "^base_goal: OK" "$work/two_all") "^8$"
+check_count "two daemons: every job OK" "$work/two_all" "^base_goal: OK" 8
 check "e2e-b planned some" "$work/b.log" "status=OK"
 check "e2e-c planned some" "$work/c.log" "status=OK"
 grep -ho "job id=[^ ]* client=[^ ]* status=OK" "$work/b.log" "$work/c.log" | sort | uniq -d > "$work/twice"
@@ -157,8 +165,7 @@ for _ in $(seq 100); do "$cli" status --domain "$domain" 2>/dev/null | grep -q e
 kill -TERM "$pid_d"; wait "$pid_d"
 wait "${clients[@]}"
 cat "$work"/roll_*.out > "$work/roll_all"
-grep -c "^reach_double: OK" "$work/roll_all" > "$work/roll_ok"
-check "rolling restart: every job planned" "$work/roll_ok" "^5$" || cat "$work/roll_all"
+check_count "rolling restart: every job planned" "$work/roll_all" "^reach_double: OK" 5
 check "rolling restart: the stopped daemon handed jobs back" "$work/d.log" "status=SHUTTING_DOWN"
 grep -c "status=OK" "$work/e.log" > "$work/e_ok"
 check "rolling restart: the new daemon planned them" "$work/e_ok" "^[1-5]$"
@@ -178,8 +185,7 @@ kill -TERM "$pid_f"; wait "$pid_f"
 start_daemon "$work/momentumd.pbtxt" "$work/g.log" --workers 1 --daemon-id e2e-g; pid_g=$daemon_pid
 wait "${clients[@]}"
 cat "$work"/restart_*.out > "$work/restart_all"
-grep -c "^reach_single: OK" "$work/restart_all" > "$work/restart_ok"
-check "restart: the jobs wait for the new daemon" "$work/restart_ok" "^2$" || cat "$work/restart_all" "$work/f.log"
+check_count "restart: the jobs wait for the new daemon" "$work/restart_all" "^reach_single: OK" 2 || cat "$work/f.log"
 check "restart: the new daemon planned them" "$work/g.log" "status=OK"
 kill -TERM "$pid_g"; wait "$pid_g"
 

@@ -2,6 +2,12 @@
 //   dds_probe trajectory DOMAIN PROFILE TIMEOUT_S [late]  waits for one JointTrajectory and prints
 //                                                  it (late: as a reader that joins after it was
 //                                                  sent, transient-local like RViz's)
+//   dds_probe ros_trajectories DOMAIN PROFILE TIMEOUT_S   as a late transient-local reader (as ROS 2
+//                                                  tools are): the last arm trajectory and base
+//                                                  trajectory, printed
+//   dds_probe ros_graph DOMAIN PROFILE TIMEOUT_S [tf]     likewise rt/robot_description (from the
+//                                                  daemon); with tf, rt/tf_static and one rt/tf
+//                                                  (from the controller) instead
 //   dds_probe garbage DOMAIN PROFILE                writes random and truncated samples, and ones
 //                                                  whose lengths lie, on the request topic
 //   dds_probe oversized DOMAIN PROFILE              writes a well-formed request of 4 MB
@@ -13,6 +19,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <iostream>
 #include <random>
@@ -21,6 +28,8 @@
 
 #include "momentum/transport/dds_node.hpp"
 #include "momentum_msgsPubSubTypes.h"
+#include "std_msgsPubSubTypes.h"
+#include "tf2_msgsPubSubTypes.h"
 #include "trajectory_msgsPubSubTypes.h"
 
 using namespace eprosima::fastdds::dds;
@@ -187,6 +196,99 @@ int trajectory(int domain, const std::string& profile, double timeout, bool late
   return rc;
 }
 
+// One sample of a transient-local topic, as a late-joining ROS 2 tool reads it; false at the deadline.
+template <class PubSubType, class Message>
+bool lastSample(DomainParticipant* p, const char* topic_name, double timeout, Message* out,
+                bool transient_local = true) {
+  TypeSupport type(new PubSubType());
+  type.register_type(p);
+  Topic* topic = p->create_topic(topic_name, type.get_type_name(), TOPIC_QOS_DEFAULT);
+  DataReaderQos qos = DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  // A transient-local reader matches no volatile writer (rt/tf's, as tf2's broadcasters).
+  qos.durability().kind = transient_local ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
+  DataReader* reader = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)->create_datareader(topic, qos);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(timeout * 1e3));
+  SampleInfo info;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (reader->take_next_sample(out, &info) == ReturnCode_t::RETCODE_OK && info.valid_data) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+int rosTrajectories(int domain, const std::string& profile, double timeout) {
+  DomainParticipant* p = participant(domain, profile);
+  namespace tm = trajectory_msgs::msg::dds_;
+  tm::JointTrajectory_ arms;
+  tm::MultiDOFJointTrajectory_ base;
+  int rc = 0;
+  if (lastSample<tm::JointTrajectory_PubSubType>(p, "rt/arm_controller/joint_trajectory", timeout, &arms)) {
+    const auto& last = arms.points().back();
+    std::cout << "arm_trajectory: " << arms.joint_names().size() << " joints, " << arms.points().size()
+              << " points, first joint " << arms.joint_names().front() << ", last joint " << arms.joint_names().back()
+              << ", " << last.positions().size() << " positions, " << last.velocities().size() << " velocities, "
+              << last.accelerations().size() << " accelerations, " << last.effort().size() << " efforts\n";
+  } else {
+    std::cout << "no arm trajectory within " << timeout << " s\n";
+    rc = 1;
+  }
+  if (lastSample<tm::MultiDOFJointTrajectory_PubSubType>(p, "rt/momentum/base_trajectory", timeout, &base)) {
+    const auto& last = base.points().back();
+    const auto& r = last.transforms().front().rotation();
+    std::cout << "base_trajectory: joint " << base.joint_names().front() << ", " << base.points().size()
+              << " points, frame " << base.header().frame_id() << ", last z "
+              << last.transforms().front().translation().z() << " m, last rotation norm "
+              << std::sqrt(r.x() * r.x() + r.y() * r.y() + r.z() * r.z() + r.w() * r.w()) << "\n";
+  } else {
+    std::cout << "no base trajectory within " << timeout << " s\n";
+    rc = 1;
+  }
+  p->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(p);
+  return rc;
+}
+
+int rosGraph(int domain, const std::string& profile, double timeout, bool tf) {
+  DomainParticipant* p = participant(domain, profile);
+  int rc = 0;
+  if (!tf) {
+    std_msgs::msg::dds_::String_ description;
+    if (lastSample<std_msgs::msg::dds_::String_PubSubType>(p, "rt/robot_description", timeout, &description)) {
+      const std::string& urdf = description.data();
+      std::cout << "robot_description: " << urdf.size() << " bytes, "
+                << (urdf.find("<robot") != std::string::npos ? "a URDF" : "not a URDF") << "\n";
+    } else {
+      std::cout << "no robot_description within " << timeout << " s\n";
+      rc = 1;
+    }
+  } else {
+    tf2_msgs::msg::dds_::TFMessage_ fixed, moving;
+    const auto print = [](const char* what, const tf2_msgs::msg::dds_::TFMessage_& m) {
+      std::cout << what << ": " << m.transforms().size() << " transforms";
+      for (const auto& t : m.transforms()) {
+        if (t.header().frame_id() == "world") std::cout << ", world -> " << t.child_frame_id();
+      }
+      std::cout << "\n";
+    };
+    if (lastSample<tf2_msgs::msg::dds_::TFMessage_PubSubType>(p, "rt/tf_static", timeout, &fixed)) {
+      print("tf_static", fixed);
+    } else {
+      std::cout << "no tf_static within " << timeout << " s\n";
+      rc = 1;
+    }
+    if (lastSample<tf2_msgs::msg::dds_::TFMessage_PubSubType>(p, "rt/tf", timeout, &moving, false)) {
+      print("tf", moving);
+    } else {
+      std::cout << "no tf within " << timeout << " s\n";
+      rc = 1;
+    }
+  }
+  p->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(p);
+  return rc;
+}
+
 // A participant that should not be let in (no certificate, a certificate from another CA, or
 // one whose permissions deny it): tries to publish a plan request and to read everyone's plans for
 // `seconds`, and prints what it managed. Under DDS-Security all of it should come to nothing.
@@ -291,9 +393,17 @@ int main(int argc, char** argv) {
     return summaries(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]));
   }
   if (args.size() >= 4 && args[0] == "eavesdrop") return eavesdrop(std::stoi(args[1]), args[2], std::stod(args[3]));
+  if (args.size() >= 4 && args[0] == "ros_graph") {
+    return rosGraph(std::stoi(args[1]), args[2], std::stod(args[3]), args.size() >= 5 && args[4] == "tf");
+  }
+  if (args.size() >= 4 && args[0] == "ros_trajectories") {
+    return rosTrajectories(std::stoi(args[1]), args[2], std::stod(args[3]));
+  }
   if (args.size() >= 4 && args[0] == "trajectory") {
     return trajectory(std::stoi(args[1]), args[2], std::stod(args[3]), args.size() >= 5 && args[4] == "late");
   }
-  std::cerr << "usage: dds_probe garbage|oversized DOMAIN PROFILE | trajectory|eavesdrop DOMAIN PROFILE SECONDS\n";
+  std::cerr
+      << "usage: dds_probe garbage|oversized DOMAIN PROFILE | trajectory|ros_trajectories|ros_graph|eavesdrop DOMAIN "
+         "PROFILE SECONDS\n";
   return 2;
 }

@@ -30,7 +30,7 @@ for i in 1 2 3 4; do
 done
 wait "${clients[@]}"
 cat "$work"/job_* > "$work/jobs"
-check "every job planned" <(grep -c "^base_goal: OK" "$work/jobs") "^4$"
+check_count "every job planned" "$work/jobs" "^base_goal: OK" 4
 check "fleet-a planned some" "$work/fleet-a.log" "status=OK"
 check "fleet-b planned some" "$work/fleet-b.log" "status=OK"
 finish

@@ -3,6 +3,7 @@
 #   work      scratch directory, removed on exit
 #   pids      processes to kill on exit (append with pids+=($!))
 #   check NAME FILE REGEX / check_not NAME FILE REGEX
+#   check_count NAME FILE LINE_REGEX COUNT   COUNT lines of FILE match LINE_REGEX (else FILE is shown)
 #   daemon_config CONFIG_DIR PROFILE OUT   the shipped momentumd.pbtxt with absolute paths and a CPU
 #                                          budget that also holds under the sanitizers
 #   transport_tasks CONFIG_DIR             $work/tasks/: the paper's task files with the actuator
@@ -18,6 +19,11 @@ trap cleanup EXIT
 
 check() {
   if grep -qE "$3" "$2"; then echo "ok   $1"; else echo "FAIL $1: expected /$3/ in:"; cat "$2"; failures=$((failures + 1)); return 1; fi
+}
+check_count() {
+  local n
+  n=$(grep -cE "$3" "$2")
+  if [ "$n" = "$4" ]; then echo "ok   $1"; else echo "FAIL $1: $n lines, not $4, match /$3/ in:"; cat "$2"; failures=$((failures + 1)); return 1; fi
 }
 check_not() {
   if grep -qE "$3" "$2"; then echo "FAIL $1: unexpected /$3/ in:"; cat "$2"; failures=$((failures + 1)); else echo "ok   $1"; fi

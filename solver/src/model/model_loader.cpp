@@ -147,6 +147,7 @@ class TreeBuilder {
     f.name = ball.name;
     f.body = kBallY;
     f.placement = id;
+    f.parent_link = config_.body_link();
     model_.frames.push_back(f);
     addCollisionShapes(ball, kBallY, id);
   }
@@ -206,6 +207,7 @@ class TreeBuilder {
     f.name = link.name;
     f.body = body;
     f.placement = link_in_body;
+    if (link.parent_joint) f.parent_link = link.parent_joint->parent_link_name;
     model_.frames.push_back(f);
 
     std::vector<urdf::LinkSharedPtr> children(link.child_links.begin(), link.child_links.end());

@@ -5,7 +5,6 @@
 #include "momentum/plan.pb.h"
 #include "momentum/task.pb.h"
 #include "momentum_msgs.h"
-#include "trajectory_msgs.h"
 
 namespace momentum::transport {
 
@@ -16,11 +15,5 @@ task::Task fromWire(const wire::TaskSpec_& spec);
 
 wire::PlanResult_ toWire(const plan::Plan& plan);
 plan::Plan fromWire(const wire::PlanResult_& result);
-
-// A plan as ROS 2's trajectory_msgs/JointTrajectory: one point per knot over all 19 coordinates
-// (ball_x, ball_y in m; lean_x, lean_y, yaw and the arm joints in rad), effort = the actuator input
-// of each coordinate (0 for the unactuated lean). header.stamp is zero, which ROS 2 trajectory
-// consumers take as "start on receipt"; frame_id is "world", the planner's inertial frame {I}.
-trajectory_msgs::msg::dds_::JointTrajectory_ toJointTrajectory(const plan::Plan& plan, const Model& model);
 
 }  // namespace momentum::transport

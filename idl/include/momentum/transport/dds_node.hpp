@@ -37,12 +37,17 @@ enum class Channel {
   kStatus,
   kCancel,
   kProgress,
-  kJointTrajectory,
-  kJointStates,  // the robot's state from the controller (sensor_msgs/JointState on rt/joint_states)
+  kJointTrajectory,  // the whole-body reference momentum-controller tracks (19 coordinates)
+  kArmTrajectory,    // the arms, for a ros2_control joint_trajectory_controller named arm_controller
+  kBaseTrajectory,   // the body's pose, twist and acceleration (MultiDOFJointTrajectory)
+  kJointStates,      // the robot's state from the controller (sensor_msgs/JointState on rt/joint_states)
   kTrackingReport,
   kTrackingSummary,
+  kTf,                // tf2_msgs/TFMessage: the robot's moving transforms (ros_tf.hpp)
+  kTfStatic,          // tf2_msgs/TFMessage: the transforms across fixed joints, once
+  kRobotDescription,  // std_msgs/String: the URDF the planner's model was built from
 };
-inline constexpr size_t kChannelCount = 9;
+inline constexpr size_t kChannelCount = 14;
 
 // The DDS topic name of a channel ("rt/momentum/plan_request", ...).
 const char* topicName(Channel channel);

@@ -32,6 +32,7 @@ struct Frame {
   std::string name;
   int body = 0;
   Eigen::Isometry3d placement;  // frame pose in its body's frame
+  std::string parent_link;      // the URDF's parent link ("" for the root link): the tf tree
 };
 
 struct EndEffector {
