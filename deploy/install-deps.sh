@@ -13,7 +13,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libdart-dev libdart-utils-urdf-dev
   libopenblas0-pthread
-  libfastrtps-dev libfastcdr-dev libtinyxml2-dev fastddsgen fastdds-tools openssl tcpdump
+  libfastrtps-dev libfastcdr-dev libtinyxml2-dev fastddsgen fastdds-tools openssl tcpdump iproute2
   cyclonedds-dev cyclonedds-tools
   chromium chromium-driver
   clang-format clang libclang-rt-dev

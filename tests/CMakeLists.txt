@@ -41,6 +41,7 @@ set_tests_properties(urdf.check_urdf PROPERTIES PASS_REGULAR_EXPRESSION "Success
 
 add_subdirectory(cli)
 add_subdirectory(interop)
+add_subdirectory(ros2)
 
 if(MOMENTUM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

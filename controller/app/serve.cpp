@@ -13,6 +13,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "commands.hpp"
@@ -22,6 +23,7 @@
 #include "momentum/controller/closed_loop.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/transport/dds_node.hpp"
+#include "momentum/transport/latched_writer.hpp"
 #include "momentum/transport/ros_tf.hpp"
 #include "momentum_msgs.h"
 #include "sensor_msgs.h"
@@ -120,8 +122,7 @@ class StatePublisher {
     forwardKinematics(model_, kinematics_, model_.neutral_pose);
     tf2_msgs::msg::dds_::TFMessage_ fixed;
     transport::fillTransforms(model_, kinematics_, true, rosNow(), &fixed);
-    static_tf_ = node.writer(transport::Channel::kTfStatic);
-    static_tf_->write(&fixed);
+    static_tf_.emplace(node.writer(transport::Channel::kTfStatic), std::move(fixed));
     thread_ = std::thread([this] { loop(); });
   }
   ~StatePublisher() {
@@ -154,6 +155,7 @@ class StatePublisher {
     for (const auto& e : model_.end_effectors) report.end_effector_names().push_back(e.name);
     std::unique_lock<std::mutex> lock(mutex_);
     while (!wake_.wait_for(lock, std::chrono::duration<double>(period_), [&] { return stop_; })) {
+      static_tf_->poll();
       if (!fresh_) continue;
       fresh_ = false;
       state.position(std::vector<double>(q_.data(), q_.data() + q_.size()));
@@ -188,7 +190,7 @@ class StatePublisher {
   std::vector<std::string> names_;
   eprosima::fastdds::dds::DataWriter* states_;
   eprosima::fastdds::dds::DataWriter* tf_;
-  eprosima::fastdds::dds::DataWriter* static_tf_ = nullptr;
+  std::optional<transport::LatchedWriter<tf2_msgs::msg::dds_::TFMessage_>> static_tf_;
   eprosima::fastdds::dds::DataWriter* reports_;
   double period_;
   std::mutex mutex_;

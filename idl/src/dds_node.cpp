@@ -64,10 +64,11 @@ ChannelSpec spec(Channel channel) {
       return {"rt/momentum/tracking_report", false, false, 16, 16};
     case Channel::kTrackingSummary:
       return {"rt/momentum/tracking_summary", false, false, 16, 16};
-    // As tf2's broadcasters and robot_state_publisher: tf volatile, tf_static and the robot
-    // description transient-local, last sample only (each sample carries all of it).
+    // tf2's broadcasters write rt/tf volatile, which Foxglove's readers (transient-local) do not
+    // match; transient-local depth 1 serves both, as for the joint states. tf_static and the robot
+    // description as robot_state_publisher: transient-local, last sample only (each carries all).
     case Channel::kTf:
-      return {"rt/tf", false, false, 16, 100};
+      return {"rt/tf", true, false, 1, 100};
     case Channel::kTfStatic:
       return {"rt/tf_static", true, true, 1, 1};
     case Channel::kRobotDescription:

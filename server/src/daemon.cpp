@@ -92,12 +92,12 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
   arm_trajectory_writer_ = node_->writer(transport::Channel::kArmTrajectory);
   base_trajectory_writer_ = node_->writer(transport::Channel::kBaseTrajectory);
   if (!options_.robot_description.empty()) {
-    // Once: the writer keeps it for every reader that joins later (transient-local), as
-    // robot_state_publisher does.
-    robot_description_writer_ = node_->writer(transport::Channel::kRobotDescription);
+    // The writer keeps it for every reader that joins later (transient-local), as
+    // robot_state_publisher does; rewritten for new readers from the heartbeat loop.
     std_msgs::msg::dds_::String_ description;
     description.data(options_.robot_description);
-    robot_description_writer_->write(&description);
+    robot_description_ = std::make_unique<transport::LatchedWriter<std_msgs::msg::dds_::String_>>(
+        node_->writer(transport::Channel::kRobotDescription), std::move(description));
   }
   for (int i = 0; i < options_.workers; ++i) progress_.push_back(std::make_unique<SolveProgress>());
   for (int i = 0; i < options_.workers; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
@@ -129,6 +129,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
       publishStatus(true);
       logMalformedSamples();
       node_->refuseUnauthenticated(std::chrono::seconds(10));
+      if (robot_description_) robot_description_->poll();
       next_heartbeat += std::chrono::seconds(1);
     }
     if (now >= next_progress) {

@@ -21,7 +21,9 @@
 #include "momentum/nlp/solve_progress.hpp"
 #include "momentum/transport/convert.hpp"
 #include "momentum/transport/dds_node.hpp"
+#include "momentum/transport/latched_writer.hpp"
 #include "momentum/transport/ros_trajectories.hpp"
+#include "std_msgs.h"
 
 namespace momentum::server {
 
@@ -94,7 +96,7 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataWriter* trajectory_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* arm_trajectory_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* base_trajectory_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* robot_description_writer_ = nullptr;
+  std::unique_ptr<transport::LatchedWriter<std_msgs::msg::dds_::String_>> robot_description_;
   eprosima::fastdds::dds::DataReader* request_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* cancel_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* joint_state_reader_ = nullptr;

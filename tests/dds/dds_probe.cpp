@@ -205,7 +205,7 @@ bool lastSample(DomainParticipant* p, const char* topic_name, double timeout, Me
   Topic* topic = p->create_topic(topic_name, type.get_type_name(), TOPIC_QOS_DEFAULT);
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
-  // A transient-local reader matches no volatile writer (rt/tf's, as tf2's broadcasters).
+  // Volatile for rt/tf, as tf2's listeners read it (a transient-local reader matches no volatile writer).
   qos.durability().kind = transient_local ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
   DataReader* reader = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)->create_datareader(topic, qos);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(timeout * 1e3));

@@ -1,0 +1,42 @@
+#pragma once
+// A sample that describes a state rather than an event (rt/robot_description, rt/tf_static),
+// written on a transient-local writer and written again whenever a reader has matched since the
+// last poll.
+//
+// Readers that ask for history get the sample from the writer's cache alone. The rewrite serves
+// readers whose RTPS stack never receives history: @foxglove/rtps 1.6 (the stack of Foxglove's ROS 2
+// connection and of @foxglove/ros2) sends its ACKNACKs for user topics to the participant's
+// metatraffic port, where Fast DDS does not look for them, so nothing written before it matched
+// reaches it (tests/ros2/foxglove_node.sh fails without this). A repeated description is harmless;
+// plans are never repeated this way, since a controller must not execute one twice.
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+
+#include <utility>
+
+namespace momentum::transport {
+
+template <class Message>
+class LatchedWriter {
+ public:
+  LatchedWriter(eprosima::fastdds::dds::DataWriter* writer, Message sample)
+      : writer_(writer), sample_(std::move(sample)) {
+    writer_->write(&sample_);
+  }
+
+  // From a periodic loop (not a DDS listener, which must not write): rewrites after new matches.
+  void poll() {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    if (writer_->get_publication_matched_status(status) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) return;
+    if (status.total_count == matched_total_) return;
+    matched_total_ = status.total_count;
+    writer_->write(&sample_);
+  }
+
+ private:
+  eprosima::fastdds::dds::DataWriter* writer_;
+  Message sample_;
+  int32_t matched_total_ = 0;
+};
+
+}  // namespace momentum::transport

@@ -1,0 +1,52 @@
+// The ROS 2 message definitions a subscriber needs, in the concatenated form of ROS 2 tools (the
+// type's own fields, then each type it uses after a "MSG:" line), written from
+// ros2/common_interfaces and rcl_interfaces (Humble to Rolling agree on these).
+"use strict";
+
+const fields = {
+  "builtin_interfaces/Time": "int32 sec\nuint32 nanosec",
+  "builtin_interfaces/Duration": "int32 sec\nuint32 nanosec",
+  "std_msgs/Header": "builtin_interfaces/Time stamp\nstring frame_id",
+  "std_msgs/String": "string data",
+  "geometry_msgs/Vector3": "float64 x\nfloat64 y\nfloat64 z",
+  "geometry_msgs/Quaternion": "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1",
+  "geometry_msgs/Transform": "geometry_msgs/Vector3 translation\ngeometry_msgs/Quaternion rotation",
+  "geometry_msgs/Twist": "geometry_msgs/Vector3 linear\ngeometry_msgs/Vector3 angular",
+  "geometry_msgs/TransformStamped":
+    "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/Transform transform",
+  "tf2_msgs/TFMessage": "geometry_msgs/TransformStamped[] transforms",
+  "sensor_msgs/JointState":
+    "std_msgs/Header header\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort",
+  "trajectory_msgs/JointTrajectoryPoint":
+    "float64[] positions\nfloat64[] velocities\nfloat64[] accelerations\nfloat64[] effort\n" +
+    "builtin_interfaces/Duration time_from_start",
+  "trajectory_msgs/JointTrajectory":
+    "std_msgs/Header header\nstring[] joint_names\ntrajectory_msgs/JointTrajectoryPoint[] points",
+  "trajectory_msgs/MultiDOFJointTrajectoryPoint":
+    "geometry_msgs/Transform[] transforms\ngeometry_msgs/Twist[] velocities\n" +
+    "geometry_msgs/Twist[] accelerations\nbuiltin_interfaces/Duration time_from_start",
+  "trajectory_msgs/MultiDOFJointTrajectory":
+    "std_msgs/Header header\nstring[] joint_names\ntrajectory_msgs/MultiDOFJointTrajectoryPoint[] points",
+};
+
+// Every type a type uses, depth first, each once.
+function dependencies(type, seen) {
+  for (const line of fields[type].split("\n")) {
+    const used = line.split(" ")[0].replace("[]", "");
+    if (used in fields && !seen.includes(used)) {
+      seen.push(used);
+      dependencies(used, seen);
+    }
+  }
+  return seen;
+}
+
+// "pkg/msg/Type" -> the concatenated definition.
+function definitionOf(rosType) {
+  const type = rosType.replace("/msg/", "/");
+  if (!(type in fields)) throw new Error(`no definition for ${rosType}`);
+  const separator = "\n" + "=".repeat(80) + "\n";
+  return [fields[type], ...dependencies(type, []).map((t) => `MSG: ${t}\n${fields[t]}`)].join(separator);
+}
+
+module.exports = { definitionOf };
