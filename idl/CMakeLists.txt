@@ -7,7 +7,7 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # Momentum's own types, and the ROS 2 standard messages its joint trajectories are published as.
 set(idl_files momentum_msgs.idl ros2/builtin_interfaces.idl ros2/std_msgs.idl ros2/geometry_msgs.idl
-  ros2/trajectory_msgs.idl ros2/sensor_msgs.idl ros2/tf2_msgs.idl)
+  ros2/trajectory_msgs.idl ros2/sensor_msgs.idl ros2/tf2_msgs.idl ros2/rmw_dds_common.idl)
 set(generated)
 set(generated_sources)
 foreach(file ${idl_files})
@@ -21,15 +21,17 @@ add_custom_command(OUTPUT ${generated}
   COMMAND ${FASTDDSGEN} -cs -replace -I ${CMAKE_CURRENT_SOURCE_DIR}/ros2 -d ${gen}
     ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/trajectory_msgs.idl
     ${CMAKE_CURRENT_SOURCE_DIR}/ros2/sensor_msgs.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/tf2_msgs.idl
+    ${CMAKE_CURRENT_SOURCE_DIR}/ros2/rmw_dds_common.idl
   DEPENDS ${idl_files}
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  COMMENT "fastddsgen: momentum_msgs, trajectory_msgs, geometry_msgs, sensor_msgs, tf2_msgs, std_msgs, builtin_interfaces")
+  COMMENT "fastddsgen: momentum_msgs, trajectory_msgs, geometry_msgs, sensor_msgs, tf2_msgs, std_msgs, builtin_interfaces, rmw_dds_common")
 
 add_library(momentum_dds_types STATIC ${generated_sources})
 target_include_directories(momentum_dds_types SYSTEM PUBLIC ${gen})
 target_link_libraries(momentum_dds_types PUBLIC fastrtps fastcdr)
 
-add_library(momentum_transport STATIC src/convert.cpp src/dds_node.cpp src/ros_trajectories.cpp src/ros_tf.cpp)
+add_library(momentum_transport STATIC src/convert.cpp src/dds_node.cpp src/ros_trajectories.cpp src/ros_tf.cpp
+  src/ros_graph.cpp)
 target_include_directories(momentum_transport PUBLIC include)
 target_link_libraries(momentum_transport PUBLIC momentum_dds_types momentum_proto momentum_model PRIVATE tinyxml2)
 momentum_target_defaults(momentum_transport)

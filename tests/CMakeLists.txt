@@ -52,7 +52,7 @@ if(MOMENTUM_BUILD_BENCHMARKS)
 endif()
 
 # momentumd and the client over DDS, as separate processes; dds_probe is a raw DDS participant.
-add_executable(dds_probe dds/dds_probe.cpp)
+add_executable(dds_probe dds/dds_probe.cpp dds/probe_ros_nodes.cpp)
 target_link_libraries(dds_probe PRIVATE momentum_transport)
 momentum_target_defaults(dds_probe)
 momentum_test(profile_test dds/profile_test.cpp)
@@ -62,6 +62,8 @@ momentum_test(ros_trajectories_test dds/ros_trajectories_test.cpp)
 target_link_libraries(ros_trajectories_test PRIVATE momentum_transport urdfdom::urdfdom_model)
 momentum_test(ros_tf_test dds/ros_tf_test.cpp)
 target_link_libraries(ros_tf_test PRIVATE momentum_transport urdfdom::urdfdom_model)
+momentum_test(ros_graph_test dds/ros_graph_test.cpp)
+target_link_libraries(ros_graph_test PRIVATE momentum_transport)
 target_link_libraries(profile_test PRIVATE momentum_transport)
 add_test(NAME dds.daemon_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/daemon_end_to_end.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 71 $<TARGET_FILE:dds_probe>)

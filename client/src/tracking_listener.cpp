@@ -5,7 +5,7 @@
 namespace momentum::client {
 
 TrackingListener::TrackingListener(int domain, const std::string& fastdds_profile)
-    : node_(std::make_unique<transport::DdsNode>(domain, fastdds_profile)) {
+    : node_(std::make_unique<transport::DdsNode>(domain, fastdds_profile, "momentum_tracking_listener")) {
   reader_ = node_->reader(transport::Channel::kTrackingSummary, this);
 }
 

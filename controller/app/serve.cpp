@@ -249,7 +249,7 @@ int serve(const std::vector<std::string>& args) {
   TrackingController controller(model, o.config);
   controller.hold(model.neutral_pose);
   TrackingMonitor monitor(model, endEffectorLinks(model));
-  transport::DdsNode node(o.config.domain(), o.config.fastdds_profile());
+  transport::DdsNode node(o.config.domain(), o.config.fastdds_profile(), "momentum_controller");
   TrajectoryInbox inbox(model);
   auto* summaries = node.writer(transport::Channel::kTrackingSummary);
   StatePublisher publisher(node, model, o.config.report_rate());

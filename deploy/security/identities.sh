@@ -32,19 +32,21 @@ topics_xml() { for t in "$@"; do printf '            <topic>%s</topic>\n' "$t"; 
 
 grant_xml() {  # grant_xml NAME ROLE
   local name=$1 role=$2 pub=() sub=()
+  # Every role: the ROS 2 graph (ros_discovery_info, as sros2 grants it), then its own topics.
   case $role in
     daemon)
-      pub=(rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/joint_trajectory
+      pub=(ros_discovery_info rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/joint_trajectory
            rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/robot_description)
       sub=(rt/momentum/plan_request rt/momentum/cancel rt/joint_states) ;;
     controller)
-      pub=(rt/joint_states rt/tf rt/tf_static rt/momentum/tracking_report rt/momentum/tracking_summary)
+      pub=(ros_discovery_info rt/joint_states rt/tf rt/tf_static rt/momentum/tracking_report rt/momentum/tracking_summary)
       sub=(rt/momentum/joint_trajectory) ;;
     client)
-      pub=(rt/momentum/plan_request rt/momentum/cancel)
+      pub=(ros_discovery_info rt/momentum/plan_request rt/momentum/cancel)
       sub=(rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/tracking_report
            rt/momentum/tracking_summary) ;;
     monitor)
+      pub=(ros_discovery_info)
       sub=(rt/momentum/planner_status rt/momentum/tracking_summary) ;;
     *) echo "identities.sh: unknown role '$role' (daemon, controller, client, monitor)" >&2; exit 2 ;;
   esac

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <vector>
 
+#include "momentum/transport/ros_graph.hpp"
 #include "momentum_msgsPubSubTypes.h"
 #include "sensor_msgsPubSubTypes.h"
 #include "std_msgsPubSubTypes.h"
@@ -267,10 +268,15 @@ void DdsNode::refuseUnauthenticated(std::chrono::steady_clock::duration older_th
   watch_->refuseOlderThan(older_than);
 }
 
-DdsNode::DdsNode(int domain, const std::string& profile_file) : watch_(std::make_unique<ParticipantWatch>(this)) {
+DdsNode::DdsNode(int domain, const std::string& profile_file, const std::string& ros_node_name)
+    : watch_(std::make_unique<ParticipantWatch>(this)) {
   auto* factory = DomainParticipantFactory::get_instance();
   DomainParticipantQos qos = participantQos(profile_file);
-  qos.name("momentum");
+  qos.name(rosNodeName(ros_node_name));
+  if (qos.user_data().empty()) {
+    const std::string enclave = kRosParticipantUserData;
+    qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
+  }
   for (const auto& property : qos.properties().properties()) {
     if (property.name() == "dds.sec.auth.plugin") secure_ = true;
   }
@@ -282,7 +288,10 @@ DdsNode::DdsNode(int domain, const std::string& profile_file) : watch_(std::make
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw TransportError("cannot create the DDS publisher and subscriber");
+  ros_graph_ = std::make_unique<RosGraph>(participant_, publisher_, ros_node_name);
 }
+
+bool DdsNode::inRosGraph() const { return ros_graph_->present(); }
 
 void DdsNode::onRefusedParticipant(std::function<void(const std::string& guid)> handler) {
   std::lock_guard<std::mutex> lock(refused_mutex_);
@@ -305,6 +314,7 @@ void DdsNode::refused(const std::string& guid) {
 }
 
 DdsNode::~DdsNode() {
+  ros_graph_.reset();  // its thread writes on the participant's writer
   if (participant_ != nullptr) {
     participant_->set_listener(nullptr);
     participant_->delete_contained_entities();
@@ -332,6 +342,7 @@ DataWriter* DdsNode::writer(Channel channel) {
     throw TransportError(std::string("cannot create a DDS writer on ") + s.topic +
                          (secure_ ? " (does this identity's DDS-Security permissions allow publishing it?)" : ""));
   }
+  ros_graph_->addWriter(w->guid());
   return w;
 }
 
@@ -344,6 +355,7 @@ DataReader* DdsNode::reader(Channel channel, DataReaderListener* listener) {
     throw TransportError(std::string("cannot create a DDS reader on ") + s.topic +
                          (secure_ ? " (does this identity's DDS-Security permissions allow subscribing to it?)" : ""));
   }
+  ros_graph_->addReader(r->guid());
   return r;
 }
 

@@ -79,12 +79,15 @@ DaemonOptions readDaemonConfig(const std::string& path, std::string* model_confi
 Daemon::Daemon(const Model& model, DaemonOptions options)
     : model_(model),
       options_(std::move(options)),
-      node_(std::make_unique<transport::DdsNode>(options_.domain, options_.fastdds_profile)),
+      node_(std::make_unique<transport::DdsNode>(options_.domain, options_.fastdds_profile, options_.daemon_id)),
       board_(options_.workers, static_cast<size_t>(options_.queue_limit),
              static_cast<size_t>(options_.result_cache_size)) {
   node_->onRefusedParticipant([](const std::string& guid) {
     spdlog::warn("refused participant {}: DDS-Security authentication or permissions check failed", guid);
   });
+  if (!node_->inRosGraph()) {
+    spdlog::warn("not in the ROS 2 graph: cannot write ros_discovery_info (do the DDS-Security permissions grant it?)");
+  }
   result_writer_ = node_->writer(transport::Channel::kResult);
   status_writer_ = node_->writer(transport::Channel::kStatus);
   progress_writer_ = node_->writer(transport::Channel::kProgress);

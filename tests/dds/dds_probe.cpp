@@ -8,6 +8,7 @@
 //   dds_probe ros_graph DOMAIN PROFILE TIMEOUT_S [tf]     likewise rt/robot_description (from the
 //                                                  daemon); with tf, rt/tf_static and one rt/tf
 //                                                  (from the controller) instead
+//   dds_probe ros_nodes DOMAIN PROFILE N TIMEOUT_S  the ROS 2 nodes of N participants (probe_ros_nodes.hpp)
 //   dds_probe garbage DOMAIN PROFILE                writes random and truncated samples, and ones
 //                                                  whose lengths lie, on the request topic
 //   dds_probe oversized DOMAIN PROFILE              writes a well-formed request of 4 MB
@@ -28,6 +29,7 @@
 
 #include "momentum/transport/dds_node.hpp"
 #include "momentum_msgsPubSubTypes.h"
+#include "probe_ros_nodes.hpp"
 #include "std_msgsPubSubTypes.h"
 #include "tf2_msgsPubSubTypes.h"
 #include "trajectory_msgsPubSubTypes.h"
@@ -396,14 +398,17 @@ int main(int argc, char** argv) {
   if (args.size() >= 4 && args[0] == "ros_graph") {
     return rosGraph(std::stoi(args[1]), args[2], std::stod(args[3]), args.size() >= 5 && args[4] == "tf");
   }
+  if (args.size() >= 5 && args[0] == "ros_nodes") {
+    return rosNodes(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]));
+  }
   if (args.size() >= 4 && args[0] == "ros_trajectories") {
     return rosTrajectories(std::stoi(args[1]), args[2], std::stod(args[3]));
   }
   if (args.size() >= 4 && args[0] == "trajectory") {
     return trajectory(std::stoi(args[1]), args[2], std::stod(args[3]), args.size() >= 5 && args[4] == "late");
   }
-  std::cerr
-      << "usage: dds_probe garbage|oversized DOMAIN PROFILE | trajectory|ros_trajectories|ros_graph|eavesdrop DOMAIN "
-         "PROFILE SECONDS\n";
+  std::cerr << "usage: dds_probe garbage|oversized DOMAIN PROFILE | "
+               "trajectory|ros_trajectories|ros_graph|ros_nodes|eavesdrop DOMAIN "
+               "PROFILE SECONDS\n";
   return 2;
 }

@@ -63,6 +63,7 @@ done
 check "monitor: may not publish requests" "$work/monitor.out" "^rt/momentum/plan_request writer: refused"
 check "monitor: may not read plans" "$work/monitor.out" "^rt/momentum/plan_result reader: refused"
 check_not "no intruder's request reached the daemon" "$work/daemon.log" "client=eavesdrop"
+check_not "the daemon's permissions grant it the ROS 2 graph" "$work/daemon.log" "not in the ROS 2 graph"
 refused=$(grep -c "refused participant" "$work/daemon.log")
 # no certificate, other CA, revoked (twice: the probe and bob's submit); the monitor authenticates.
 check "the daemon logs the refused participants ($refused)" <(echo "$refused") "^([4-9]|[1-9][0-9]+)$"

@@ -57,11 +57,14 @@ const char* topicName(Channel channel);
 // file when it is missing, malformed or ambiguous.
 eprosima::fastdds::dds::DomainParticipantQos participantQos(const std::string& profile_file);
 
+class RosGraph;
+
 class DdsNode {
  public:
   // profile_file: a Fast DDS XML profile whose default participant profile is used ("" = Fast DDS
-  // defaults). Throws TransportError when the participant cannot be created.
-  DdsNode(int domain, const std::string& profile_file);
+  // defaults). ros_node_name: the ROS 2 node the participant appears as (ros2 node list), made a
+  // valid node name. Throws TransportError when the participant cannot be created.
+  DdsNode(int domain, const std::string& profile_file, const std::string& ros_node_name = "momentum");
   ~DdsNode();
   DdsNode(const DdsNode&) = delete;
   DdsNode& operator=(const DdsNode&) = delete;
@@ -72,6 +75,8 @@ class DdsNode {
   // Samples on this channel that could not be deserialized (garbage, truncated) and were dropped.
   uint64_t malformedSamples(Channel channel) const;
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
+  // Whether ros_discovery_info is published (false when DDS-Security permissions do not grant it).
+  bool inRosGraph() const;
 
   // Under DDS-Security: remote participants that failed authentication or access control (no or a
   // bad or revoked certificate, permissions not signed by our CA) are passed to the
@@ -84,6 +89,7 @@ class DdsNode {
 
  private:
   class ParticipantWatch;
+  std::unique_ptr<RosGraph> ros_graph_;
   eprosima::fastdds::dds::Topic* topic(Channel channel);
   void refused(const std::string& guid);
 

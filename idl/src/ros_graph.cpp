@@ -1,0 +1,102 @@
+#include "momentum/transport/ros_graph.hpp"
+
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+
+#include "rmw_dds_commonPubSubTypes.h"
+
+namespace momentum::transport {
+
+using namespace eprosima::fastdds::dds;
+
+namespace {
+
+// rmw_fastrtps's gid: the 12-byte GUID prefix, then the 4-byte entity id.
+rmw_dds_common::msg::dds_::Gid_ gidOf(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  rmw_dds_common::msg::dds_::Gid_ gid;
+  std::copy(std::begin(guid.guidPrefix.value), std::end(guid.guidPrefix.value), gid.data().begin());
+  std::copy(std::begin(guid.entityId.value), std::end(guid.entityId.value),
+            gid.data().begin() + eprosima::fastrtps::rtps::GuidPrefix_t::size);
+  return gid;
+}
+
+}  // namespace
+
+std::string rosNodeName(const std::string& text) {
+  std::string name;
+  for (const char c : text.substr(0, 255)) {
+    name += std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' ? c : '_';
+  }
+  if (name.empty()) return "momentum";
+  if (std::isdigit(static_cast<unsigned char>(name.front())) != 0) {
+    name.insert(name.begin(), '_');
+    name.resize(std::min<size_t>(name.size(), 255));
+  }
+  return name;
+}
+
+RosGraph::RosGraph(DomainParticipant* participant, Publisher* publisher, const std::string& node_name) {
+  info_.gid(gidOf(participant->guid()));
+  info_.node_entities_info_seq().emplace_back();
+  info_.node_entities_info_seq().back().node_namespace("/");
+  info_.node_entities_info_seq().back().node_name(rosNodeName(node_name));
+  TypeSupport type(new rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_PubSubType());
+  type.register_type(participant);
+  Topic* topic = participant->create_topic(kRosDiscoveryTopic, type.get_type_name(), TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) return;
+  DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
+  qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.history().kind = KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = 1;
+  writer_ = publisher->create_datawriter(topic, qos);
+  if (writer_ == nullptr) {
+    participant->delete_topic(topic);
+    return;
+  }
+  publish();
+  thread_ = std::thread([this] { rewriteForNewReaders(); });
+}
+
+RosGraph::~RosGraph() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void RosGraph::rewriteForNewReaders() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!wake_.wait_for(lock, std::chrono::milliseconds(500), [this] { return stop_; })) {
+    PublicationMatchedStatus status;
+    if (writer_->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK) continue;
+    if (status.total_count == matched_total_) continue;
+    matched_total_ = status.total_count;
+    publish();
+  }
+}
+
+void RosGraph::addWriter(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  info_.node_entities_info_seq().front().writer_gid_seq().push_back(gidOf(guid));
+  publish();
+}
+
+void RosGraph::addReader(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  info_.node_entities_info_seq().front().reader_gid_seq().push_back(gidOf(guid));
+  publish();
+}
+
+void RosGraph::publish() {
+  if (writer_ != nullptr) writer_->write(&info_);
+}
+
+}  // namespace momentum::transport
