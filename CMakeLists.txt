@@ -53,6 +53,12 @@ add_subdirectory(report)
 add_subdirectory(client)
 add_subdirectory(controller)
 
+# cmake --install: the three binaries in bin/, what they read in share/momentum/ (found from the
+# binary's own location, solver/include/momentum/common/install_paths.hpp), so the tree can move.
+install(TARGETS momentumd momentum momentum-controller RUNTIME DESTINATION bin)
+install(DIRECTORY config/ DESTINATION share/momentum/config)
+install(FILES ${viewer} DESTINATION share/momentum/report)
+
 if(MOMENTUM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

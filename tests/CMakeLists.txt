@@ -118,3 +118,7 @@ momentum_test(job_board_test server/job_board_test.cpp)
 target_link_libraries(job_board_test PRIVATE momentum_daemon)
 momentum_test(request_checks_test server/request_checks_test.cpp)
 target_link_libraries(request_checks_test PRIVATE momentum_daemon)
+
+# cmake --install, the prefix moved: the binaries find their data beside themselves.
+add_test(NAME install.relocated COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy/relocated_install.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(install.relocated PROPERTIES TIMEOUT 900)

@@ -4,12 +4,13 @@
 #include <vector>
 
 #include "momentum/common/args.hpp"
+#include "momentum/common/install_paths.hpp"
 
 namespace momentum::cli {
 
 struct Connection {
   int domain = 0;
-  std::string profile = std::string(MOMENTUM_CONFIG_DIR) + "/fastdds/shm.xml";
+  std::string profile = configDir() + "/fastdds/shm.xml";
   double timeout = 60.0;  // s
 };
 

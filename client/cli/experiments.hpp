@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/task.pb.h"
 
@@ -16,7 +17,7 @@ inline const std::vector<std::string>& experimentNames() {
 
 inline task::Task loadExperiment(const std::string& name) {
   task::Task task;
-  readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
+  readMessage(configDir() + "/tasks/" + name + ".pbtxt", &task);
   return task;
 }
 

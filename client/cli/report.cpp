@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "momentum/algorithms/kinematics.hpp"
 #include "momentum/common/args.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/plan.pb.h"
@@ -279,7 +280,7 @@ int report(const std::vector<std::string>& args) {
   if (!tracking_path.empty()) readMessage(tracking_path, &log);
   const Model model = loadModel(model_path);
   const std::string urdf_xml = readFile(modelUrdfPath(model_path));
-  const std::string script = readFile(MOMENTUM_REPORT_VIEWER);
+  const std::string script = readFile(installedDataFile("report/viewer.js", MOMENTUM_REPORT_VIEWER));
   std::string page = readFile(std::string(MOMENTUM_REPORT_DIR) + "/src/template.html");
   std::ostringstream summary;
   summary << plan::Status_Name(plan.statistics().status()) << ", " << plan.knots_size() << " knots, "

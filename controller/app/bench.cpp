@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "dart_plant.hpp"
 #include "momentum/common/args.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/controller/closed_loop.hpp"
 #include "momentum/model/model_loader.hpp"
@@ -39,7 +40,7 @@ int bench(const std::vector<std::string>& args) {
   std::vector<double> tick_us, factors;
   for (const char* name : {"reach_single", "reach_double", "base_goal"}) {
     task::Task task;
-    readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
+    readMessage(configDir() + "/tasks/" + name + ".pbtxt", &task);
     const plan::Plan plan = planner.plan(task);
     const PlanReference reference(plan, model.nq(), model.nu());
     for (int r = 0; r < runs; ++r) {

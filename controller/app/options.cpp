@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "momentum/common/args.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "momentum/controller/controller_config.hpp"
 
 namespace momentum::controller::app {
@@ -25,7 +26,7 @@ std::string value(const std::vector<std::string>& args, size_t& i) { return cli:
 }  // namespace
 
 CommonOptions defaultOptions(const std::vector<std::string>& args) {
-  std::string path = std::string(MOMENTUM_CONFIG_DIR) + "/controller.pbtxt";
+  std::string path = configDir() + "/controller.pbtxt";
   for (size_t i = 0; i + 1 < args.size(); ++i) {
     if (args[i] == "--config") path = args[i + 1];
   }

@@ -10,6 +10,7 @@
 
 #include "daemon.hpp"
 #include "momentum/common/args.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &action, nullptr);
   sigaction(SIGINT, &action, nullptr);
 
-  std::string config_path = std::string(MOMENTUM_CONFIG_DIR) + "/momentumd.pbtxt";
+  std::string config_path = momentum::configDir() + "/momentumd.pbtxt";
   std::vector<std::string> args(argv + 1, argv + argc);
   int domain = -1, workers = -1;
   std::string daemon_id;

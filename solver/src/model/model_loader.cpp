@@ -1,5 +1,7 @@
 #include "momentum/model/model_loader.hpp"
 
+#include "momentum/common/install_paths.hpp"
+
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
@@ -443,9 +445,6 @@ Model loadModel(const std::string& config_path) {
   }
 }
 
-std::string defaultModelConfigPath() {
-  if (const char* dir = std::getenv("MOMENTUM_CONFIG_DIR")) return std::string(dir) + "/ballbot/model.pbtxt";
-  return std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/model.pbtxt";
-}
+std::string defaultModelConfigPath() { return configDir() + "/ballbot/model.pbtxt"; }
 
 }  // namespace momentum
