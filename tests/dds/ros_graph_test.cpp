@@ -2,7 +2,7 @@
 // ([A-Za-z_][A-Za-z0-9_]*, at most 255 characters), and a valid one is kept as it is.
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -11,12 +11,21 @@
 namespace momentum::transport {
 namespace {
 
+// ROS 2's rule for a node name (rmw_validate_node_name), restated.
+bool isValidNodeName(const std::string& name) {
+  if (name.empty() || name.size() > 255 || std::isdigit(static_cast<unsigned char>(name.front())) != 0) return false;
+  for (const char c : name) {
+    const bool ascii_alnum = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+    if (!ascii_alnum && c != '_') return false;
+  }
+  return true;
+}
+
 TEST(RosNodeName, AnyTextBecomesAValidNodeName) {
-  const std::regex valid("[A-Za-z_][A-Za-z0-9_]{0,254}");
   for (const std::string& text :
        std::vector<std::string>{"momentumd-42", "9lives", "", "a b\nc", std::string(300, '7'), "ünïcode", "/ns/node"}) {
     const std::string name = rosNodeName(text);
-    EXPECT_TRUE(std::regex_match(name, valid)) << "'" << text << "' gave '" << name << "'";
+    EXPECT_TRUE(isValidNodeName(name)) << "'" << text << "' gave '" << name << "'";
   }
   EXPECT_EQ(rosNodeName("momentum_controller"), "momentum_controller");
   EXPECT_EQ(rosNodeName("momentumd-42"), "momentumd_42");
