@@ -1,6 +1,5 @@
 #include "momentum/transport/ros_graph.hpp"
 
-#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -8,6 +7,7 @@
 #include <cctype>
 #include <chrono>
 
+#include "momentum/transport/latched_writer.hpp"
 #include "rmw_dds_commonPubSubTypes.h"
 
 namespace momentum::transport {
@@ -74,12 +74,11 @@ RosGraph::~RosGraph() {
 
 void RosGraph::rewriteForNewReaders() {
   std::unique_lock<std::mutex> lock(mutex_);
+  auto next_refresh = std::chrono::steady_clock::now() + std::chrono::seconds(2);
   while (!wake_.wait_for(lock, std::chrono::milliseconds(500), [this] { return stop_; })) {
-    PublicationMatchedStatus status;
-    if (writer_->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK) continue;
-    if (status.total_count == matched_total_) continue;
-    matched_total_ = status.total_count;
-    publish();
+    const bool refresh = std::chrono::steady_clock::now() >= next_refresh;
+    if (readerMatchedSince(writer_, &matched_total_) || refresh) publish();
+    if (refresh) next_refresh += std::chrono::seconds(2);
   }
 }
 

@@ -2,6 +2,18 @@
 
 namespace momentum::transport {
 
+geometry_msgs::msg::dds_::Transform_ toRosTransform(const Vector3& translation, const Eigen::Quaterniond& rotation) {
+  geometry_msgs::msg::dds_::Transform_ t;
+  t.translation().x(translation.x());
+  t.translation().y(translation.y());
+  t.translation().z(translation.z());
+  t.rotation().x(rotation.x());
+  t.rotation().y(rotation.y());
+  t.rotation().z(rotation.z());
+  t.rotation().w(rotation.w());
+  return t;
+}
+
 void fillTransforms(const Model& model, const Data& data, bool fixed_joints, RosStamp stamp,
                     tf2_msgs::msg::dds_::TFMessage_* out) {
   size_t n = 0;
@@ -19,15 +31,7 @@ void fillTransforms(const Model& model, const Data& data, bool fixed_joints, Ros
     t.header().stamp().nanosec(stamp.nanosec);
     t.header().frame_id(parent < 0 ? "world" : frame.parent_link);
     t.child_frame_id(frame.name);
-    const Vector3 p = relative.translation();
-    const Eigen::Quaterniond r(relative.linear());
-    t.transform().translation().x(p.x());
-    t.transform().translation().y(p.y());
-    t.transform().translation().z(p.z());
-    t.transform().rotation().x(r.x());
-    t.transform().rotation().y(r.y());
-    t.transform().rotation().z(r.z());
-    t.transform().rotation().w(r.w());
+    t.transform(toRosTransform(relative.translation(), Eigen::Quaterniond(relative.linear())));
   }
   out->transforms().resize(n);
 }

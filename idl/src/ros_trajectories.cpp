@@ -1,5 +1,7 @@
 #include "momentum/transport/ros_trajectories.hpp"
 
+#include "momentum/transport/ros_tf.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -121,13 +123,8 @@ tm::MultiDOFJointTrajectory_ toBaseTrajectory(const plan::Plan& p, const Model& 
     const Vector3 alpha =
         k.qdd(kLeanX) * ex + k.qdd(kLeanY) * ey + db * (da * ex).cross(ey) + k.qdd(kYaw) * ez + dc * omega_xy.cross(ez);
 
-    gm::Transform_ pose;
-    pose.translation(vector3(Vector3(k.q(kBallX), k.q(kBallY), model.ball_radius)));
-    const Eigen::Quaterniond r(rx * ry * rz);
-    pose.rotation().x(r.x());
-    pose.rotation().y(r.y());
-    pose.rotation().z(r.z());
-    pose.rotation().w(r.w());
+    const gm::Transform_ pose =
+        toRosTransform(Vector3(k.q(kBallX), k.q(kBallY), model.ball_radius), Eigen::Quaterniond(rx * ry * rz));
 
     tm::MultiDOFJointTrajectoryPoint_ point;
     point.transforms({pose});

@@ -16,6 +16,18 @@
 
 namespace momentum::transport {
 
+// Whether a reader has matched `writer` since the last call; *matched_total: the cumulative count
+// of matches seen then, updated.
+inline bool readerMatchedSince(eprosima::fastdds::dds::DataWriter* writer, int32_t* matched_total) {
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  if (writer->get_publication_matched_status(status) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    return false;
+  }
+  if (status.total_count == *matched_total) return false;
+  *matched_total = status.total_count;
+  return true;
+}
+
 template <class Message>
 class LatchedWriter {
  public:
@@ -26,11 +38,7 @@ class LatchedWriter {
 
   // From a periodic loop (not a DDS listener, which must not write): rewrites after new matches.
   void poll() {
-    eprosima::fastdds::dds::PublicationMatchedStatus status;
-    if (writer_->get_publication_matched_status(status) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) return;
-    if (status.total_count == matched_total_) return;
-    matched_total_ = status.total_count;
-    writer_->write(&sample_);
+    if (readerMatchedSince(writer_, &matched_total_)) writer_->write(&sample_);
   }
 
  private:

@@ -4,9 +4,9 @@
 // sample only), rewritten whenever the node gains one. ROS 2 tools (ros2 node list, ros2 node info)
 // read it to map DDS endpoints to nodes; without it they see topics but no node.
 // The announcement is also written again, from a thread of its own, whenever a reader has matched
-// since the last look: a late reader does not always get the transient-local sample (seen with
-// Fast DDS 2.9 in about one run in three of controller_end_to_end; @foxglove/rtps never gets it,
-// see latched_writer.hpp).
+// since the last look and every 2 s: a late reader does not always get the transient-local sample
+// (seen with Fast DDS 2.9 in about one run in four of controller_end_to_end, even with the rewrite
+// on match; @foxglove/rtps never gets it, see latched_writer.hpp).
 #include <fastdds/rtps/common/Guid.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>

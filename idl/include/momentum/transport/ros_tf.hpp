@@ -17,6 +17,9 @@ struct RosStamp {
   uint32_t nanosec = 0;
 };
 
+// A pose as geometry_msgs/Transform (quaternion x, y, z, w).
+geometry_msgs::msg::dds_::Transform_ toRosTransform(const Vector3& translation, const Eigen::Quaterniond& rotation);
+
 // The transforms of one part of the tree from the frame poses of `data` (after forwardKinematics).
 // Reuses out's storage when the part has not changed size.
 void fillTransforms(const Model& model, const Data& data, bool fixed_joints, RosStamp stamp,
