@@ -36,6 +36,15 @@ find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+
+# momentum/version.hpp: the version and the git revision, rewritten at every build when they change.
+set(MOMENTUM_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/momentum/version.hpp)
+add_custom_target(momentum_version_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUTPUT=${MOMENTUM_VERSION_HEADER}
+    -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${MOMENTUM_VERSION_HEADER}
+  COMMENT "momentum/version.hpp")
 
 set(MOMENTUM_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/config")
 
@@ -57,7 +66,7 @@ add_subdirectory(controller)
 # binary's own location, solver/include/momentum/common/install_paths.hpp), so the tree can move.
 install(TARGETS momentumd momentum momentum-controller RUNTIME DESTINATION bin)
 install(DIRECTORY config/ DESTINATION share/momentum/config)
-install(FILES ${viewer} DESTINATION share/momentum/report)
+install(FILES ${viewer} report/src/template.html DESTINATION share/momentum/report)
 
 if(MOMENTUM_BUILD_TESTS)
   enable_testing()

@@ -27,5 +27,7 @@ if ! "${podman[@]}" image exists localhost/bookworm-base; then
 fi
 ca=()
 if [ -f /etc/ssl/certs/ca-certificates.crt ]; then ca=(--volume /etc/ssl/certs/ca-certificates.crt:/run/host-ca.crt:ro); fi
-"${podman[@]}" build --isolation=chroot --pull=never --build-arg BASE=localhost/bookworm-base "${ca[@]}" \
+revision="$(git -C "$root" rev-parse --short=12 HEAD 2>/dev/null || echo unknown)"
+"${podman[@]}" build --isolation=chroot --pull=never --build-arg BASE=localhost/bookworm-base \
+  --build-arg MOMENTUM_GIT_REVISION="$revision" "${ca[@]}" \
   -f "$root/deploy/Dockerfile" -t localhost/momentum:latest "$root"

@@ -9,7 +9,7 @@ PACKAGES=(
   coinor-libipopt-dev liblapack-dev libblas-dev
   liburdfdom-dev liburdfdom-tools
   libprotobuf-dev protobuf-compiler
-  libspdlog-dev libfmt-dev
+  libspdlog-dev libfmt-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libdart-dev libdart-utils-urdf-dev
   libopenblas0-pthread

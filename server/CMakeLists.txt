@@ -6,5 +6,5 @@ target_link_libraries(momentum_daemon PUBLIC momentum_planner momentum_transport
 momentum_target_defaults(momentum_daemon)
 
 add_executable(momentumd src/main.cpp)
-target_link_libraries(momentumd PRIVATE momentum_daemon)
+target_link_libraries(momentumd PRIVATE momentum_daemon momentum_command_line)
 momentum_target_defaults(momentumd)

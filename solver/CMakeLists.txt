@@ -36,3 +36,10 @@ add_library(momentum_planner ${MOMENTUM_TERM_SOURCES}
 )
 target_link_libraries(momentum_planner PUBLIC momentum_model PkgConfig::IPOPT Threads::Threads)
 momentum_target_defaults(momentum_planner)
+
+# The three binaries' command line (CLI11): help, version, validators, exit codes.
+add_library(momentum_command_line STATIC src/common/command_line.cpp)
+target_include_directories(momentum_command_line PUBLIC include PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(momentum_command_line PUBLIC CLI11::CLI11)
+add_dependencies(momentum_command_line momentum_version_header)
+momentum_target_defaults(momentum_command_line)

@@ -6,10 +6,11 @@
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
 #include "experiments.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/planner.hpp"
@@ -71,34 +72,19 @@ struct Sample {
   }
 };
 
-}  // namespace
-
-int bench(const std::vector<std::string>& args) {
+struct BenchOptions {
   int runs = 5;
   int threads = 2;
   std::string hessian;
   bool sweep_goals = false;
-  bool ignore_limits = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--runs") {
-      runs = static_cast<int>(parseNumber(requireValue(args, i, "--runs"), "--runs"));
-      if (runs < 1) throw UsageError("--runs must be >= 1");
-    } else if (args[i] == "--threads") {
-      threads = static_cast<int>(parseNumber(requireValue(args, i, "--threads"), "--threads"));
-      if (threads < 1 || threads > 2) throw UsageError("--threads must be 1 or 2");
-    } else if (args[i] == "--ignore-limits") {
-      ignore_limits = true;  // the tasks with actuator_limits: IGNORE_LIMITS, to compare
-    } else if (args[i] == "--sweep") {
-      sweep_goals = true;
-    } else if (args[i] == "--hessian") {
-      hessian = requireValue(args, i, "--hessian");
-    } else {
-      throw UsageError("bench: unknown argument '" + args[i] + "'");
-    }
-  }
+  bool ignore_limits = false;  // the tasks with actuator_limits: IGNORE_LIMITS, to compare
+};
+
+int bench(const BenchOptions& o) {
+  const int runs = o.runs, threads = o.threads;
   const Model model = loadModel(defaultModelConfigPath());
   std::cout << std::fixed << std::setprecision(1);
-  if (sweep_goals) {
+  if (o.sweep_goals) {
     sweep(model, runs, threads);
     return 0;
   }
@@ -107,9 +93,9 @@ int bench(const std::vector<std::string>& args) {
             << " runs, medians)\n";
   for (const auto& name : experimentNames()) {
     task::Task task = loadExperiment(name);
-    if (hessian == "limited-memory") task.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
-    if (hessian == "gauss-newton") task.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
-    if (ignore_limits) task.set_actuator_limits(task::Task::IGNORE_LIMITS);
+    if (o.hessian == "limited-memory") task.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
+    if (o.hessian == "gauss-newton") task.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
+    if (o.ignore_limits) task.set_actuator_limits(task::Task::IGNORE_LIMITS);
     Sample cold, warm, along;
     for (int r = 0; r < runs; ++r) {
       Planner planner(model, threads);
@@ -133,6 +119,22 @@ int bench(const std::vector<std::string>& args) {
     }
   }
   return 0;
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "cold, warm (goal moved 5 cm) and along-the-plan re-plan medians of the three experiments");
+  cmd->add_option("--runs", o->runs, "runs per experiment")->check(wholeNumber(1, 1000))->capture_default_str();
+  cmd->add_option("--threads", o->threads, "planner threads")->check(wholeNumber(1, 2))->capture_default_str();
+  cmd->add_option("--hessian", o->hessian, "overrides the tasks' Hessian")
+      ->check(CLI::IsMember({"exact", "gauss-newton", "limited-memory"}));
+  cmd->add_flag("--ignore-limits", o->ignore_limits, "plan without the actuator limits, to compare");
+  cmd->add_flag("--sweep", o->sweep_goals, "instead: eight successive goal moves of 4-10 cm, each re-planned warm");
+  setExamples(*cmd, {"momentum bench --runs 3", "momentum bench --runs 3 --ignore-limits"});
+  cmd->callback([o, &exit_code] { exit_code = bench(*o); });
 }
 
 }  // namespace momentum::cli

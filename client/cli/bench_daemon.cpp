@@ -6,35 +6,31 @@
 #include <deque>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
 #include "connection.hpp"
 #include "experiments.hpp"
 #include "momentum/client/client.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 
 namespace momentum::cli {
 
-int benchDaemon(const std::vector<std::string>& args) {
+namespace {
+
+struct BenchDaemonOptions {
   Connection c;
   int runs = 20, jobs = 20;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (connectionOption(args, i, c)) continue;
-    if (args[i] == "--runs") {
-      runs = static_cast<int>(parseNumber(requireValue(args, i, "--runs"), "--runs"));
-      if (runs < 1) throw UsageError("--runs must be >= 1");
-    } else if (args[i] == "--jobs") {
-      jobs = static_cast<int>(parseNumber(requireValue(args, i, "--jobs"), "--jobs"));
-      if (jobs < 1) throw UsageError("--jobs must be >= 1");
-    } else {
-      throw UsageError("bench-daemon: unknown argument '" + args[i] + "'");
-    }
-  }
+};
+
+int benchDaemon(const BenchDaemonOptions& o) {
+  const Connection& c = o.c;
+  const int runs = o.runs, jobs = o.jobs;
   client::Client client(c.domain, c.profile);
   const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
   if (!client.waitForDaemon(timeout)) {
     std::cerr << "momentum: no momentumd answered on domain " << c.domain << "\n";
-    return 4;
+    return kExitNoDaemon;
   }
   task::Task base = loadExperiment("reach_single");
   base.mutable_solver()->set_warm_start(true);
@@ -91,7 +87,24 @@ int benchDaemon(const std::vector<std::string>& args) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "throughput: " << jobs << " warm re-plans, " << window << " in flight, " << ok << " OK, " << ok / seconds
             << " plans/s\n";
-  return failed == 0 && ok == jobs ? 0 : 3;
+  return failed == 0 && ok == jobs ? kExitOk : kExitPlanNotOk;
+}
+
+}  // namespace
+
+void addBenchDaemonCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<BenchDaemonOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench-daemon", "the daemon's overhead over an in-process solve, and warm re-plan throughput (needs momentumd)");
+  cmd->add_option("--runs", o->runs, "warm re-plans timed one at a time")
+      ->check(wholeNumber(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "warm re-plans for the throughput, two per worker in flight")
+      ->check(wholeNumber(1, 100000))
+      ->capture_default_str();
+  addConnectionOptions(*cmd, o->c);
+  setExamples(*cmd, {"momentum bench-daemon --domain 7"});
+  cmd->callback([o, &exit_code] { exit_code = benchDaemon(*o); });
 }
 
 }  // namespace momentum::cli

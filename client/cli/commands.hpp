@@ -1,18 +1,18 @@
 #pragma once
-#include <string>
-#include <vector>
+// The commands of `momentum`. Each adds itself to the app (its options, --help text and example);
+// its callback runs the command and sets exit_code (momentum/common/command_line.hpp's codes).
+#include <CLI/CLI.hpp>
 
 namespace momentum::cli {
 
-// Each command takes the arguments after its name and returns the process exit code.
-int modelInspect(const std::vector<std::string>& args);
-int plan(const std::vector<std::string>& args);
-int demo(const std::vector<std::string>& args);
-int bench(const std::vector<std::string>& args);
-int submit(const std::vector<std::string>& args);
-int status(const std::vector<std::string>& args);
-int load(const std::vector<std::string>& args);
-int benchDaemon(const std::vector<std::string>& args);
-int report(const std::vector<std::string>& args);
+void addModelCommand(CLI::App& app, int& exit_code);        // model inspect
+void addPlanCommand(CLI::App& app, int& exit_code);         // plan
+void addDemoCommand(CLI::App& app, int& exit_code);         // demo
+void addBenchCommand(CLI::App& app, int& exit_code);        // bench
+void addSubmitCommand(CLI::App& app, int& exit_code);       // submit
+void addStatusCommand(CLI::App& app, int& exit_code);       // status
+void addLoadCommand(CLI::App& app, int& exit_code);         // load
+void addBenchDaemonCommand(CLI::App& app, int& exit_code);  // bench-daemon
+void addReportCommand(CLI::App& app, int& exit_code);       // report
 
 }  // namespace momentum::cli

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "commands.hpp"
@@ -16,7 +17,7 @@
 #include "experiments.hpp"
 #include "momentum/client/client.hpp"
 #include "momentum/client/tracking_listener.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/planner.hpp"
@@ -56,7 +57,7 @@ std::vector<plan::Plan> planAndExecute(const Connection& c) {
   client::TrackingListener tracking(c.domain, c.profile);
   const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
   if (!client.waitForDaemon(timeout))
-    throw std::runtime_error("no momentumd answered on domain " + std::to_string(c.domain));
+    throw NoDaemonError("no momentumd answered on domain " + std::to_string(c.domain));
   std::vector<plan::Plan> plans;
   for (const auto& name : experimentNames()) {
     auto submission = client.submit(loadExperiment(name));
@@ -75,7 +76,7 @@ std::vector<plan::Plan> planThroughDaemon(const Connection& c) {
   client::Client client(c.domain, c.profile);
   const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
   if (!client.waitForDaemon(timeout))
-    throw std::runtime_error("no momentumd answered on domain " + std::to_string(c.domain));
+    throw NoDaemonError("no momentumd answered on domain " + std::to_string(c.domain));
   for (const auto& d : client.daemons()) {
     std::cout << "momentumd " << d.daemon_id << " v" << d.version << ": " << d.workers << " workers\n";
   }
@@ -86,24 +87,17 @@ std::vector<plan::Plan> planThroughDaemon(const Connection& c) {
   return plans;
 }
 
-}  // namespace
-
-int demo(const std::vector<std::string>& args) {
+struct DemoOptions {
   std::string out_dir = "out";
   bool daemon = false, execute = false;
   Connection c;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (connectionOption(args, i, c)) continue;
-    if (args[i] == "--out") {
-      out_dir = requireValue(args, i, "--out");
-    } else if (args[i] == "--daemon") {
-      daemon = true;
-    } else if (args[i] == "--execute") {
-      daemon = execute = true;
-    } else {
-      throw UsageError("demo: unknown argument '" + args[i] + "'");
-    }
-  }
+};
+
+int demo(const DemoOptions& o) {
+  const std::string& out_dir = o.out_dir;
+  const bool execute = o.execute;
+  const bool daemon = o.daemon || o.execute;
+  const Connection& c = o.c;
   std::filesystem::create_directories(out_dir);
   const std::vector<plan::Plan> plans = execute ? planAndExecute(c) : daemon ? planThroughDaemon(c) : planInProcess();
   int failures = 0;
@@ -114,7 +108,23 @@ int demo(const std::vector<std::string>& args) {
     std::cout << "  plan of " << experimentNames()[i] << ": " << path << "\n";
     if (plans[i].statistics().status() != plan::OK) ++failures;
   }
-  return failures == 0 ? 0 : 3;
+  return failures == 0 ? kExitOk : kExitPlanNotOk;
+}
+
+}  // namespace
+
+void addDemoCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<DemoOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "demo", "plan the paper's three experiments on the CMU ballbot, in-process or through momentumd");
+  cmd->add_option("--out", o->out_dir, "where the plans go")->capture_default_str();
+  auto* daemon = cmd->add_flag("--daemon", o->daemon, "plan through a running momentumd (all three at once)");
+  cmd->add_flag("--execute", o->execute,
+                "through momentumd, one at a time, each executed by a running momentum-controller")
+      ->excludes(daemon);
+  addConnectionOptions(*cmd, o->c);
+  setExamples(*cmd, {"momentum demo --out out", "momentum demo --execute --domain 7"});
+  cmd->callback([o, &exit_code] { exit_code = demo(*o); });
 }
 
 }  // namespace momentum::cli

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <random>
 #include <thread>
@@ -14,38 +15,28 @@
 #include "connection.hpp"
 #include "experiments.hpp"
 #include "momentum/client/client.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 
 namespace momentum::cli {
 
-int load(const std::vector<std::string>& args) {
+namespace {
+
+struct LoadOptions {
   Connection c;
-  c.timeout = 120.0;
   int clients = 8, jobs = 100;
   unsigned seed = 1;
   double max_offset = 0.05;
-  bool ignore_limits = false, allow_collision = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (connectionOption(args, i, c)) continue;
-    if (args[i] == "--clients") {
-      clients = static_cast<int>(parseNumber(requireValue(args, i, "--clients"), "--clients"));
-      if (clients < 1 || clients > 64) throw UsageError("--clients must be in [1, 64]");
-    } else if (args[i] == "--jobs") {
-      jobs = static_cast<int>(parseNumber(requireValue(args, i, "--jobs"), "--jobs"));
-      if (jobs < 1) throw UsageError("--jobs must be >= 1");
-    } else if (args[i] == "--seed") {
-      seed = static_cast<unsigned>(parseNumber(requireValue(args, i, "--seed"), "--seed"));
-    } else if (args[i] == "--max-offset") {
-      max_offset = parseNumber(requireValue(args, i, "--max-offset"), "--max-offset");
-      if (max_offset < 0.0 || max_offset > 0.3) throw UsageError("--max-offset must be in [0, 0.3] m");
-    } else if (args[i] == "--ignore-limits") {
-      ignore_limits = true;  // the tasks with actuator_limits: IGNORE_LIMITS (cheaper solves)
-    } else if (args[i] == "--allow-collision") {
-      allow_collision = true;  // and self_collision: ALLOW_COLLISION
-    } else {
-      throw UsageError("load: unknown argument '" + args[i] + "'");
-    }
-  }
+  bool ignore_limits = false;    // the tasks with actuator_limits: IGNORE_LIMITS (cheaper solves)
+  bool allow_collision = false;  // and self_collision: ALLOW_COLLISION
+  LoadOptions() { c.timeout = 120.0; }
+};
+
+int load(const LoadOptions& o) {
+  const Connection& c = o.c;
+  const int clients = o.clients, jobs = o.jobs;
+  const unsigned seed = o.seed;
+  const double max_offset = o.max_offset;
+  const bool ignore_limits = o.ignore_limits, allow_collision = o.allow_collision;
   std::vector<task::Task> experiments;
   for (const auto& name : experimentNames()) {
     experiments.push_back(loadExperiment(name));
@@ -114,7 +105,32 @@ int load(const std::vector<std::string>& args) {
   for (const auto& [name, n] : daemons) std::cout << " " << name << "=" << n;
   std::cout << "\nanswered: " << answered << "\nlost: " << lost << "\nmismatched: " << mismatched << "\n";
   if (no_daemon > 0) std::cout << "clients that found no daemon: " << no_daemon << "\n";
-  return lost == 0 && mismatched == 0 && no_daemon == 0 ? 0 : 3;
+  return lost == 0 && mismatched == 0 && no_daemon == 0 ? kExitOk : kExitPlanNotOk;
+}
+
+}  // namespace
+
+void addLoadCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<LoadOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "load", "K concurrent clients x M jobs against the daemons: throughput, latency, statuses, lost");
+  cmd->add_option("--clients", o->clients, "concurrent clients, each its own DDS participant")
+      ->check(wholeNumber(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "jobs per client, one after another")
+      ->check(wholeNumber(1, 1000000))
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the goal offsets")
+      ->check(wholeNumber(0, 2147483647))
+      ->capture_default_str();
+  cmd->add_option("--max-offset", o->max_offset, "largest random goal offset, m")
+      ->check(numberIn(0.0, 0.3))
+      ->capture_default_str();
+  cmd->add_flag("--ignore-limits", o->ignore_limits, "plan without the actuator limits (cheaper solves)");
+  cmd->add_flag("--allow-collision", o->allow_collision, "plan without the self-collision rows");
+  addConnectionOptions(*cmd, o->c);
+  setExamples(*cmd, {"momentum load --clients 4 --jobs 25 --domain 7"});
+  cmd->callback([o, &exit_code] { exit_code = load(*o); });
 }
 
 }  // namespace momentum::cli

@@ -3,11 +3,12 @@
 
 #include <cmath>
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/kinematics.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 #include "momentum/common/geometry_proto.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
@@ -23,37 +24,23 @@ VectorX toVector(const std::vector<double>& values, int n, const std::string& fl
   return Eigen::Map<const VectorX>(values.data(), n);
 }
 
-}  // namespace
-
-int modelInspect(const std::vector<std::string>& args) {
+struct InspectOptions {
   std::string config_path = defaultModelConfigPath();
   std::vector<double> q_values, qd_values;
-  bool have_q = false, have_qd = false, json = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--model") {
-      config_path = requireValue(args, i, "--model");
-    } else if (args[i] == "--q") {
-      q_values = parseNumbers(args, i, "--q");
-      have_q = true;
-    } else if (args[i] == "--qd") {
-      qd_values = parseNumbers(args, i, "--qd");
-      have_qd = true;
-    } else if (args[i] == "--json") {
-      json = true;
-    } else {
-      throw UsageError("model inspect: unknown argument '" + args[i] + "'");
-    }
-  }
-  const Model model = loadModel(config_path);
+  bool json = false;
+};
+
+int modelInspect(const InspectOptions& o) {
+  const Model model = loadModel(o.config_path);
   const int n = model.nq();
-  const VectorX q = have_q ? toVector(q_values, n, "--q") : VectorX::Zero(n);
-  const VectorX qd = have_qd ? toVector(qd_values, n, "--qd") : VectorX::Zero(n);
+  const VectorX q = o.q_values.empty() ? VectorX::Zero(n) : toVector(o.q_values, n, "--q");
+  const VectorX qd = o.qd_values.empty() ? VectorX::Zero(n) : toVector(o.qd_values, n, "--qd");
 
   Data data(model);
   computeCentroidal(model, data, q, qd);
 
   model::ModelInspection out;
-  out.set_model_config(config_path);
+  out.set_model_config(o.config_path);
   for (const auto& name : model.jointNames()) out.add_joint_names(name);
   for (int k = 0; k < n; ++k) {
     out.add_q(q[k]);
@@ -80,7 +67,7 @@ int modelInspect(const std::vector<std::string>& args) {
     if (std::isfinite(lim.qdd_max[k])) l->set_acceleration(lim.qdd_max[k]);
     if (std::isfinite(lim.effort_max[k])) l->set_effort(lim.effort_max[k]);
   }
-  if (json) {
+  if (o.json) {
     std::cout << toJson(out);
   } else {
     std::string text;
@@ -88,6 +75,25 @@ int modelInspect(const std::vector<std::string>& args) {
     std::cout << text;
   }
   return 0;
+}
+
+}  // namespace
+
+void addModelCommand(CLI::App& app, int& exit_code) {
+  CLI::App* model = app.add_subcommand("model", "the robot model");
+  model->require_subcommand(1);
+  auto o = std::make_shared<InspectOptions>();
+  CLI::App* cmd = model->add_subcommand(
+      "inspect", "the model at a state: joints, mass, COM, centroidal momentum, end-effector poses, limits");
+  cmd->add_option("--model", o->config_path, "the robot's model config")->capture_default_str();
+  cmd->add_option("--q", o->q_values, "the 19 coordinates (m, rad; spaces or commas between them); default 0")
+      ->delimiter(',')
+      ->check(number());
+  cmd->add_option("--qd", o->qd_values, "their 19 rates (m/s, rad/s); default 0")->delimiter(',')->check(number());
+  cmd->add_flag("--json", o->json, "JSON instead of protobuf text");
+  setExamples(*cmd,
+              {"momentum model inspect --json", "momentum model inspect --q 0.5,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0"});
+  cmd->callback([o, &exit_code] { exit_code = modelInspect(*o); });
 }
 
 }  // namespace momentum::cli

@@ -1,9 +1,13 @@
-// `momentum plan TASK_FILE [-o plan.json|.pbtxt|.pb] [--model CONFIG] [--time-budget S]`: solves in-process.
+// `momentum plan TASK_FILE`: solves a task in-process, with a progress line on a terminal.
+#include <unistd.h>
+
 #include <cstdio>
+#include <future>
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/planner.hpp"
@@ -11,44 +15,61 @@
 
 namespace momentum::cli {
 
-int plan(const std::vector<std::string>& args) {
-  std::string config_path = defaultModelConfigPath(), task_path, output;
-  std::string hessian;
+namespace {
+
+struct PlanOptions {
+  std::string task_path, output, config_path = defaultModelConfigPath(), hessian;
   double time_budget = 0.0;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--model") {
-      config_path = requireValue(args, i, "--model");
-    } else if (args[i] == "-o" || args[i] == "--output") {
-      output = requireValue(args, i, args[i]);
-    } else if (args[i] == "--hessian") {
-      hessian = requireValue(args, i, "--hessian");
-      if (hessian != "gauss-newton" && hessian != "limited-memory" && hessian != "exact") {
-        throw UsageError("--hessian must be exact, gauss-newton or limited-memory");
-      }
-    } else if (args[i] == "--time-budget") {
-      time_budget = parseNumber(requireValue(args, i, "--time-budget"), "--time-budget");
-      if (time_budget <= 0.0) throw UsageError("--time-budget must be > 0 s");
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw UsageError("plan: unknown option '" + args[i] + "'");
-    } else if (task_path.empty()) {
-      task_path = args[i];
-    } else {
-      throw UsageError("plan: more than one task file");
-    }
+  bool json = false;
+};
+
+// Solves on a thread of its own while this one rewrites one progress line on stderr, when stderr
+// is a terminal (nothing otherwise: logs and pipes get the summary alone).
+plan::Plan solveWithProgress(Planner& planner, const task::Task& task) {
+  if (isatty(STDERR_FILENO) == 0) return planner.plan(task);
+  SolveProgress progress;
+  auto result = std::async(std::launch::async, [&] { return planner.plan(task, nullptr, &progress); });
+  const auto start = std::chrono::steady_clock::now();
+  while (result.wait_for(std::chrono::milliseconds(200)) != std::future_status::ready) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "\r%s: iteration %d, objective %.4g, infeasibility %.2g, %.1f s   ", task.name().c_str(),
+                 progress.iteration.load(), progress.objective.load(), progress.infeasibility.load(), elapsed);
   }
-  if (task_path.empty()) throw UsageError("plan: no task file");
-  const Model model = loadModel(config_path);
+  std::fputs("\r\033[K", stderr);  // the line cleared: the summary follows on stdout
+  return result.get();
+}
+
+int runPlan(const PlanOptions& o) {
+  const Model model = loadModel(o.config_path);
   task::Task task;
-  readMessage(task_path, &task);
-  if (time_budget > 0.0) task.mutable_solver()->set_time_budget(time_budget);
-  if (hessian == "limited-memory") task.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
-  if (hessian == "gauss-newton") task.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
-  if (hessian == "exact") task.mutable_solver()->set_hessian(task::SolverOptions::EXACT);
+  readMessage(o.task_path, &task);
+  if (o.time_budget > 0.0) task.mutable_solver()->set_time_budget(o.time_budget);
+  if (o.hessian == "limited-memory") task.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
+  if (o.hessian == "gauss-newton") task.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
+  if (o.hessian == "exact") task.mutable_solver()->set_hessian(task::SolverOptions::EXACT);
   Planner planner(model);
-  const plan::Plan result = planner.plan(task);
-  if (!output.empty()) writeMessage(output, result);
-  std::cout << planSummary(result) << "\n";
-  return result.statistics().status() == plan::OK ? 0 : 3;
+  const plan::Plan result = solveWithProgress(planner, task);
+  if (!o.output.empty()) writeMessage(o.output, result);
+  std::cout << (o.json ? planSummaryJson(result) : planSummary(result)) << "\n";
+  return result.statistics().status() == plan::OK ? kExitOk : kExitPlanNotOk;
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<PlanOptions>();
+  CLI::App* cmd = app.add_subcommand("plan", "solve a task in-process and print a one-line summary");
+  cmd->add_option("TASK_FILE", o->task_path, "the task (.pbtxt protobuf text, .pb binary, .json)")->required();
+  cmd->add_option("-o,--output", o->output, "write the plan here (.json, .pbtxt or .pb)");
+  cmd->add_option("--model", o->config_path, "the robot's model config")->capture_default_str();
+  cmd->add_option("--time-budget", o->time_budget, "CPU seconds for the solve (default: the task's)")
+      ->check(positive());
+  cmd->add_option("--hessian", o->hessian, "overrides the task's Hessian")
+      ->check(CLI::IsMember({"exact", "gauss-newton", "limited-memory"}));
+  cmd->add_flag("--json", o->json, "the summary as JSON");
+  setExamples(*cmd, {"momentum plan config/tasks/reach_single.pbtxt -o plan.json",
+                     "momentum plan config/tasks/base_goal.pbtxt --json --time-budget 30"});
+  cmd->callback([o, &exit_code] { exit_code = runPlan(*o); });
 }
 
 }  // namespace momentum::cli

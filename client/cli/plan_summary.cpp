@@ -1,7 +1,10 @@
 #include "plan_summary.hpp"
 
+#include <google/protobuf/util/json_util.h>
+
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace momentum::cli {
 
@@ -32,6 +35,20 @@ std::string planSummary(const plan::Plan& plan) {
       << plan.actuator_check().max_ratio() << ", min self-collision distance "
       << 100.0 * plan.collision_check().min_distance() << " cm (" << plan.collision_check().closest_pair() << ")";
   return out.str();
+}
+
+std::string planSummaryJson(const plan::Plan& plan) {
+  plan::Plan summary = plan;
+  summary.clear_knots();
+  summary.clear_task();
+  summary.clear_joint_names();
+  google::protobuf::util::JsonPrintOptions options;
+  options.preserve_proto_field_names = true;
+  options.always_print_primitive_fields = true;
+  std::string json;
+  const auto status = google::protobuf::util::MessageToJsonString(summary, &json, options);
+  if (!status.ok()) throw std::runtime_error("plan summary as JSON: " + status.ToString());
+  return json;
 }
 
 }  // namespace momentum::cli

@@ -7,11 +7,12 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "commands.hpp"
 #include "momentum/algorithms/kinematics.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 #include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
@@ -250,26 +251,13 @@ std::string reportData(const Model& model, const std::string& urdf_xml, const pl
   return j.text();
 }
 
-}  // namespace
-
-int report(const std::vector<std::string>& args) {
+struct ReportOptions {
   std::string plan_path, tracking_path, output, model_path = defaultModelConfigPath();
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "-o" || args[i] == "--output") {
-      output = requireValue(args, i, args[i]);
-    } else if (args[i] == "--tracking") {
-      tracking_path = requireValue(args, i, args[i]);
-    } else if (args[i] == "--model") {
-      model_path = requireValue(args, i, args[i]);
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw UsageError("report: unknown option '" + args[i] + "'");
-    } else if (plan_path.empty()) {
-      plan_path = args[i];
-    } else {
-      throw UsageError("report: more than one plan file");
-    }
-  }
-  if (plan_path.empty()) throw UsageError("report: no plan file");
+};
+
+int report(ReportOptions o) {
+  const std::string &plan_path = o.plan_path, &tracking_path = o.tracking_path, &model_path = o.model_path;
+  std::string& output = o.output;
   if (output.empty()) output = std::filesystem::path(plan_path).replace_extension(".html").string();
   plan::Plan plan;
   readMessage(plan_path, &plan);
@@ -281,7 +269,8 @@ int report(const std::vector<std::string>& args) {
   const Model model = loadModel(model_path);
   const std::string urdf_xml = readFile(modelUrdfPath(model_path));
   const std::string script = readFile(installedDataFile("report/viewer.js", MOMENTUM_REPORT_VIEWER));
-  std::string page = readFile(std::string(MOMENTUM_REPORT_DIR) + "/src/template.html");
+  std::string page =
+      readFile(installedDataFile("report/template.html", std::string(MOMENTUM_REPORT_DIR) + "/src/template.html"));
   std::ostringstream summary;
   summary << plan::Status_Name(plan.statistics().status()) << ", " << plan.knots_size() << " knots, "
           << plan.statistics().iterations() << " iterations, " << std::fixed << std::setprecision(0)
@@ -296,7 +285,21 @@ int report(const std::vector<std::string>& args) {
   page = replaceAll(page, "@SCRIPT@", replaceAll(script, "</script", "<\\/script"));
   std::ofstream(output) << page;
   std::cout << "report: " << output << "\n";
-  return 0;
+  return kExitOk;
+}
+
+}  // namespace
+
+void addReportCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "report", "one self-contained HTML file: the plan's plots and a 3D replay (with the executed motion)");
+  cmd->add_option("PLAN", o->plan_path, "the plan (.json, .pbtxt or .pb)")->required();
+  cmd->add_option("--tracking", o->tracking_path, "momentum-controller run --log's file: draws the executed motion");
+  cmd->add_option("--model", o->model_path, "the robot's model config")->capture_default_str();
+  cmd->add_option("-o,--output", o->output, "the page (default: PLAN with .html)");
+  setExamples(*cmd, {"momentum report out/reach_single.json --tracking out/reach_single.tracking.json -o reach.html"});
+  cmd->callback([o, &exit_code] { exit_code = report(*o); });
 }
 
 }  // namespace momentum::cli

@@ -1,49 +1,43 @@
-// `momentum submit TASK_FILE [--domain D] [--profile XML] [--timeout S] [--cancel-after S] [-o PLAN]` and
-// `momentum status [--domain D] [--profile XML]`: use a running momentumd over DDS.
+// `momentum submit TASK_FILE` and `momentum status`: use a running momentumd over DDS.
+#include <google/protobuf/struct.pb.h>
+#include <google/protobuf/util/json_util.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "commands.hpp"
 #include "connection.hpp"
 #include "momentum/client/client.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "plan_summary.hpp"
 
 namespace momentum::cli {
 
-int submit(const std::vector<std::string>& args) {
+namespace {
+
+struct SubmitOptions {
   Connection c;
   std::string task_path, output;
   double cancel_after = 0.0;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (connectionOption(args, i, c)) continue;
-    if (args[i] == "--cancel-after") {
-      cancel_after = parseNumber(requireValue(args, i, "--cancel-after"), "--cancel-after");
-      if (cancel_after <= 0.0) throw UsageError("--cancel-after must be > 0 s");
-    } else if (args[i] == "-o" || args[i] == "--output") {
-      output = requireValue(args, i, args[i]);
-    } else if (args[i] == "--wait") {
-      // Waiting is the default; kept for scripts that say so.
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw UsageError("submit: unknown option '" + args[i] + "'");
-    } else if (task_path.empty()) {
-      task_path = args[i];
-    } else {
-      throw UsageError("submit: more than one task file");
-    }
-  }
-  if (task_path.empty()) throw UsageError("submit: no task file");
+  bool json = false;
+};
+
+int submit(const SubmitOptions& o) {
+  const Connection& c = o.c;
+  const std::string &task_path = o.task_path, &output = o.output;
+  const double cancel_after = o.cancel_after;
   task::Task task;
   readMessage(task_path, &task);
   client::Client client(c.domain, c.profile);
   const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
   if (!client.waitForDaemon(timeout)) {
     std::cerr << "momentum: no momentumd answered on domain " << c.domain << "\n";
-    return 4;
+    return kExitNoDaemon;
   }
   // The live progress line: rewritten in place on a terminal, one line per change of state otherwise.
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -64,16 +58,35 @@ int submit(const std::vector<std::string>& args) {
   const plan::Plan result = client.wait(submission, timeout);
   if (tty) std::fputc('\n', stderr);
   if (!output.empty()) writeMessage(output, result);
-  std::cout << planSummary(result) << "\n";
-  return result.statistics().status() == plan::OK ? 0 : 3;
+  std::cout << (o.json ? planSummaryJson(result) : planSummary(result)) << "\n";
+  return result.statistics().status() == plan::OK ? kExitOk : kExitPlanNotOk;
 }
 
-int status(const std::vector<std::string>& args) {
+struct StatusOptions {
   Connection c;
-  c.timeout = 3.0;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (!connectionOption(args, i, c)) throw UsageError("status: unknown argument '" + args[i] + "'");
-  }
+  bool json = false;
+  StatusOptions() { c.timeout = 3.0; }
+};
+
+// One daemon's heartbeat as a JSON object (protobuf's Struct and its JSON printer).
+google::protobuf::Value daemonJson(const client::DaemonInfo& d) {
+  google::protobuf::Value v;
+  auto& f = *v.mutable_struct_value()->mutable_fields();
+  f["daemon_id"].set_string_value(d.daemon_id);
+  f["version"].set_string_value(d.version);
+  f["accepting"].set_bool_value(d.accepting);
+  f["workers"].set_number_value(d.workers);
+  f["workers_busy"].set_number_value(d.workers_busy);
+  f["queue_depth"].set_number_value(d.queue_depth);
+  f["queue_limit"].set_number_value(d.queue_limit);
+  f["jobs_done"].set_number_value(static_cast<double>(d.jobs_done));
+  f["jobs_failed"].set_number_value(static_cast<double>(d.jobs_failed));
+  f["uptime"].set_number_value(d.uptime);
+  return v;
+}
+
+int status(const StatusOptions& o) {
+  const Connection& c = o.c;
   client::Client client(c.domain, c.profile);
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
@@ -82,9 +95,23 @@ int status(const std::vector<std::string>& args) {
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // one heartbeat period, to hear them all
   const auto daemons = client.daemons();
+  if (o.json) {
+    google::protobuf::Struct out;
+    auto& f = *out.mutable_fields();
+    f["domain"].set_number_value(c.domain);
+    auto* list = f["daemons"].mutable_list_value();
+    for (const auto& d : daemons) *list->add_values() = daemonJson(d);
+    std::string json;
+    google::protobuf::util::JsonPrintOptions options;
+    options.preserve_proto_field_names = true;
+    if (!google::protobuf::util::MessageToJsonString(out, &json, options).ok())
+      throw std::runtime_error("status as JSON");
+    std::cout << json << "\n";
+    return daemons.empty() ? kExitNoDaemon : kExitOk;
+  }
   if (daemons.empty()) {
     std::cout << "no momentumd on domain " << c.domain << "\n";
-    return 4;
+    return kExitNoDaemon;
   }
   for (const auto& d : daemons) {
     std::cout << d.daemon_id << " v" << d.version << (d.accepting ? "" : " (stopping)") << ": workers "
@@ -93,6 +120,31 @@ int status(const std::vector<std::string>& args) {
               << " s\n";
   }
   return 0;
+}
+
+}  // namespace
+
+void addSubmitCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<SubmitOptions>();
+  CLI::App* cmd = app.add_subcommand("submit", "send a task to a running momentumd over DDS and wait for its plan");
+  cmd->add_option("TASK_FILE", o->task_path, "the task (.pbtxt protobuf text, .pb binary, .json)")->required();
+  cmd->add_option("-o,--output", o->output, "write the plan here (.json, .pbtxt or .pb)");
+  cmd->add_option("--cancel-after", o->cancel_after, "cancel the job if it has not finished after this many seconds")
+      ->check(positive());
+  cmd->add_flag("--json", o->json, "the summary as JSON");
+  cmd->add_flag("--wait")->description("wait for the plan (the default; kept for scripts that say so)");
+  addConnectionOptions(*cmd, o->c);
+  setExamples(*cmd, {"momentum submit config/tasks/reach_single.pbtxt --domain 7 -o plan.json"});
+  cmd->callback([o, &exit_code] { exit_code = submit(*o); });
+}
+
+void addStatusCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<StatusOptions>();
+  CLI::App* cmd = app.add_subcommand("status", "list the daemons on a domain and their load");
+  cmd->add_flag("--json", o->json, "as JSON: {\"domain\": D, \"daemons\": [...]}");
+  addConnectionOptions(*cmd, o->c);
+  setExamples(*cmd, {"momentum status --domain 7", "momentum status --domain 7 --json"});
+  cmd->callback([o, &exit_code] { exit_code = status(*o); });
 }
 
 }  // namespace momentum::cli

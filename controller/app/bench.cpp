@@ -5,10 +5,11 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
 #include "dart_plant.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 #include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/controller/closed_loop.hpp"
@@ -22,19 +23,14 @@ double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
 }
-}  // namespace
-
-int bench(const std::vector<std::string>& args) {
-  CommonOptions o = defaultOptions(args);
+struct BenchOptions {
+  CommonFlags flags;
   int runs = 3;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (commonOption(args, i, o)) continue;
-    if (args[i] == "--runs") {
-      runs = cli::parseInteger(cli::requireValue(args, i, args[i]), "--runs", 1, 1000);
-    } else {
-      throw std::invalid_argument("bench: unknown argument '" + args[i] + "'");
-    }
-  }
+};
+
+int bench(const BenchOptions& options) {
+  const CommonOptions o = commonOptions(options.flags, 0.0);
+  const int runs = options.runs;
   const Model model = loadModel(o.config.model());
   Planner planner(model);
   std::vector<double> tick_us, factors;
@@ -60,7 +56,23 @@ int bench(const std::vector<std::string>& args) {
             << " ticks at " << o.config.rate() << " Hz\n"
             << "simulator + controller: " << quantile(factors, 0.5) << "x real time (median of " << factors.size()
             << " runs, DART step " << o.config.simulation().step() * 1e3 << " ms)\n";
-  return 0;
+  return cli::kExitOk;
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench",
+      "plan the three experiments, execute each on the simulator as fast as it goes: tick time, real-time "
+      "factor");
+  cmd->add_option("--runs", o->runs, "executions per experiment")
+      ->check(cli::wholeNumber(1, 1000))
+      ->capture_default_str();
+  addCommonOptions(*cmd, o->flags);
+  cli::setExamples(*cmd, {"momentum-controller bench --runs 3"});
+  cmd->callback([o, &exit_code] { exit_code = bench(*o); });
 }
 
 }  // namespace momentum::controller::app

@@ -3,29 +3,25 @@
 #include <google/protobuf/text_format.h>
 
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 #include "momentum/controller/gain_design.hpp"
 #include "momentum/model/model_loader.hpp"
 
 namespace momentum::controller::app {
 
-int designGains(const std::vector<std::string>& args) {
+namespace {
+
+struct DesignGainsOptions {
   std::string model_path = defaultModelConfigPath();
   double rate = 500.0, bandwidth = 60.0;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& flag = args[i];
-    if (flag == "--model") {
-      model_path = cli::requireValue(args, i, flag);
-    } else if (flag == "--rate") {
-      rate = cli::parseNumber(cli::requireValue(args, i, flag), flag);
-    } else if (flag == "--arm-bandwidth") {
-      bandwidth = cli::parseNumber(cli::requireValue(args, i, flag), flag);
-    } else {
-      throw cli::UsageError("design-gains: unknown argument '" + flag + "'");
-    }
-  }
+};
+
+int designGains(const DesignGainsOptions& o) {
+  const std::string& model_path = o.model_path;
+  const double rate = o.rate, bandwidth = o.bandwidth;
   const Model model = loadModel(model_path);
   ControllerConfig c;
   *c.mutable_balance() = designBalanceGains(model, rate);
@@ -43,7 +39,22 @@ int designGains(const std::vector<std::string>& args) {
   std::string text;
   google::protobuf::TextFormat::PrintToString(c, &text);
   std::cout << text;
-  return 0;
+  return cli::kExitOk;
+}
+
+}  // namespace
+
+void addDesignGainsCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<DesignGainsOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "design-gains", "the LQR balance gains and the arm gains, as controller-config text for config/controller.pbtxt");
+  cmd->add_option("--model", o->model_path, "the robot's model config")->capture_default_str();
+  cmd->add_option("--rate", o->rate, "control rate, Hz")->check(cli::positive())->capture_default_str();
+  cmd->add_option("--arm-bandwidth", o->bandwidth, "arm impedance bandwidth, rad/s")
+      ->check(cli::positive())
+      ->capture_default_str();
+  cli::setExamples(*cmd, {"momentum-controller design-gains --rate 500"});
+  cmd->callback([o, &exit_code] { exit_code = designGains(*o); });
 }
 
 }  // namespace momentum::controller::app

@@ -1,18 +1,14 @@
 #include <cmath>
-#include <cstdlib>
 #include <sstream>
-#include <stdexcept>
 
 #include "commands.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 #include "momentum/common/install_paths.hpp"
 #include "momentum/controller/controller_config.hpp"
 
 namespace momentum::controller::app {
 
 namespace {
-
-using cli::parseNumber;
 
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> out;
@@ -21,56 +17,68 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
-std::string value(const std::vector<std::string>& args, size_t& i) { return cli::requireValue(args, i, args[i]); }
+double pushNumber(const std::string& text, const std::string& push) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+    throw cli::UsageError("--push: '" + text + "' in '" + push + "' is not a finite number");
+  }
+  return v;
+}
 
 }  // namespace
 
-CommonOptions defaultOptions(const std::vector<std::string>& args) {
-  std::string path = configDir() + "/controller.pbtxt";
-  for (size_t i = 0; i + 1 < args.size(); ++i) {
-    if (args[i] == "--config") path = args[i + 1];
-  }
-  CommonOptions o;
-  o.config = readControllerConfig(path);
-  return o;
+void addCommonOptions(CLI::App& command, CommonFlags& flags) {
+  flags.config_path = configDir() + "/controller.pbtxt";
+  command.add_option("--config", flags.config_path, "the controller's config: gains, rates, the plant's options")
+      ->capture_default_str();
+  command.add_option("--plant", flags.plant, "the plant; only 'sim' (DART) is built in")
+      ->check(CLI::IsMember({"sim"}))
+      ->capture_default_str();
+  command
+      .add_option("--realtime-factor", flags.realtime_factor, "plant seconds per wall second (0: as fast as it goes)")
+      ->check(cli::nonNegative());
+  command.add_flag("--torque-limits,!--no-torque-limits", flags.torque_limits,
+                   "clamp the plant's inputs to the URDF's efforts and the base limits (default: the config's)");
+  command.add_option("--noise", flags.noise, "sensor noise: POS_STD,VEL_STD (m or rad, m/s or rad/s)")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(cli::nonNegative());
+  command.add_option("--push", flags.pushes,
+                     "a push on the plant: START,DURATION,FX,FY,FZ[,LINK] (s, s, N; default "
+                     "link Link_Body); repeatable");
+  command.add_option("--domain", flags.domain, "DDS domain, overrides the config's")->check(cli::wholeNumber(0, 232));
+  command.add_option("--profile", flags.profile, "Fast DDS profile (XML), overrides the config's (\"\": none)")
+      ->each([&flags](const std::string&) { flags.profile_given = true; });
 }
 
-bool commonOption(const std::vector<std::string>& args, size_t& i, CommonOptions& o) {
-  const std::string& a = args[i];
+CommonOptions commonOptions(const CommonFlags& flags, double default_realtime_factor) {
+  CommonOptions o;
+  o.config = readControllerConfig(flags.config_path);
+  o.realtime_factor = flags.realtime_factor >= 0.0 ? flags.realtime_factor : default_realtime_factor;
   auto* sim = o.config.mutable_simulation();
-  if (a == "--config") {
-    value(args, i);  // read by defaultOptions
-  } else if (a == "--plant") {
-    if (value(args, i) != "sim") throw std::invalid_argument("--plant: only 'sim' (DART) is built in");
-  } else if (a == "--realtime-factor") {
-    o.realtime_factor = parseNumber(value(args, i), a);
-    if (o.realtime_factor < 0.0) throw std::invalid_argument("--realtime-factor must be >= 0 (0: as fast as possible)");
-  } else if (a == "--torque-limits") {
-    sim->set_torque_limits(true);
-  } else if (a == "--noise") {
-    const auto v = split(value(args, i));
-    if (v.size() != 2) throw std::invalid_argument("--noise needs POS_STD,VEL_STD");
-    sim->set_position_noise(parseNumber(v[0], a));
-    sim->set_velocity_noise(parseNumber(v[1], a));
-  } else if (a == "--push") {
-    const auto v = split(value(args, i));
-    if (v.size() != 5 && v.size() != 6) throw std::invalid_argument("--push needs START,DURATION,FX,FY,FZ[,LINK]");
-    auto* p = sim->add_pushes();
-    p->set_start(parseNumber(v[0], a));
-    p->set_duration(parseNumber(v[1], a));
-    p->set_x(parseNumber(v[2], a));
-    p->set_y(parseNumber(v[3], a));
-    p->set_z(parseNumber(v[4], a));
-    p->set_link(v.size() == 6 ? v[5] : "Link_Body");
-  } else if (a == "--domain") {
-    o.config.set_domain(cli::parseInteger(value(args, i), a, 0, 232));
-  } else if (a == "--profile") {
-    o.config.set_fastdds_profile(value(args, i));
-  } else {
-    return false;
+  if (flags.torque_limits != 0) sim->set_torque_limits(flags.torque_limits > 0);
+  if (flags.noise.size() == 2) {
+    sim->set_position_noise(flags.noise[0]);
+    sim->set_velocity_noise(flags.noise[1]);
   }
+  for (const auto& push : flags.pushes) {
+    const auto v = split(push);
+    if (v.size() != 5 && v.size() != 6) {
+      throw cli::UsageError("--push needs START,DURATION,FX,FY,FZ[,LINK], got '" + push + "'");
+    }
+    auto* p = sim->add_pushes();
+    p->set_start(pushNumber(v[0], push));
+    p->set_duration(pushNumber(v[1], push));
+    p->set_x(pushNumber(v[2], push));
+    p->set_y(pushNumber(v[3], push));
+    p->set_z(pushNumber(v[4], push));
+    p->set_link(v.size() == 6 ? v[5] : "Link_Body");
+  }
+  if (flags.domain >= 0) o.config.set_domain(flags.domain);
+  if (flags.profile_given) o.config.set_fastdds_profile(flags.profile);
   completeControllerConfig(o.config, "");
-  return true;
+  return o;
 }
 
 ClosedLoopOptions loopOptions(const CommonOptions& o) {

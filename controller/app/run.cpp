@@ -3,10 +3,12 @@
 // what was executed (for `momentum report --tracking`).
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "commands.hpp"
 #include "dart_plant.hpp"
+#include "momentum/common/command_line.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/controller/closed_loop.hpp"
 #include "momentum/model/model_loader.hpp"
@@ -15,21 +17,16 @@
 
 namespace momentum::controller::app {
 
-int run(const std::vector<std::string>& args) {
-  CommonOptions o = defaultOptions(args);
+namespace {
+
+struct RunOptions {
+  CommonFlags flags;
   std::string plan_path, log_path;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (commonOption(args, i, o)) continue;
-    if (args[i] == "--log") {
-      if (i + 1 >= args.size()) throw std::invalid_argument("--log needs a file");
-      log_path = args[++i];
-      continue;
-    }
-    if (!args[i].empty() && args[i][0] == '-') throw std::invalid_argument("run: unknown option '" + args[i] + "'");
-    if (!plan_path.empty()) throw std::invalid_argument("run: more than one plan file");
-    plan_path = args[i];
-  }
-  if (plan_path.empty()) throw std::invalid_argument("run: no plan file");
+};
+
+int run(const RunOptions& options) {
+  const CommonOptions o = commonOptions(options.flags, 0.0);
+  const std::string &plan_path = options.plan_path, &log_path = options.log_path;
   plan::Plan plan;
   readMessage(plan_path, &plan);
   const Model model = loadModel(o.config.model());
@@ -58,7 +55,22 @@ int run(const std::vector<std::string>& args) {
   const TrackingSummary s = executePlan(plant, controller, monitor, reference, loop);
   std::cout << summaryText(plan.task_name(), s) << "\n";
   if (!log_path.empty()) writeMessage(log_path, log);
-  return s.fallen ? 3 : 0;
+  return s.fallen ? cli::kExitPlanNotOk : cli::kExitOk;
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run",
+                                     "execute one plan on the simulated robot and print the tracking figures "
+                                     "(exit 3 if the robot falls)");
+  cmd->add_option("PLAN_FILE", o->plan_path, "the plan (.json, .pbtxt or .pb)")->required();
+  cmd->add_option("--log", o->log_path, "write what was executed here (for momentum report --tracking)");
+  addCommonOptions(*cmd, o->flags);
+  cli::setExamples(*cmd, {"momentum-controller run out/base_goal.json --log out/base_goal.tracking.json",
+                          "momentum-controller run out/reach_single.json --push 1.0,0.2,150,0,0"});
+  cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }
 
 }  // namespace momentum::controller::app

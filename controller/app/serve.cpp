@@ -19,7 +19,7 @@
 #include "commands.hpp"
 #include "dart_plant.hpp"
 #include "momentum/algorithms/kinematics.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 #include "momentum/controller/closed_loop.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "momentum/transport/dds_node.hpp"
@@ -220,24 +220,16 @@ void publishSummary(eprosima::fastdds::dds::DataWriter* writer, const TrackingSu
   writer->write(&m);
 }
 
-}  // namespace
-
-int serve(const std::vector<std::string>& args) {
-  CommonOptions o = defaultOptions(args);
-  o.realtime_factor = 1.0;
+struct ServeOptions {
+  CommonFlags flags;
   double duration = 0.0;  // plant seconds; 0: until SIGTERM / SIGINT
   bool reset_each_plan = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (commonOption(args, i, o)) continue;
-    if (args[i] == "--duration") {
-      duration = cli::parseNumber(cli::requireValue(args, i, args[i]), "--duration");
-      if (duration < 0.0) throw cli::UsageError("--duration must be >= 0 s (0: until SIGTERM)");
-    } else if (args[i] == "--reset-each-plan") {
-      reset_each_plan = true;
-    } else {
-      throw std::invalid_argument("serve: unknown argument '" + args[i] + "'");
-    }
-  }
+};
+
+int serve(const ServeOptions& serve_options) {
+  const CommonOptions o = commonOptions(serve_options.flags, 1.0);
+  const double duration = serve_options.duration;
+  const bool reset_each_plan = serve_options.reset_each_plan;
   struct sigaction action {};
   action.sa_handler = [](int) { g_stop = true; };
   sigemptyset(&action.sa_mask);
@@ -308,7 +300,25 @@ int serve(const std::vector<std::string>& args) {
   summaries->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
   spdlog::info("momentum-controller stopped after {:.1f} s: {} plans, {}", elapsed, loop.plansStarted(),
                fallen ? "fell" : "balanced");
-  return fallen ? 3 : 0;
+  return fallen ? cli::kExitPlanNotOk : cli::kExitOk;
+}
+
+}  // namespace
+
+void addServeCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<ServeOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("serve",
+                         "execute the plans momentumd publishes (DDS) on the simulated robot, in real time by default; "
+                         "publishes joint states, tf and tracking reports");
+  cmd->add_option("--duration", o->duration, "plant seconds to run (0: until SIGTERM or SIGINT)")
+      ->check(cli::nonNegative())
+      ->capture_default_str();
+  cmd->add_flag("--reset-each-plan", o->reset_each_plan,
+                "simulation only: put the robot at rest at each plan's first knot, as the paper's experiments start");
+  addCommonOptions(*cmd, o->flags);
+  cli::setExamples(*cmd, {"momentum-controller serve --domain 7"});
+  cmd->callback([o, &exit_code] { exit_code = serve(*o); });
 }
 
 }  // namespace momentum::controller::app

@@ -8,7 +8,7 @@ metadata:
   labels: {app.kubernetes.io/name: momentum}
 data:
   momentumd.pbtxt: |
-    model: "/opt/momentum/config/ballbot/model.pbtxt"
+    model: "/opt/momentum/share/momentum/config/ballbot/model.pbtxt"
     domain: 0
     fastdds_profile: "/etc/momentum/discovery_client.xml"
     workers: 2

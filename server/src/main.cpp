@@ -1,5 +1,4 @@
 // momentumd: the Momentum planning daemon.
-// usage: momentumd [--config config/momentumd.pbtxt] [--domain D] [--workers N] [--daemon-id ID]
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -9,16 +8,13 @@
 #include <thread>
 
 #include "daemon.hpp"
-#include "momentum/common/args.hpp"
+#include "momentum/common/command_line.hpp"
 #include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
-constexpr const char* kUsage =
-    "usage: momentumd [--config FILE (config/momentumd.pbtxt)] [--domain D (0-232)] [--workers N (1-64)]\n"
-    "                 [--daemon-id ID]\n";
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -30,33 +26,22 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &action, nullptr);
   sigaction(SIGINT, &action, nullptr);
 
+  CLI::App app(
+      "momentumd: the Momentum planning daemon. Keeps the model and warm-started planners in memory, "
+      "takes tasks over DDS and publishes their plans; SIGTERM or SIGINT stops it in order.",
+      "momentumd");
+  momentum::cli::configureRoot(app);
   std::string config_path = momentum::configDir() + "/momentumd.pbtxt";
-  std::vector<std::string> args(argv + 1, argv + argc);
   int domain = -1, workers = -1;
   std::string daemon_id;
-  try {
-    using momentum::cli::parseInteger;
-    using momentum::cli::requireValue;
-    for (size_t i = 0; i < args.size(); ++i) {
-      const std::string& flag = args[i];
-      if (flag == "--config") {
-        config_path = requireValue(args, i, flag);
-      } else if (flag == "--domain") {
-        domain = parseInteger(requireValue(args, i, flag), flag, 0, 232);
-      } else if (flag == "--workers") {
-        workers = parseInteger(requireValue(args, i, flag), flag, 1, 64);
-      } else if (flag == "--daemon-id") {
-        daemon_id = requireValue(args, i, flag);
-      } else if (flag == "--help" || flag == "-h") {
-        std::cout << kUsage;
-        return 0;
-      } else if (flag == "--version") {
-        std::cout << "momentumd " << MOMENTUM_VERSION << "\n";
-        return 0;
-      } else {
-        throw momentum::cli::UsageError("unknown argument '" + flag + "'");
-      }
-    }
+  app.add_option("--config", config_path, "the daemon's config (protobuf text)")->capture_default_str();
+  app.add_option("--domain", domain, "DDS domain, overrides the config's")->check(momentum::cli::wholeNumber(0, 232));
+  app.add_option("--workers", workers, "planning threads, overrides the config's")
+      ->check(momentum::cli::wholeNumber(1, 64));
+  app.add_option("--daemon-id", daemon_id, "the id clients see (default momentumd-PID)");
+  momentum::cli::setExamples(app, {"momentumd --domain 7 --workers 2"});
+  int exit_code = 0;
+  app.callback([&] {
     std::string model_path;
     momentum::server::DaemonOptions options = momentum::server::readDaemonConfig(config_path, &model_path);
     if (domain >= 0) options.domain = domain;
@@ -68,12 +53,6 @@ int main(int argc, char** argv) {
     options.robot_description = momentum::readFile(momentum::modelUrdfPath(model_path));
     momentum::server::Daemon daemon(model, options);
     daemon.run(g_stop);
-    return 0;
-  } catch (const momentum::cli::UsageError& e) {
-    std::cerr << "momentumd: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "momentumd: " << e.what() << "\n";
-    return 1;
-  }
+  });
+  return momentum::cli::run(app, argc, argv, exit_code);
 }

@@ -32,9 +32,6 @@ set_tests_properties(cli.plan_invalid_exit PROPERTIES WILL_FAIL ON)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_goal.json "{\"name\": \"x\", \"knots\": 40, \"dt\": 0.1, \"end_effectors\": [{\"name\": \"tail\"}]}")
 add_test(NAME cli.plan_unknown_end_effector COMMAND ${cli} plan ${CMAKE_CURRENT_BINARY_DIR}/bad_goal.json)
 set_tests_properties(cli.plan_unknown_end_effector PROPERTIES PASS_REGULAR_EXPRESSION "unknown end effector 'tail'")
-add_test(NAME cli.plan_base_goal COMMAND ${cli} plan ${MOMENTUM_CONFIG_DIR}/tasks/base_goal.pbtxt --time-budget 600
-  -o ${CMAKE_CURRENT_BINARY_DIR}/plan.json)
-set_tests_properties(cli.plan_base_goal PROPERTIES PASS_REGULAR_EXPRESSION "base_goal: OK")
 
 # momentumd refuses a bad config with a message naming the field, and exits non-zero.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_daemon.pbtxt "model: \"x\"\nworker_count: 3\n")
@@ -54,4 +51,9 @@ set_tests_properties(controller.bad_runs_named PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME cli.version COMMAND $<TARGET_FILE:momentum> --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^momentum [0-9]+\\.[0-9]+\\.[0-9]+")
 add_test(NAME cli.command_help COMMAND $<TARGET_FILE:momentum> plan --help)
-set_tests_properties(cli.command_help PROPERTIES PASS_REGULAR_EXPRESSION "plan TASK_FILE")
+set_tests_properties(cli.command_help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: momentum plan \\[OPTIONS\\] TASK_FILE")
+
+# Every command's --help, --version, errors naming option and value, exit codes, --json, the
+# progress line on a terminal only (and `momentum plan` of base_goal to OK, exit 0).
+add_test(NAME cli.command_line COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/command_line_test.sh $<TARGET_FILE:momentum>
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum-controller> ${MOMENTUM_CONFIG_DIR})

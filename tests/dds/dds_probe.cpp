@@ -311,14 +311,16 @@ int eavesdrop(int domain, const std::string& profile, double seconds) {
   auto open_reader = [&](const char* topic, TypeSupport& type) -> DataReader* {
     DataReader* r =
         subscriber->create_datareader(p->create_topic(topic, type.get_type_name(), TOPIC_QOS_DEFAULT), reliable);
-    std::cout << topic << " reader: " << (r ? "created" : "refused") << "\n";
+    // One write per line: Fast DDS's logging thread writes to std::cout too, between our inserts.
+    std::cout << std::string(topic) + " reader: " + (r ? "created" : "refused") + "\n" << std::flush;
     return r;
   };
   DataReader* results = open_reader("rt/momentum/plan_result", result_type);
   DataReader* trajectories = open_reader("rt/momentum/joint_trajectory", trajectory_type);
   DataWriter* requests = publisher->create_datawriter(
       p->create_topic("rt/momentum/plan_request", request_type.get_type_name(), TOPIC_QOS_DEFAULT), reliableWriter());
-  std::cout << "rt/momentum/plan_request writer: " << (requests ? "created" : "refused") << "\n" << std::flush;
+  std::cout << std::string("rt/momentum/plan_request writer: ") + (requests ? "created" : "refused") + "\n"
+            << std::flush;
   int result_samples = 0, trajectory_samples = 0, sent = 0, matched = 0;
   m::PlanRequest_ request;
   request.request_id("eavesdrop-1");

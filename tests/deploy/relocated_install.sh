@@ -13,7 +13,8 @@ check "cmake --install" "$work/install.out" "^install exit 0$"
 mv "$work/first" "$work/moved"
 prefix=$work/moved
 ls "$prefix/bin" "$prefix/share/momentum/config" "$prefix/share/momentum/report" > "$work/tree.out" 2>&1
-for f in momentumd momentum momentum-controller momentumd.pbtxt controller.pbtxt ballbot tasks fastdds viewer.js; do
+for f in momentumd momentum momentum-controller momentumd.pbtxt controller.pbtxt ballbot tasks fastdds viewer.js \
+    template.html; do
   check "installed: $f" "$work/tree.out" "^$f$"
 done
 
@@ -32,7 +33,15 @@ mv "$work/model.pbtxt" "$prefix/share/momentum/config/ballbot/model.pbtxt"
   echo "self_collision: ALLOW_COLLISION"; } > "$work/task.pbtxt"
 "$prefix/bin/momentum" plan "$work/task.pbtxt" --time-budget 600 -o "$work/plan.json" > "$work/plan.out" 2>&1
 check "plans from the moved tree" "$work/plan.out" "^reach_single: OK"
+# The page and its script come from the moved tree: a marker put into both shows in the report.
+echo "<!-- installed template -->" >> "$prefix/share/momentum/report/template.html"
+echo "/* installed viewer */" >> "$prefix/share/momentum/report/viewer.js"
 "$prefix/bin/momentum" report "$work/plan.json" -o "$work/plan.html" > "$work/report.out" 2>&1
 echo "report exit $?" >> "$work/report.out"
 check "reports from the moved tree" "$work/report.out" "^report exit 0$"
+check "the report's page is the moved template" "$work/plan.html" "installed template"
+check "the report's script is the moved viewer" "$work/plan.html" "installed viewer"
+# The installed binary names the revision it was built from.
+"$prefix/bin/momentum" --version > "$work/version.out" 2>&1
+check "the installed momentum has a version and revision" "$work/version.out" "^momentum [0-9.]+ \(git "
 finish

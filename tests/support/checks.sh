@@ -18,15 +18,15 @@ cleanup() { for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done; rm -rf 
 trap cleanup EXIT
 
 check() {
-  if grep -qE "$3" "$2"; then echo "ok   $1"; else echo "FAIL $1: expected /$3/ in:"; cat "$2"; failures=$((failures + 1)); return 1; fi
+  if grep -qE -- "$3" "$2"; then echo "ok   $1"; else echo "FAIL $1: expected /$3/ in:"; cat "$2"; failures=$((failures + 1)); return 1; fi
 }
 check_count() {
   local n
-  n=$(grep -cE "$3" "$2")
+  n=$(grep -cE -- "$3" "$2")
   if [ "$n" = "$4" ]; then echo "ok   $1"; else echo "FAIL $1: $n lines, not $4, match /$3/ in:"; cat "$2"; failures=$((failures + 1)); return 1; fi
 }
 check_not() {
-  if grep -qE "$3" "$2"; then echo "FAIL $1: unexpected /$3/ in:"; cat "$2"; failures=$((failures + 1)); else echo "ok   $1"; fi
+  if grep -qE -- "$3" "$2"; then echo "FAIL $1: unexpected /$3/ in:"; cat "$2"; failures=$((failures + 1)); else echo "ok   $1"; fi
 }
 
 daemon_config() {
