@@ -93,11 +93,85 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
   return s;
 }
 
+bool hasOrientationGoal(const task::EndEffectorGoal& g) {
+  const auto& w = g.orientation_weight();
+  return g.has_orientation() && (w.x() > 0.0 || w.y() > 0.0 || w.z() > 0.0);
+}
+
+// The rotation angle between two orientations (deg).
+double orientationErrorDeg(const geometry::Quaternion& a, const geometry::Quaternion& b) {
+  const Eigen::Quaterniond qa(a.w(), a.x(), a.y(), a.z()), qb(b.w(), b.x(), b.y(), b.z());
+  return qa.normalized().angularDistance(qb.normalized()) * 180.0 / M_PI;
+}
+
+// The time range every plot shares: the plan's, or the executed motion's when longer.
+double duration(const plan::Plan& plan, const controller::TrackingLog* log) {
+  double end = plan.knots_size() > 0 ? plan.knots(plan.knots_size() - 1).t() : 0.0;
+  if (log != nullptr && log->samples_size() > 0) end = std::max(end, log->samples(log->samples_size() - 1).t());
+  return end;
+}
+
+// What the report's warnings box says: every figure of the plan (and of its execution) outside
+// what the robot can do or what the plan promises. The bounds are the acceptance figures of
+// issue 13: torques within their limits, at rest at the end, the self-collision margin, 2 N m of
+// balance residual on the tracked reference, 2 cm of tracking error.
+std::vector<std::string> planWarnings(const Model& model, const plan::Plan& plan, const controller::TrackingLog* log) {
+  constexpr double kBalanceResidual = 2.0;  // N m
+  constexpr double kFinalVelocity = 1e-6;   // rad/s, m/s
+  constexpr double kTrackingError = 0.02;   // m
+  std::vector<std::string> out;
+  std::ostringstream w;
+  w.precision(3);
+  auto add = [&] {
+    out.push_back(w.str());
+    w.str("");
+  };
+  const auto& s = plan.statistics();
+  if (s.status() != plan::OK) {
+    w << "The plan's status is " << plan::Status_Name(s.status()) << (s.message().empty() ? "" : ": ") << s.message();
+    add();
+  }
+  if (plan.actuator_check().max_ratio() > 1.0 + 1e-6) {
+    w << "It asks " << plan.actuator_check().max_ratio() << "x the limit of " << plan.actuator_check().worst_input()
+      << ": the robot cannot execute it as planned.";
+    add();
+  }
+  const auto& c = plan.collision_check();
+  if (!c.closest_pair().empty() && c.min_distance() < model.collision_margin - 1e-4) {
+    w << c.closest_pair() << (c.min_distance() < 0 ? " overlap by " : " come within ")
+      << 100.0 * std::abs(c.min_distance()) << " cm at t = " << c.closest_time() << " s (margin "
+      << 100.0 * model.collision_margin << " cm).";
+    add();
+  }
+  if (s.reference_dynamic_consistency() > kBalanceResidual) {
+    w << "The balance residual on the trajectory the controller tracks is " << s.reference_dynamic_consistency()
+      << " N m (over " << kBalanceResidual << " N m): the motion does not balance as drawn.";
+    add();
+  }
+  if (plan.goal_errors().final_max_velocity() > kFinalVelocity) {
+    w << "The robot still moves at the last knot: max |q̇| " << plan.goal_errors().final_max_velocity() << ".";
+    add();
+  }
+  if (log != nullptr) {
+    double worst = 0.0;
+    for (const auto& sample : log->samples()) {
+      for (double e : sample.end_effector_errors()) worst = std::max(worst, e);
+    }
+    if (worst > kTrackingError) {
+      w << "Executed, an end effector strays " << 100.0 * worst << " cm from the plan (over " << 100.0 * kTrackingError
+        << " cm).";
+      add();
+    }
+  }
+  return out;
+}
+
 std::string reportData(const Model& model, const std::string& urdf_xml, const plan::Plan& plan,
                        const controller::TrackingLog* log) {
   const int n = model.nq();
   Data data(model);
   const auto shapes = visualShapes(model, urdf_xml);
+  const auto bones = armBones(model, urdf_xml);
   std::vector<VectorX> q;
   for (int k = 0; k < plan.knots_size(); ++k)
     q.push_back(toVector(plan.knots(k).q(), n, "knot " + std::to_string(k) + " q"));
@@ -113,8 +187,18 @@ std::string reportData(const Model& model, const std::string& urdf_xml, const pl
   j.key("goals").array(plan.task().end_effectors(), [&](const task::EndEffectorGoal& g) {
     j.raw("{").key("name").str(g.name()).raw(",").key("position");
     vec3(j, g.position());
+    j.raw(",").key("orientation");
+    if (hasOrientationGoal(g)) {
+      const auto& o = g.orientation();
+      j.raw("[").num(o.x()).raw(",").num(o.y()).raw(",").num(o.z()).raw(",").num(o.w()).raw("]");
+    } else {
+      j.raw("null");
+    }
     j.raw("}");
   });
+  j.raw(",").key("duration").num(duration(plan, log));
+  j.raw(",").key("weight").num(model.total_mass * 9.81);
+  j.raw(",").key("warnings").array(planWarnings(model, plan, log), [&](const std::string& w) { j.str(w); });
   j.raw(",").key("base_goal");
   if (plan.task().has_base()) {
     j.raw("[").num(plan.task().base().x()).raw(",").num(plan.task().base().y()).raw("]");
@@ -139,6 +223,22 @@ std::string reportData(const Model& model, const std::string& urdf_xml, const pl
   j.raw(",").key("friction_margin").array(knots, [&](const plan::Knot& k) {
     const auto& f = k.contact_force();
     j.num(mu * f.z() - std::hypot(f.x(), f.y()));
+  });
+  j.raw(",").key("com").array(knots, [&](const plan::Knot& k) { vec3(j, k.com()); });
+  // Per end effector: the angle to its orientation goal (deg) at each knot; null without one.
+  j.raw(",").key("orientation_errors").array(ee_indices, [&](int e) {
+    const task::EndEffectorGoal* goal = nullptr;
+    for (const auto& g : plan.task().end_effectors()) {
+      if (g.name() == plan.end_effector_names(e) && hasOrientationGoal(g)) goal = &g;
+    }
+    if (goal == nullptr) {
+      j.raw("null");
+      return;
+    }
+    j.array(knots, [&](const plan::Knot& k) {
+      j.num(e < k.end_effectors_size() ? orientationErrorDeg(k.end_effectors(e).orientation(), goal->orientation())
+                                       : kInfinity);
+    });
   });
   auto coordinate = [&](const char* name, int index, bool velocity) {
     j.raw(",").key(name).array(knots, [&](const plan::Knot& k) { j.num(velocity ? k.qd(index) : k.q(index)); });
@@ -221,13 +321,23 @@ std::string reportData(const Model& model, const std::string& urdf_xml, const pl
     j.array(v.size, [&](double x) { j.num(x); }).raw(",").key("rgba").array(v.rgba, [&](double x) { j.num(x); });
     j.raw("}");
   });
+  j.raw(",").key("bones").array(
+      bones, [&](const Bone& b) { j.raw("{").key("link").str(b.link).raw(",").key("radius").num(b.radius).raw("}"); });
+  // Per configuration: the visual shapes' poses ("frames") and the bones' end points ("bone_frames").
   auto frames = [&](const std::vector<VectorX>& configurations) {
-    j.array(configurations, [&](const VectorX& c) {
-      j.array(shapePoses(model, data, shapes, c),
-              [&](const std::array<double, 7>& p) { j.array(p, [&](double x) { j.num(x); }); });
+    std::vector<std::vector<std::array<double, 7>>> shape_frames;
+    std::vector<std::vector<std::array<double, 6>>> bone_frames;
+    for (const VectorX& c : configurations) {
+      shape_frames.push_back(shapePoses(model, data, shapes, c));
+      bone_frames.push_back(bonePoses(data, bones));
+    }
+    j.raw(",").key("frames").array(shape_frames, [&](const auto& f) {
+      j.array(f, [&](const std::array<double, 7>& p) { j.array(p, [&](double x) { j.num(x); }); });
+    });
+    j.raw(",").key("bone_frames").array(bone_frames, [&](const auto& f) {
+      j.array(f, [&](const std::array<double, 6>& p) { j.array(p, [&](double x) { j.num(x); }); });
     });
   };
-  j.raw(",").key("frames");
   frames(q);
   j.raw("},").key("tracking");
   if (log != nullptr && log->samples_size() > 1) {
@@ -241,7 +351,6 @@ std::string reportData(const Model& model, const std::string& urdf_xml, const pl
         j.raw("[").num(p.x()).raw(",").num(p.y()).raw(",").num(p.z()).raw("]");
       });
     });
-    j.raw(",").key("frames");
     frames(executed);
     j.raw("}");
   } else {

@@ -54,6 +54,43 @@ std::vector<VisualShape> visualShapes(const Model& model, const std::string& urd
   return out;
 }
 
+std::vector<Bone> armBones(const Model& model, const std::string& urdf_xml) {
+  const auto urdf = urdf::parseURDF(urdf_xml);
+  if (!urdf) throw std::runtime_error("the model's URDF does not parse");
+  Data data(model);
+  forwardKinematics(model, data, VectorX::Zero(model.nq()));
+  std::vector<Bone> out;
+  for (const auto& [name, joint] : urdf->joints_) {
+    Bone b;
+    b.link = joint->child_link_name;
+    b.parent_frame = model.frameIndex(joint->parent_link_name);
+    b.child_frame = model.frameIndex(joint->child_link_name);
+    if (b.parent_frame < 0 || b.child_frame < 0) continue;
+    if (model.frames[static_cast<size_t>(b.parent_frame)].body < kBaseDofs) continue;  // the body, the ball
+    const Vector3 a = data.frame_pose[static_cast<size_t>(b.parent_frame)].translation();
+    const Vector3 c = data.frame_pose[static_cast<size_t>(b.child_frame)].translation();
+    if ((c - a).norm() < 0.01) continue;
+    b.radius = 0.035;
+    const auto link = urdf->getLink(b.link);
+    if (link && link->visual && link->visual->geometry && link->visual->geometry->type == urdf::Geometry::SPHERE) {
+      b.radius = static_cast<const urdf::Sphere&>(*link->visual->geometry).radius;
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+std::vector<std::array<double, 6>> bonePoses(const Data& data, const std::vector<Bone>& bones) {
+  std::vector<std::array<double, 6>> out;
+  out.reserve(bones.size());
+  for (const auto& b : bones) {
+    const Vector3 a = data.frame_pose[static_cast<size_t>(b.parent_frame)].translation();
+    const Vector3 c = data.frame_pose[static_cast<size_t>(b.child_frame)].translation();
+    out.push_back({a.x(), a.y(), a.z(), c.x(), c.y(), c.z()});
+  }
+  return out;
+}
+
 std::vector<std::array<double, 7>> shapePoses(const Model& model, Data& data, const std::vector<VisualShape>& shapes,
                                               const VectorX& q) {
   forwardKinematics(model, data, q);

@@ -1,6 +1,7 @@
 // The plan report: reads the plan data that `momentum report` embedded (script#plan-data) and
-// builds the plots (the paper's Fig. 5-7 and more), the solve statistics and the 3D replay.
-import { linePlot } from './plots.js';
+// builds the warnings, the plots (the paper's Fig. 5-7 and more), the solve statistics, the 3D
+// replay and its filmstrip.
+import { COLORS, describePlots, linePlot } from './plots.js';
 import { createScene } from './scene.js';
 
 const data = JSON.parse(document.getElementById('plan-data').textContent);
@@ -13,67 +14,73 @@ const section = (title) => {
 const plots = [];
 const axes = ['x', 'y', 'z'];
 const S = data.series;
+const T = data.t;
+const duration = data.duration;
+const DEG = 180 / Math.PI;
+const plot = (parent, title, yLabel, series, limits) => plots.push(linePlot(parent, title, yLabel, series, { duration, limits }));
+const curve = (name, values, i, style = 'solid', t = T) => ({ name, t, values, color: COLORS[i % COLORS.length], style });
 
-// End effectors against their goals (Fig. 5), with the executed motion when tracked.
+// Warnings: every figure outside what the robot can do or what the plan promises.
+const warnings = document.getElementById('warnings');
+if (data.warnings.length) {
+  warnings.innerHTML = '<strong>Warnings</strong><ul></ul>';
+  for (const w of data.warnings) {
+    const li = document.createElement('li');
+    li.textContent = w;
+    warnings.querySelector('ul').appendChild(li);
+  }
+} else {
+  warnings.className = 'ok';
+  warnings.textContent = 'Within the actuator limits, at rest at the end, clear of self-collision, balanced on the tracked trajectory.';
+}
+
+// End effectors against their goals (Fig. 5), with the executed motion when tracked: x, its goal and
+// its executed curve share x's colour.
 const ee = section('End-effector positions against their goals ({I}, m)');
 data.end_effectors.forEach((name, i) => {
+  const goal = data.goals.find((g) => g.name === name);
   const series = [];
   axes.forEach((a, j) => {
-    series.push({ name: `${a}`, t: data.t, values: S.end_effectors[i].map((p) => p[j]) });
-    const goal = data.goals.find((g) => g.name === name);
-    if (goal) series.push({ name: `${a} goal`, t: [data.t[0], data.t[data.t.length - 1]], values: [goal.position[j], goal.position[j]], dashed: true, color: series[series.length - 1].color });
-    if (data.tracking) series.push({ name: `${a} executed`, t: data.tracking.t, values: data.tracking.end_effectors[i].map((p) => p[j]), dashed: true });
+    series.push(curve(a, S.end_effectors[i].map((p) => p[j]), j));
+    if (goal) series.push(curve(`${a} goal`, [goal.position[j], goal.position[j]], j, 'goal', [0, duration]));
+    if (data.tracking) series.push(curve(`${a} executed`, data.tracking.end_effectors[i].map((p) => p[j]), j, 'executed', data.tracking.t));
   });
-  plots.push(linePlot(ee, `${name} end effector`, 'm', series));
+  plot(ee, `${name} end effector`, 'position (m)', series);
+  if (S.orientation_errors[i]) plot(ee, `${name} orientation error`, 'angle to goal (deg)', [curve('error', S.orientation_errors[i], 0)]);
 });
 
 // Centroidal momentum (Fig. 6).
 const h = section('Centroidal momentum (about the COM)');
-plots.push(linePlot(h, 'linear momentum', 'kg m/s', axes.map((a, j) => ({ name: a, t: data.t, values: S.linear_momentum.map((v) => v[j]) }))));
-plots.push(linePlot(h, 'angular momentum', 'kg m²/s', axes.map((a, j) => ({ name: a, t: data.t, values: S.angular_momentum.map((v) => v[j]) }))));
+plot(h, 'linear momentum', 'kg m/s', axes.map((a, j) => curve(a, S.linear_momentum.map((v) => v[j]), j)));
+plot(h, 'angular momentum', 'kg m²/s', axes.map((a, j) => curve(a, S.angular_momentum.map((v) => v[j]), j)));
 
-// Ball and body (Fig. 7).
+// Ball and body (Fig. 7); angles in degrees, as the CLI prints them.
 const base = section('Ball and body');
-plots.push(linePlot(base, 'ball position', 'm', [{ name: 'x', t: data.t, values: S.ball.x }, { name: 'y', t: data.t, values: S.ball.y }]));
-plots.push(linePlot(base, 'ball velocity', 'm/s', [{ name: 'ẋ', t: data.t, values: S.ball.vx }, { name: 'ẏ', t: data.t, values: S.ball.vy }]));
-plots.push(linePlot(base, 'body lean and yaw', 'rad', [
-  { name: 'lean x', t: data.t, values: S.lean_x }, { name: 'lean y', t: data.t, values: S.lean_y }, { name: 'yaw', t: data.t, values: S.yaw },
-]));
+plot(base, 'ball position', 'm', [curve('x', S.ball.x, 0), curve('y', S.ball.y, 1)]);
+plot(base, 'ball velocity', 'm/s', [curve('ẋ', S.ball.vx, 0), curve('ẏ', S.ball.vy, 1)]);
+plot(base, 'body lean and yaw', 'deg', [
+  curve('lean x', S.lean_x.map((v) => v * DEG), 0), curve('lean y', S.lean_y.map((v) => v * DEG), 1), curve('yaw', S.yaw.map((v) => v * DEG), 2),
+]);
 
-// Arm joints against their limits: each joint as the fraction of its range (0 = lower, 1 = upper).
+// Arm joints against their limits: each joint as the fraction of its range, the limits drawn at 0 and 1.
 const arms = section('Arm joints within their limits (0 = lower limit, 1 = upper)');
 for (const arm of data.arms) {
-  plots.push(linePlot(arms, `${arm.name} arm`, 'fraction of range', arm.joints.map((j) => ({ name: j.name, t: data.t, values: j.fraction }))));
-}
-// Self-collision: the closest pair of collision shapes on the tracked trajectory (a plan made with
-// self_collision: ALLOW_COLLISION may pass an arm through the body).
-const closest = data.statistics['min self-collision distance (m)'];
-if (closest < 0) {
-  const warning = document.createElement('p');
-  warning.className = 'warning';
-  warning.textContent = `The collision shapes of ${data.statistics['closest collision pair']} overlap by ` +
-    `${(-100 * closest).toFixed(1)} cm: the arm passes through them.`;
-  arms.appendChild(warning);
+  plot(arms, `${arm.name} arm`, 'fraction of range', arm.joints.map((j, i) => curve(j.name, j.fraction, i)),
+    [{ name: 'lower limit', value: 0 }, { name: 'upper limit', value: 1 }]);
 }
 
-// Actuator inputs against their limits (the full model's inverse dynamics): −1 and 1 are the limits.
-const actuators = section('Actuator inputs against their limits (−1, 1 = the limit)');
-const overLimit = data.statistics['max |actuator input| / limit'] > 1 + 1e-6;
-if (overLimit) {
-  const warning = document.createElement('p');
-  warning.className = 'warning';
-  warning.textContent = `This plan asks ${data.statistics['max |actuator input| / limit'].toFixed(2)}× the limit of ` +
-    `${data.statistics['worst input']}: the robot cannot execute it as planned.`;
-  actuators.appendChild(warning);
-}
+// Actuator inputs (the full model's inverse dynamics) against their limits, drawn at ±1.
+const actuators = section('Actuator inputs against their limits (±1 = the limit)');
 for (const group of data.actuators) {
-  plots.push(linePlot(actuators, `${group.name} inputs`, 'fraction of limit', group.inputs.map((u) => ({ name: u.name, t: data.t, values: u.fraction }))));
+  plot(actuators, `${group.name} inputs`, 'fraction of limit', group.inputs.map((u, i) => curve(u.name, u.fraction, i)),
+    [{ name: '−limit', value: -1 }, { name: '+limit', value: 1 }]);
 }
 
-// Contact.
+// Contact: the horizontal components on their own scale (F_z ≈ the robot's weight would squash them).
 const contact = section('Contact force and friction cone');
-plots.push(linePlot(contact, 'contact force (ground on ball)', 'N', axes.map((a, j) => ({ name: `F${a}`, t: data.t, values: S.contact_force.map((v) => v[j]) }))));
-plots.push(linePlot(contact, 'friction-cone margin μF_z − |F_xy|', 'N', [{ name: 'margin', t: data.t, values: S.friction_margin }]));
+plot(contact, 'contact force, horizontal (ground on ball)', 'N', [0, 1].map((j) => curve(`F${axes[j]}`, S.contact_force.map((v) => v[j]), j)));
+plot(contact, 'contact force, vertical', 'N', [curve('Fz', S.contact_force.map((v) => v[2]), 2), curve('weight m g', [data.weight, data.weight], 2, 'goal', [0, duration])]);
+plot(contact, 'friction-cone margin μF_z − |F_xy|', 'N', [curve('margin', S.friction_margin, 0)], [{ name: 'cone', value: 0 }]);
 
 // Statistics.
 const stats = section('Solve statistics');
@@ -91,7 +98,6 @@ const canvas = document.getElementById('replay');
 const replay = createScene(canvas, data);
 const slider = document.getElementById('time');
 const label = document.getElementById('time-label');
-const duration = Math.max(data.t[data.t.length - 1], data.tracking ? data.tracking.t[data.tracking.t.length - 1] : 0);
 slider.max = duration;
 let playing = false, last = 0, now = 0;
 const show = (t) => {
@@ -122,5 +128,22 @@ document.getElementById('play').addEventListener('click', (e) => {
   }
 });
 slider.addEventListener('input', () => show(parseFloat(slider.value)));
+
+// The filmstrip: the robot at six instants, side by side, like the paper's snapshot figures.
+const strip = document.getElementById('filmstrip');
+for (let i = 0; i < 6; ++i) {
+  const t = (duration * i) / 5;
+  const figure = document.createElement('figure');
+  const img = document.createElement('img');
+  img.src = replay.snapshot(t, 300, 240);
+  img.alt = `the robot at t = ${t.toFixed(1)} s`;
+  figure.appendChild(img);
+  const caption = document.createElement('figcaption');
+  caption.textContent = `t = ${t.toFixed(1)} s`;
+  figure.appendChild(caption);
+  strip.appendChild(figure);
+}
 show(0);
-window.momentumReport = { show, time: () => now, visualPosition: replay.visualPosition, duration };
+window.momentumReport = {
+  show, time: () => now, duration, plots: describePlots, scene: replay.describe, visualPosition: replay.visualPosition,
+};

@@ -35,6 +35,13 @@ check "the daemon in its container answers status" "$work/status" "workers 0/[0-
 check "a host client gets its plan from the container" "$work/plan" "^reach_double: OK"
 "${podman[@]}" exec momentum-e2e-daemon momentum status --domain $domain --timeout 5 > "$work/health" 2>&1
 check "the health check's command succeeds inside" "$work/health" " workers "
+# The image holds the install tree: the binaries on PATH from /opt/momentum/bin, their data beside
+# them (the daemon above started with no --config), and the revision the image was built from.
+"${podman[@]}" exec momentum-e2e-daemon sh -c 'command -v momentumd; momentum --version; ls /opt/momentum/share/momentum' \
+  > "$work/tree" 2>&1
+check "the image's binaries are the installed ones" "$work/tree" "^/opt/momentum/bin/momentumd$"
+check "the image's --version names this revision" "$work/tree" "^momentum [0-9.]+ \(git $(git -C "$root" rev-parse --short=12 HEAD)\)$"
+check "the image's data is the installed share/momentum" "$work/tree" "^config$"
 
 # The compose set-up: the controller joins (same image, its own entrypoint).
 "${podman[@]}" run -d --name momentum-e2e-controller --network=host --ipc=host "${limits[@]}" \
