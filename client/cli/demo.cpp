@@ -22,6 +22,7 @@
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/planner.hpp"
 #include "plan_summary.hpp"
+#include "solve_progress_line.hpp"
 
 namespace momentum::cli {
 
@@ -32,7 +33,7 @@ std::vector<plan::Plan> planInProcess() {
   std::cout << "CMU ballbot: " << model.nq() << " DOF, " << model.total_mass << " kg; planning in-process\n";
   Planner planner(model);
   std::vector<plan::Plan> plans;
-  for (const auto& name : experimentNames()) plans.push_back(planner.plan(loadExperiment(name)));
+  for (const auto& name : experimentNames()) plans.push_back(solveWithProgressLine(planner, loadExperiment(name)));
   return plans;
 }
 

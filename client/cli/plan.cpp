@@ -1,8 +1,4 @@
 // `momentum plan TASK_FILE`: solves a task in-process, with a progress line on a terminal.
-#include <unistd.h>
-
-#include <cstdio>
-#include <future>
 #include <iostream>
 #include <memory>
 
@@ -12,6 +8,7 @@
 #include "momentum/model/model_loader.hpp"
 #include "momentum/planner/planner.hpp"
 #include "plan_summary.hpp"
+#include "solve_progress_line.hpp"
 
 namespace momentum::cli {
 
@@ -23,22 +20,6 @@ struct PlanOptions {
   bool json = false;
 };
 
-// Solves on a thread of its own while this one rewrites one progress line on stderr, when stderr
-// is a terminal (nothing otherwise: logs and pipes get the summary alone).
-plan::Plan solveWithProgress(Planner& planner, const task::Task& task) {
-  if (isatty(STDERR_FILENO) == 0) return planner.plan(task);
-  SolveProgress progress;
-  auto result = std::async(std::launch::async, [&] { return planner.plan(task, nullptr, &progress); });
-  const auto start = std::chrono::steady_clock::now();
-  while (result.wait_for(std::chrono::milliseconds(200)) != std::future_status::ready) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "\r%s: iteration %d, objective %.4g, infeasibility %.2g, %.1f s   ", task.name().c_str(),
-                 progress.iteration.load(), progress.objective.load(), progress.infeasibility.load(), elapsed);
-  }
-  std::fputs("\r\033[K", stderr);  // the line cleared: the summary follows on stdout
-  return result.get();
-}
-
 int runPlan(const PlanOptions& o) {
   const Model model = loadModel(o.config_path);
   task::Task task;
@@ -48,7 +29,7 @@ int runPlan(const PlanOptions& o) {
   if (o.hessian == "gauss-newton") task.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
   if (o.hessian == "exact") task.mutable_solver()->set_hessian(task::SolverOptions::EXACT);
   Planner planner(model);
-  const plan::Plan result = solveWithProgress(planner, task);
+  const plan::Plan result = solveWithProgressLine(planner, task);
   if (!o.output.empty()) writeMessage(o.output, result);
   std::cout << (o.json ? planSummaryJson(result) : planSummary(result)) << "\n";
   return result.statistics().status() == plan::OK ? kExitOk : kExitPlanNotOk;

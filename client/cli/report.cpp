@@ -200,7 +200,8 @@ std::string reportData(const Model& model, const std::string& urdf_xml, const pl
   j.raw(",").key("weight").num(model.total_mass * 9.81);
   j.raw(",").key("warnings").array(planWarnings(model, plan, log), [&](const std::string& w) { j.str(w); });
   j.raw(",").key("base_goal");
-  if (plan.task().has_base()) {
+  const auto& base = plan.task().base();
+  if (plan.task().has_base() && (base.weight_x() > 0.0 || base.weight_y() > 0.0)) {
     j.raw("[").num(plan.task().base().x()).raw(",").num(plan.task().base().y()).raw("]");
   } else {
     j.raw("null");

@@ -107,12 +107,21 @@ export function createScene(canvas, data) {
     scene.add(executed.group);
   }
   // Goal markers: only for the goals the task has.
-  const markers = { endEffectorGoals: 0, baseGoal: 0 };
+  const markers = { endEffectorGoals: 0, orientationGoals: 0, baseGoal: 0 };
   for (const goal of data.goals) {
     const marker = new THREE.Mesh(new THREE.SphereGeometry(0.03, 16, 12), new THREE.MeshBasicMaterial({ color: GOAL_COLOR }));
     marker.position.set(goal.position[0], goal.position[1], goal.position[2]);
     marker.name = `goal:${goal.name}`;
     scene.add(marker);
+    if (goal.orientation) {
+      // The goal orientation as a triad (x red, y green, z blue) at the goal.
+      const triad = new THREE.AxesHelper(0.15);
+      triad.position.copy(marker.position);
+      triad.quaternion.set(goal.orientation[0], goal.orientation[1], goal.orientation[2], goal.orientation[3]);
+      triad.name = `goal orientation:${goal.name}`;
+      scene.add(triad);
+      ++markers.orientationGoals;
+    }
     ++markers.endEffectorGoals;
   }
   if (data.base_goal) {
