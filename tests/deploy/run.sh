@@ -24,6 +24,7 @@ trap cleanup EXIT
 check() { if grep -qE "$3" "$2"; then echo "ok   $1"; else echo "FAIL $1: expected /$3/ in:"; cat "$2"; failures=$((failures + 1)); fi; }
 
 start=$(date +%s)
+revision=$(git -C "$root" rev-parse --short=12 HEAD)  # what build-image.sh passes, before it starts
 "$root/deploy/build-image.sh" "$store" > "$work/build.log" 2>&1 || { tail -30 "$work/build.log"; exit 1; }
 echo "image built in $(( $(date +%s) - start )) s: $("${podman[@]}" image inspect localhost/momentum:latest --format '{{.Size}}') bytes"
 
@@ -40,7 +41,7 @@ check "the health check's command succeeds inside" "$work/health" " workers "
 "${podman[@]}" exec momentum-e2e-daemon sh -c 'command -v momentumd; momentum --version; ls /opt/momentum/share/momentum' \
   > "$work/tree" 2>&1
 check "the image's binaries are the installed ones" "$work/tree" "^/opt/momentum/bin/momentumd$"
-check "the image's --version names this revision" "$work/tree" "^momentum [0-9.]+ \(git $(git -C "$root" rev-parse --short=12 HEAD)\)$"
+check "the image's --version names this revision" "$work/tree" "^momentum [0-9.]+ \(git $revision\)$"
 check "the image's data is the installed share/momentum" "$work/tree" "^config$"
 
 # The compose set-up: the controller joins (same image, its own entrypoint).
