@@ -109,6 +109,10 @@ add_test(NAME security.dds COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security/secure_d
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> $<TARGET_FILE:dds_probe> ${MOMENTUM_CONFIG_DIR} 80
   ${PROJECT_SOURCE_DIR}/deploy/security/identities.sh)
 set_tests_properties(security.dds PROPERTIES TIMEOUT 600 LABELS dds)
+# SIGINT / SIGTERM to `momentum submit` cancels its job on the daemon.
+add_test(NAME dds.client_interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/client_interrupt.sh
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 82)
+set_tests_properties(dds.client_interrupt PROPERTIES TIMEOUT 900 LABELS dds)
 add_test(NAME dds.load_small COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/load_small.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 76)
 set_tests_properties(dds.load_small PROPERTIES TIMEOUT 900 LABELS dds)

@@ -3,6 +3,8 @@
 #include <google/protobuf/util/json_util.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -19,6 +21,8 @@
 namespace momentum::cli {
 
 namespace {
+
+std::atomic<bool> g_interrupted{false};
 
 struct SubmitOptions {
   Connection c;
@@ -55,7 +59,14 @@ int submit(const SubmitOptions& o) {
     // Not done in time: cancel it; the daemon answers CANCELLED (or with the plan if it finished first).
     client.cancel(submission.request_id);
   }
-  const plan::Plan result = client.wait(submission, timeout);
+  // Ctrl-C or SIGTERM cancels the job on the daemon (which answers CANCELLED) instead of leaving it
+  // to run out its budget there.
+  struct sigaction action {};
+  action.sa_handler = [](int) { g_interrupted = true; };
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  const plan::Plan result = client.wait(submission, timeout, &g_interrupted);
   if (tty) std::fputc('\n', stderr);
   if (!output.empty()) writeMessage(output, result);
   std::cout << (o.json ? planSummaryJson(result) : planSummary(result)) << "\n";

@@ -1,5 +1,6 @@
 #include "momentum/client/client.hpp"
 
+#include <algorithm>
 #include <optional>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
@@ -138,12 +139,21 @@ bool Client::awaitingFailover(const std::string& request_id) const {
   return it != pending_.end() && it->second.handed_back.has_value();
 }
 
-plan::Plan Client::wait(Submission& submission, std::chrono::milliseconds timeout) {
-  const auto deadline = Clock::now() + timeout;
+plan::Plan Client::wait(Submission& submission, std::chrono::milliseconds timeout, const std::atomic<bool>* interrupt) {
+  auto deadline = Clock::now() + timeout;
   std::string why = "no reply within " + std::to_string(timeout.count()) + " ms";
+  bool cancelled = false;
   while (Clock::now() < deadline) {
     if (submission.plan.wait_for(std::chrono::milliseconds(100)) == std::future_status::ready) {
       return submission.plan.get();
+    }
+    if (interrupt != nullptr && interrupt->load() && !cancelled) {
+      // Interrupted: the job is not left to run out its budget on the daemon.
+      cancelled = true;
+      cancel(submission.request_id);
+      deadline = std::min(deadline, Clock::now() + options_.cancel_wait);
+      why = "interrupted; the job was cancelled and no answer came within " +
+            std::to_string(options_.cancel_wait.count()) + " ms";
     }
     // Not even a stopping one: nobody left to answer (a handed-back job waits out failover_wait).
     if (daemons().empty() && !awaitingFailover(submission.request_id)) {

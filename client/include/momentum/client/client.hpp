@@ -3,6 +3,7 @@
 // plan requests over DDS; each reply reaches only this client. A request that goes unanswered is
 // re-sent with the same request id (daemons plan each id once and answer repeats from a cache),
 // and moved to another live daemon when its daemon stops sending heartbeats.
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -59,6 +60,8 @@ struct ClientOptions {
   // take it (the new one of a rolling restart may still be starting, or not yet heard from);
   // then the SHUTTING_DOWN answer is final.
   std::chrono::milliseconds failover_wait{10000};
+  // After an interrupted wait cancels its job: how long the daemon's answer is awaited.
+  std::chrono::milliseconds cancel_wait{5000};
 };
 
 class Client : public eprosima::fastdds::dds::DataReaderListener {
@@ -74,7 +77,10 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
   Submission submit(const task::Task& task, ProgressCallback on_progress = {});
   // Waits up to timeout, or until no daemon at all has been heard from for daemon_timeout; then
   // the plan has status TIMEOUT and a message saying which, and the request is forgotten.
-  plan::Plan wait(Submission& submission, std::chrono::milliseconds timeout);
+  // interrupt (optional; a signal handler's flag): once it is set, the job is cancelled and the
+  // daemon's answer (CANCELLED, or the plan if it had finished) awaited for up to cancel_wait.
+  plan::Plan wait(Submission& submission, std::chrono::milliseconds timeout,
+                  const std::atomic<bool>* interrupt = nullptr);
   // Asks the daemon holding the request to cancel it; its reply (CANCELLED, or the plan if it had
   // finished) completes the future. False when this client has no such request pending.
   bool cancel(const std::string& request_id);
