@@ -30,6 +30,15 @@ if(MOMENTUM_FUZZ)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
+# ccache when installed (install-deps.sh installs it): paths under the source tree hashed relative
+# to it, so a fresh clone elsewhere (CI) reuses the objects of an earlier build of the same sources.
+find_program(CCACHE ccache)
+if(CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR} CCACHE_NOHASHDIR=true ${CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${launcher})
+  set(CMAKE_C_COMPILER_LAUNCHER ${launcher})
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Protobuf REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -48,10 +57,12 @@ add_custom_target(momentum_version_header
 
 set(MOMENTUM_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/config")
 
+# No absolute path of this checkout in any target's compile flags: only install_paths.cpp and the
+# report command's file carry one (as their own source properties), so that ccache's base_dir can
+# share compiled objects between checkouts (a CI clone, the developer's tree).
 function(momentum_target_defaults target)
   target_compile_options(${target} PRIVATE ${MOMENTUM_WARNINGS})
-  target_compile_definitions(${target} PRIVATE MOMENTUM_CONFIG_DIR="${MOMENTUM_CONFIG_DIR}"
-    MOMENTUM_VERSION="${PROJECT_VERSION}")
+  target_compile_definitions(${target} PRIVATE MOMENTUM_VERSION="${PROJECT_VERSION}")
 endfunction()
 
 add_subdirectory(proto)

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git ccache
   libeigen3-dev
   coinor-libipopt-dev liblapack-dev libblas-dev
   liburdfdom-dev liburdfdom-tools

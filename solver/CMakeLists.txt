@@ -15,6 +15,9 @@ add_library(momentum_model
 target_include_directories(momentum_model PUBLIC include)
 target_link_libraries(momentum_model PUBLIC momentum_proto Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)
 momentum_target_defaults(momentum_model)
+# The checkout's config directory, the last place a binary looks (install_paths.hpp).
+set_source_files_properties(src/common/install_paths.cpp PROPERTIES
+  COMPILE_DEFINITIONS MOMENTUM_CONFIG_DIR="${MOMENTUM_CONFIG_DIR}")
 
 # Each cost and constraint term is a file of its own in nlp/costs/ and nlp/constraints/ (and one
 # line in its registry): the folders are globbed, so a new term needs no line here.

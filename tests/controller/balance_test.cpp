@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "dart_plant.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/controller/closed_loop.hpp"
 #include "momentum/controller/controller_config.hpp"
@@ -14,9 +15,7 @@
 namespace momentum::controller {
 namespace {
 
-ControllerConfig shippedConfig() {
-  return readControllerConfig(std::string(MOMENTUM_CONFIG_DIR) + "/controller.pbtxt");
-}
+ControllerConfig shippedConfig() { return readControllerConfig(momentum::configDir() + "/controller.pbtxt"); }
 
 struct BalanceRun {
   double max_lean = 0.0;  // |lean| over both axes
@@ -26,7 +25,7 @@ struct BalanceRun {
 
 BalanceRun balance(const ControllerConfig& config, double seconds) {
   const Model& model = test::ballbot();
-  DartPlant plant(model, std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/ballbot.urdf", config.simulation());
+  DartPlant plant(model, momentum::configDir() + "/ballbot/ballbot.urdf", config.simulation());
   TrackingController controller(model, config);
   controller.hold(model.neutral_pose);
   TrackingMonitor monitor(model, endEffectorLinks(model));
@@ -118,7 +117,7 @@ TEST(ControllerConfig, MistakesAreNamed) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
     }
   };
-  const std::string model = "model: \"" + std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/model.pbtxt\"\n";
+  const std::string model = "model: \"" + momentum::configDir() + "/ballbot/model.pbtxt\"\n";
   const std::string gains = "balance { x { inner_kp: 1 } y { inner_kp: 1 } }\narms { bandwidth: 60 }\n";
   expectRefused(gains, "model is not set");
   expectRefused(model + gains + "rate: 10\n", "rate must be in [50, 5000] Hz");

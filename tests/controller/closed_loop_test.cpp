@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "dart_plant.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/controller/closed_loop.hpp"
 #include "momentum/controller/controller_config.hpp"
@@ -25,15 +26,15 @@ struct Executed {
 Executed planAndExecute(const std::string& name) {
   const Model& model = test::ballbot();
   task::Task task;
-  readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
+  readMessage(momentum::configDir() + "/tasks/" + name + ".pbtxt", &task);
   task.mutable_solver()->set_time_budget(600.0);  // CPU seconds: the sanitizer build is ~10x slower
   Planner planner(model);
   Executed e;
   e.plan = planner.plan(task);
   EXPECT_EQ(e.plan.statistics().status(), plan::OK) << e.plan.statistics().message();
-  const ControllerConfig config = readControllerConfig(std::string(MOMENTUM_CONFIG_DIR) + "/controller.pbtxt");
+  const ControllerConfig config = readControllerConfig(momentum::configDir() + "/controller.pbtxt");
   EXPECT_TRUE(config.simulation().torque_limits()) << "the shipped plant runs with its limits on";
-  DartPlant plant(model, std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/ballbot.urdf", config.simulation());
+  DartPlant plant(model, momentum::configDir() + "/ballbot/ballbot.urdf", config.simulation());
   const PlanReference reference(e.plan, model.nq(), model.nu());
   TrackingController controller(model, config);
   controller.hold(model.neutral_pose);

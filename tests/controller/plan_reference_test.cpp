@@ -3,6 +3,7 @@
 // that follows it switches plans without carrying anything over a reset.
 #include <gtest/gtest.h>
 
+#include "momentum/common/install_paths.hpp"
 #include "momentum/controller/controller_config.hpp"
 #include "momentum/controller/plan_reference.hpp"
 #include "momentum/controller/tracking_controller.hpp"
@@ -98,7 +99,7 @@ TEST(PlanReference, RefusesMalformedPlans) {
 // is then followed exactly as by a fresh controller, with nothing of the last switch's shift left.
 TEST(TrackingController, AfterAResetAPlanIsFollowedAsByAFreshController) {
   const Model& model = test::ballbot();
-  const ControllerConfig config = readControllerConfig(std::string(MOMENTUM_CONFIG_DIR) + "/controller.pbtxt");
+  const ControllerConfig config = readControllerConfig(momentum::configDir() + "/controller.pbtxt");
   std::mt19937 rng(8);
   const PlanReference first(randomPlan(6, rng), model.nq(), model.nu());
   const PlanReference second(randomPlan(6, rng), model.nq(), model.nu());

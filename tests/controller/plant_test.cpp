@@ -5,12 +5,13 @@
 
 #include "dart_plant.hpp"
 #include "momentum/algorithms/dynamics.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "support/random_state.hpp"
 
 namespace momentum::controller {
 namespace {
 
-std::string urdf() { return std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/ballbot.urdf"; }
+std::string urdf() { return momentum::configDir() + "/ballbot/ballbot.urdf"; }
 
 TEST(DartPlant, AccelerationsUnderInputsMatchOurDynamics) {
   const Model& model = test::ballbot();

@@ -3,6 +3,7 @@
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
 
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/planner/planner.hpp"
 #include "momentum/transport/convert.hpp"
@@ -14,7 +15,7 @@ namespace {
 
 TEST(PlanOverTheWire, StatisticsKnotsAndGoalErrorsRoundTrip) {
   task::Task task;
-  readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/base_goal.pbtxt", &task);
+  readMessage(momentum::configDir() + "/tasks/base_goal.pbtxt", &task);
   task.set_intervals(8);
   task.mutable_solver()->set_time_budget(600.0);  // CPU seconds that hold under ASan on a loaded machine
   Planner planner(test::ballbot(), 1);

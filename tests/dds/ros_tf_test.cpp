@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "momentum/algorithms/kinematics.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "momentum/transport/ros_tf.hpp"
 #include "support/random_state.hpp"
 
@@ -26,7 +27,7 @@ Eigen::Isometry3d toIsometry(const geometry_msgs::msg::dds_::Transform_& t) {
 
 TEST(TfTree, EveryUrdfLinkUnderItsParentAtItsPose) {
   const Model& model = test::ballbot();
-  std::ifstream file(std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/ballbot.urdf");
+  std::ifstream file(momentum::configDir() + "/ballbot/ballbot.urdf");
   std::stringstream xml;
   xml << file.rdbuf();
   const auto urdf = urdf::parseURDF(xml.str());

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "momentum/algorithms/kinematics.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/planner/planner.hpp"
 #include "momentum/transport/ros_trajectories.hpp"
@@ -24,7 +25,7 @@ using test::refusal;
 
 // The URDF's movable joints, read with urdfdom, not through our model.
 std::vector<std::string> urdfRevoluteJoints() {
-  std::ifstream file(std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/ballbot.urdf");
+  std::ifstream file(momentum::configDir() + "/ballbot/ballbot.urdf");
   std::stringstream xml;
   xml << file.rdbuf();
   const auto urdf = urdf::parseURDF(xml.str());
@@ -40,7 +41,7 @@ class ArmTrajectory : public ::testing::TestWithParam<std::string> {};
 TEST_P(ArmTrajectory, JointTrajectoryControllersTakeIt) {
   const Model& model = test::ballbot();
   task::Task task;
-  readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + GetParam() + ".pbtxt", &task);
+  readMessage(momentum::configDir() + "/tasks/" + GetParam() + ".pbtxt", &task);
   // The messages' structure, not the plan's physics, is under test: the cheaper formulation.
   task.set_actuator_limits(task::Task::IGNORE_LIMITS);
   task.set_self_collision(task::Task::ALLOW_COLLISION);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/transport/convert.hpp"
 #include "momentum_msgsPubSubTypes.h"
@@ -18,7 +19,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(out / "task_file");
   std::filesystem::create_directories(out / "plan_request");
   for (const char* name : {"reach_single", "reach_double", "base_goal"}) {
-    const std::string path = std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt";
+    const std::string path = momentum::configDir() + "/tasks/" + name + ".pbtxt";
     momentum::task::Task task;
     momentum::readMessage(path, &task);
     std::ofstream(out / "task_file" / (std::string(name) + ".text"), std::ios::binary)

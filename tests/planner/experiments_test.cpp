@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "momentum/algorithms/centroidal.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/planner/planner.hpp"
 #include "support/random_state.hpp"
@@ -14,7 +15,7 @@ namespace {
 
 task::Task loadTask(const std::string& name) {
   task::Task task;
-  readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
+  readMessage(momentum::configDir() + "/tasks/" + name + ".pbtxt", &task);
   // These tests are about what the plans are, not how fast they come: a CPU budget that also holds
   // under the sanitizers with two tests running at once (speed is in `momentum bench`).
   task.mutable_solver()->set_time_budget(600.0);

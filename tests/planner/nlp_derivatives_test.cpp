@@ -6,6 +6,7 @@
 #include <map>
 #include <random>
 
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/nlp/ipopt_adapter.hpp"
 #include "momentum/planner/task_validation.hpp"
@@ -17,7 +18,7 @@ namespace {
 struct Fixture {
   explicit Fixture(const std::string& task_name, HessianMode mode) {
     task::Task task;
-    readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + task_name + ".pbtxt", &task);
+    readMessage(momentum::configDir() + "/tasks/" + task_name + ".pbtxt", &task);
     task.set_intervals(3);
     task.set_actuator_limits(task::Task::WITHIN_LIMITS);  // every row, the inverse dynamics' included
     problem = std::get<PlanningProblem>(validateTask(test::ballbot(), task));

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/nlp/ipopt_adapter.hpp"
 #include "momentum/nlp/scaling.hpp"
@@ -67,7 +68,7 @@ class NlpScaling : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(NlpScaling, RowsAreOfOrderOneAtTheStartAndAtTheSolution) {
   task::Task task;
-  readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + GetParam() + ".pbtxt", &task);
+  readMessage(momentum::configDir() + "/tasks/" + GetParam() + ".pbtxt", &task);
   task.set_intervals(10);
   task.mutable_solver()->set_time_budget(600.0);  // CPU seconds that hold under ASan on a loaded machine
   const PlanningProblem problem = std::get<PlanningProblem>(validateTask(test::ballbot(), task));

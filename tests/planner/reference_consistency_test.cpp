@@ -10,6 +10,7 @@
 
 #include "dart_plant.hpp"
 #include "momentum/algorithms/centroidal.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "momentum/controller/controller_config.hpp"
 #include "momentum/planner/plan_report.hpp"
 #include "support/random_state.hpp"
@@ -27,9 +28,9 @@ struct Recorded {
 // The plant's true (q, q̇) every `dt` for `seconds`, in the NLP's variable layout.
 Recorded record(double dt, double seconds) {
   const Model& model = test::ballbot();
-  auto config = controller::readControllerConfig(std::string(MOMENTUM_CONFIG_DIR) + "/controller.pbtxt");
+  auto config = controller::readControllerConfig(momentum::configDir() + "/controller.pbtxt");
   config.mutable_simulation()->set_step(1e-4);
-  controller::DartPlant plant(model, std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/ballbot.urdf", config.simulation());
+  controller::DartPlant plant(model, momentum::configDir() + "/ballbot/ballbot.urdf", config.simulation());
   VectorX q0 = model.neutral_pose, qd0 = VectorX::Zero(model.nq());
   q0[kLeanX] += 0.03;
   q0[kLeanY] -= 0.02;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/planner/planner.hpp"
 #include "momentum/planner/task_validation.hpp"
@@ -14,7 +15,7 @@ namespace {
 
 task::Task reachSingle() {
   task::Task task;
-  readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/reach_single.pbtxt", &task);
+  readMessage(momentum::configDir() + "/tasks/reach_single.pbtxt", &task);
   return task;
 }
 
@@ -27,7 +28,7 @@ void expectInvalid(const task::Task& task, const std::string& fragment) {
 TEST(TaskValidation, ThePapersTasksAreValid) {
   for (const char* name : {"reach_single", "reach_double", "base_goal", "reach_behind"}) {
     task::Task task;
-    readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/" + name + ".pbtxt", &task);
+    readMessage(momentum::configDir() + "/tasks/" + name + ".pbtxt", &task);
     EXPECT_TRUE(std::holds_alternative<PlanningProblem>(validateTask(test::ballbot(), task))) << name;
   }
 }

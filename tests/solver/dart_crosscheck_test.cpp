@@ -11,6 +11,7 @@
 #include "momentum/algorithms/collision.hpp"
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "support/random_state.hpp"
 
 namespace momentum {
@@ -26,7 +27,7 @@ class DartCrossCheck : public ::testing::Test {
  protected:
   void SetUp() override {
     controller::BallbotSkeleton built = controller::makeBallbotSkeleton(
-        model_, std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/ballbot.urdf", controller::BallSpin::kLeftOut);
+        model_, momentum::configDir() + "/ballbot/ballbot.urdf", controller::BallSpin::kLeftOut);
     skel_ = built.skeleton;
     index_ = built.index;
   }

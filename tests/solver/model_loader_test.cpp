@@ -3,6 +3,7 @@
 
 #include <fstream>
 
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
 #include "support/random_state.hpp"
@@ -10,7 +11,7 @@
 namespace momentum {
 namespace {
 
-std::string ballbotUrdf() { return readFile(std::string(MOMENTUM_CONFIG_DIR) + "/ballbot/ballbot.urdf"); }
+std::string ballbotUrdf() { return readFile(momentum::configDir() + "/ballbot/ballbot.urdf"); }
 config::ModelConfig ballbotConfig() { return readModelConfig(defaultModelConfigPath()); }
 
 void expectError(const config::ModelConfig& config, const std::string& urdf, const std::string& fragment) {

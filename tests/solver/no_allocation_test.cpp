@@ -9,6 +9,7 @@
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
+#include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/controller/controller_config.hpp"
 #include "momentum/controller/tracking_controller.hpp"
@@ -80,7 +81,7 @@ TEST(NoAllocation, ModelAlgorithms) {
 TEST(NoAllocation, IpoptCallbacksOnANewIterate) {
   const Model& model = test::ballbot();
   task::Task task;
-  readMessage(std::string(MOMENTUM_CONFIG_DIR) + "/tasks/reach_double.pbtxt", &task);
+  readMessage(momentum::configDir() + "/tasks/reach_double.pbtxt", &task);
   const auto problem = std::get<PlanningProblem>(validateTask(model, task));
   Ipopt::SmartPtr<IpoptAdapter> nlp = new IpoptAdapter(model, problem.intervals, problem.formulation, 2);
   nlp->setProblem(problem);
@@ -126,7 +127,7 @@ TEST(NoAllocation, IpoptCallbacksOnANewIterate) {
 TEST(NoAllocation, ControllerTick) {
   const Model& model = test::ballbot();
   const controller::ControllerConfig config =
-      controller::readControllerConfig(std::string(MOMENTUM_CONFIG_DIR) + "/controller.pbtxt");
+      controller::readControllerConfig(momentum::configDir() + "/controller.pbtxt");
   // A plan-shaped reference without solving: the neutral pose moving a little per knot.
   plan::Plan plan;
   for (int k = 0; k <= 10; ++k) {
