@@ -13,7 +13,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libdart-dev libdart-utils-urdf-dev
   libopenblas0-pthread
-  libfastrtps-dev libfastcdr-dev libtinyxml2-dev fastddsgen fastdds-tools openssl tcpdump iproute2
+  libfastrtps-dev libfastcdr-dev libtinyxml2-dev fastddsgen fastdds-tools
+  rosidl-tools python3-rosidl python3-catkin-pkg python3-empy openssl tcpdump iproute2
   cyclonedds-dev cyclonedds-tools
   chromium chromium-driver
   clang-format clang libclang-rt-dev

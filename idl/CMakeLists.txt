@@ -5,8 +5,34 @@ find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# Momentum's own types, and the ROS 2 standard messages its joint trajectories are published as.
-set(idl_files momentum_msgs.idl ros2/builtin_interfaces.idl ros2/std_msgs.idl ros2/geometry_msgs.idl
+
+# Momentum's own types come from the ROS 2 interface package momentum_msgs/ (its .msg files, which
+# a ROS 2 user builds with colcon): Debian's rosidl translates them to IDL with ROS names, and
+# ros_idl_to_dds.py turns that into the IDL of the types as rmw_fastrtps names them on the wire.
+find_program(ROSIDL rosidl REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+file(GLOB momentum_msg_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs/msg/*.msg)
+set(momentum_idl ${gen}/momentum_msgs.idl)
+set(adapter_idl)
+set(msg_paths)
+foreach(file ${momentum_msg_files})
+  get_filename_component(stem ${file} NAME_WE)
+  list(APPEND adapter_idl ${CMAKE_CURRENT_BINARY_DIR}/rosidl/msg/${stem}.idl)
+  list(APPEND msg_paths msg/${stem}.msg)
+endforeach()
+add_custom_command(OUTPUT ${momentum_idl}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
+  COMMAND ${ROSIDL} translate --to idl -o ${CMAKE_CURRENT_BINARY_DIR}/rosidl momentum_msgs ${msg_paths} > /dev/null
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ros_idl_to_dds.py momentum_msgs ${momentum_idl} ${adapter_idl}
+  DEPENDS ${momentum_msg_files} ${CMAKE_CURRENT_SOURCE_DIR}/ros_idl_to_dds.py
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs
+  COMMENT "rosidl: momentum_msgs/msg/*.msg to the DDS IDL")
+add_custom_target(momentum_msgs_idl DEPENDS ${momentum_idl})
+set(MOMENTUM_MSGS_IDL ${momentum_idl} PARENT_SCOPE)  # for the Cyclone DDS interop client
+
+# The ROS 2 standard messages Momentum publishes (trajectories, joint states, tf) and ROS 2's graph
+# type, written after ros2/common_interfaces, rcl_interfaces and rmw_dds_common.
+set(idl_files ${momentum_idl} ros2/builtin_interfaces.idl ros2/std_msgs.idl ros2/geometry_msgs.idl
   ros2/trajectory_msgs.idl ros2/sensor_msgs.idl ros2/tf2_msgs.idl ros2/rmw_dds_common.idl)
 set(generated)
 set(generated_sources)
@@ -19,7 +45,7 @@ endforeach()
 add_custom_command(OUTPUT ${generated}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
   COMMAND ${FASTDDSGEN} -cs -replace -I ${CMAKE_CURRENT_SOURCE_DIR}/ros2 -d ${gen}
-    ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/trajectory_msgs.idl
+    ${momentum_idl} ${CMAKE_CURRENT_SOURCE_DIR}/ros2/trajectory_msgs.idl
     ${CMAKE_CURRENT_SOURCE_DIR}/ros2/sensor_msgs.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/tf2_msgs.idl
     ${CMAKE_CURRENT_SOURCE_DIR}/ros2/rmw_dds_common.idl
   DEPENDS ${idl_files}

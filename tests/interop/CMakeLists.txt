@@ -24,12 +24,12 @@ foreach(stem ${stems})
 endforeach()
 add_custom_command(OUTPUT ${sources}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
-  COMMAND ${CYCLONE_IDLC} -x final -l c -I ${idl_dir}/ros2 -o ${gen} ${idl_dir}/momentum_msgs.idl
+  COMMAND ${CYCLONE_IDLC} -x final -l c -I ${idl_dir}/ros2 -o ${gen} ${MOMENTUM_MSGS_IDL}
   COMMAND ${CYCLONE_IDLC} -x final -l c -I ${idl_dir}/ros2 -o ${gen} ${idl_dir}/ros2/trajectory_msgs.idl
   COMMAND ${CYCLONE_IDLC} -x final -l c -I ${idl_dir}/ros2 -o ${gen} ${idl_dir}/ros2/builtin_interfaces.idl
   COMMAND ${CYCLONE_IDLC} -x final -l c -I ${idl_dir}/ros2 -o ${gen} ${idl_dir}/ros2/std_msgs.idl
   COMMAND ${CYCLONE_IDLC} -x final -l c -I ${idl_dir}/ros2 -o ${gen} ${idl_dir}/ros2/geometry_msgs.idl
-  DEPENDS ${idl_dir}/momentum_msgs.idl ${idl_dir}/ros2/trajectory_msgs.idl ${idl_dir}/ros2/builtin_interfaces.idl
+  DEPENDS ${MOMENTUM_MSGS_IDL} momentum_msgs_idl ${idl_dir}/ros2/trajectory_msgs.idl ${idl_dir}/ros2/builtin_interfaces.idl
     ${idl_dir}/ros2/std_msgs.idl ${idl_dir}/ros2/geometry_msgs.idl
   COMMENT "idlc (Cyclone DDS): the Momentum and ROS 2 message types in C")
 

@@ -1,5 +1,5 @@
 #pragma once
-// Between the DDS wire types (idl/momentum_msgs.idl) and the protobuf task and plan messages that
+// Between the DDS wire types (idl/momentum_msgs/msg/*.msg) and the protobuf task and plan messages that
 // the planner and the files use. Field for field; no validation here (the planner validates).
 #include "momentum/model/model.hpp"
 #include "momentum/plan.pb.h"

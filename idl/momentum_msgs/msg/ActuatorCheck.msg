@@ -1,0 +1,3 @@
+float64 max_ratio
+string worst_input
+int32 worst_knot

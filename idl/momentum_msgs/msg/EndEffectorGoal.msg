@@ -1,0 +1,6 @@
+string name
+Vector3 position
+Vector3 position_weight
+bool has_orientation
+Quaternion orientation
+Vector3 orientation_weight

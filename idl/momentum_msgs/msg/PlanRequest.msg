@@ -1,0 +1,4 @@
+string request_id
+string client_id
+string target_daemon_id                  # empty: any daemon
+TaskSpec task

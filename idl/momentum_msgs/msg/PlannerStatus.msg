@@ -1,0 +1,11 @@
+string daemon_id
+string version
+string model_hash
+uint32 workers
+uint32 workers_busy
+uint32 queue_depth
+uint32 queue_limit
+uint64 jobs_done
+uint64 jobs_failed
+float64 uptime
+bool accepting

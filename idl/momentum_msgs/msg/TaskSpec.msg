@@ -1,0 +1,27 @@
+# The fields of proto/momentum/task.proto, flattened; empty q0 = the model's neutral pose.
+string name
+int32 intervals                          # N; the horizon has N + 1 knots
+float64 dt
+float64[] q0
+float64[] qd0
+float64[] qdd0
+bool from_robot                          # start from the robot's state on rt/joint_states (q0, qd0, qdd0 ignored)
+EndEffectorGoal[] end_effectors
+float64 base_x
+float64 base_y
+float64 base_weight_x
+float64 base_weight_y
+Vector3 momentum_rate_linear_weight
+Vector3 momentum_rate_angular_weight
+float64 com_over_contact_weight
+float64[] joint_acceleration_weight
+float64 friction_coefficient
+float64 terminal_weight
+uint8 hessian                            # 0 default (exact), 1 Gauss-Newton, 2 limited-memory, 3 exact
+float64 time_budget
+int32 max_iterations
+float64 tolerance
+bool warm_start
+uint8 discretization                     # 0 default (cubic), 1 cubic, 2 backward Euler
+uint8 actuator_limits                    # 0 default (within limits), 1 within limits, 2 ignore limits
+uint8 self_collision                     # 0 default (avoid), 1 avoid, 2 allow
