@@ -1,10 +1,9 @@
 #include "plan_summary.hpp"
 
-#include <google/protobuf/util/json_util.h>
-
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
+
+#include "momentum/common/text_proto.hpp"
 
 namespace momentum::cli {
 
@@ -42,13 +41,7 @@ std::string planSummaryJson(const plan::Plan& plan) {
   summary.clear_knots();
   summary.clear_task();
   summary.clear_joint_names();
-  google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;
-  options.always_print_primitive_fields = true;
-  std::string json;
-  const auto status = google::protobuf::util::MessageToJsonString(summary, &json, options);
-  if (!status.ok()) throw std::runtime_error("plan summary as JSON: " + status.ToString());
-  return json;
+  return toJson(summary, {.one_line = true, .with_defaults = true});
 }
 
 }  // namespace momentum::cli

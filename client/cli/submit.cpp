@@ -1,6 +1,5 @@
 // `momentum submit TASK_FILE` and `momentum status`: use a running momentumd over DDS.
 #include <google/protobuf/struct.pb.h>
-#include <google/protobuf/util/json_util.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -112,12 +111,7 @@ int status(const StatusOptions& o) {
     f["domain"].set_number_value(c.domain);
     auto* list = f["daemons"].mutable_list_value();
     for (const auto& d : daemons) *list->add_values() = daemonJson(d);
-    std::string json;
-    google::protobuf::util::JsonPrintOptions options;
-    options.preserve_proto_field_names = true;
-    if (!google::protobuf::util::MessageToJsonString(out, &json, options).ok())
-      throw std::runtime_error("status as JSON");
-    std::cout << json << "\n";
+    std::cout << toJson(out, {.one_line = true}) << "\n";
     return daemons.empty() ? kExitNoDaemon : kExitOk;
   }
   if (daemons.empty()) {

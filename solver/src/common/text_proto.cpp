@@ -50,10 +50,11 @@ void parseTextMessage(const std::string& text, const std::string& source_name, g
   }
 }
 
-std::string toJson(const google::protobuf::Message& message) {
+std::string toJson(const google::protobuf::Message& message, JsonStyle style) {
   google::protobuf::util::JsonPrintOptions options;
   options.preserve_proto_field_names = true;
-  options.add_whitespace = true;
+  options.add_whitespace = !style.one_line;
+  options.always_print_primitive_fields = style.with_defaults;
   std::string out;
   const auto status = google::protobuf::util::MessageToJsonString(message, &out, options);
   if (!status.ok()) throw FileFormatError("cannot convert to JSON: " + status.ToString());

@@ -28,6 +28,12 @@ void parseMessage(const std::string& contents, MessageFormat format, const std::
                   google::protobuf::Message* message);
 
 void parseTextMessage(const std::string& text, const std::string& source_name, google::protobuf::Message* message);
-std::string toJson(const google::protobuf::Message& message);
+// JSON with the proto field names; one_line: no whitespace; with_defaults: fields at their default
+// values too (a fixed set of keys for scripts).
+struct JsonStyle {
+  bool one_line = false;
+  bool with_defaults = false;
+};
+std::string toJson(const google::protobuf::Message& message, JsonStyle style = {});
 
 }  // namespace momentum
