@@ -55,6 +55,9 @@ add_custom_target(momentum_version_header
   BYPRODUCTS ${MOMENTUM_VERSION_HEADER}
   COMMENT "momentum/version.hpp")
 
+# Installed binaries find our shared KKT solver (lib/libhsl.so) beside them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
+
 set(MOMENTUM_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/config")
 
 # No absolute path of this checkout in any target's compile flags: only install_paths.cpp and the

@@ -6,7 +6,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git ccache
   libeigen3-dev
-  coinor-libipopt-dev liblapack-dev libblas-dev
+  coinor-libipopt-dev liblapack-dev libblas-dev libsuitesparse-dev
   liburdfdom-dev liburdfdom-tools
   libprotobuf-dev protobuf-compiler
   libspdlog-dev libfmt-dev libcli11-dev

@@ -19,6 +19,25 @@ momentum_target_defaults(momentum_model)
 set_source_files_properties(src/common/install_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS MOMENTUM_CONFIG_DIR="${MOMENTUM_CONFIG_DIR}")
 
+# Our KKT solver (linear_solver/): a supernodal LDLᵀ behind HSL MA27's interface, built as
+# libhsl.so, the library Debian's Ipopt loads when linear_solver is "ma27". Shared, so that Ipopt's
+# dlopen finds this one (already loaded, by soname) and not some other.
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_package(BLAS REQUIRED)
+find_package(LAPACK REQUIRED)
+add_library(momentum_kkt_solver SHARED
+  src/linear_solver/kkt_ordering.cpp
+  src/linear_solver/supernodal_symbolic.cpp
+  src/linear_solver/supernodal_ldlt.cpp
+  src/linear_solver/ma27_entry_points.cpp
+)
+set_target_properties(momentum_kkt_solver PROPERTIES OUTPUT_NAME hsl)
+target_include_directories(momentum_kkt_solver PUBLIC include PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(momentum_kkt_solver PRIVATE ${CHOLMOD_LIBRARY} LAPACK::LAPACK BLAS::BLAS)
+momentum_target_defaults(momentum_kkt_solver)
+install(TARGETS momentum_kkt_solver LIBRARY DESTINATION lib)
+
 # Each cost and constraint term is a file of its own in nlp/costs/ and nlp/constraints/ (and one
 # line in its registry): the folders are globbed, so a new term needs no line here.
 file(GLOB MOMENTUM_TERM_SOURCES CONFIGURE_DEPENDS src/nlp/costs/*.cpp src/nlp/constraints/*.cpp)
@@ -37,7 +56,7 @@ add_library(momentum_planner ${MOMENTUM_TERM_SOURCES}
   src/planner/plan_report.cpp
   src/planner/planner.cpp
 )
-target_link_libraries(momentum_planner PUBLIC momentum_model PkgConfig::IPOPT Threads::Threads)
+target_link_libraries(momentum_planner PUBLIC momentum_model momentum_kkt_solver PkgConfig::IPOPT Threads::Threads)
 momentum_target_defaults(momentum_planner)
 
 # The three binaries' command line (CLI11): help, version, validators, exit codes.

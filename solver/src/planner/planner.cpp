@@ -7,7 +7,10 @@
 #include <cstdlib>
 #include <ctime>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 
+#include "momentum/linear_solver/kkt_layout_hint.hpp"
 #include "momentum/planner/plan_report.hpp"
 #include "momentum/planner/task_validation.hpp"
 
@@ -78,11 +81,24 @@ const char* ipoptStatusName(Ipopt::ApplicationReturnStatus s) {
 double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 // Debian's MUMPS (libmumps-seq 5.5) keeps module-level state: two Ipopt solves running at once in
-// one process crash inside dmumps_load_mem_update. So solves take turns, process-wide; parallel
-// solving needs planner processes.
-std::mutex& solverMutex() {
+// one process crash inside dmumps_load_mem_update. So MUMPS solves take turns, process-wide. Ours
+// keeps all its state in Ipopt's arrays and needs no lock.
+std::mutex& mumpsMutex() {
   static std::mutex mutex;
   return mutex;
+}
+
+// Ipopt loads libhsl.so (ours, linked into this binary) on the first solve that selects MA27 and
+// keeps it in process-wide pointers; loading it here, once, keeps two first solves from racing.
+extern "C" int LSL_loadHSL(const char* libname, char* msgbuf, int msglen);
+void loadKktSolver() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    char message[256] = {0};
+    if (LSL_loadHSL(nullptr, message, sizeof message - 1) != 0) {
+      throw std::runtime_error(std::string("Ipopt could not load our KKT solver (libhsl.so): ") + message);
+    }
+  });
 }
 
 Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
@@ -91,7 +107,10 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
   const char* print = std::getenv("MOMENTUM_IPOPT_PRINT_LEVEL");  // for diagnosing solves
   options->SetIntegerValue("print_level", print ? std::atoi(print) : 0);
   options->SetStringValue("sb", "yes");  // no banner
-  options->SetStringValue("linear_solver", "mumps");
+  options->SetStringValue("linear_solver", "mumps");  // per solve: Planner::solve
+  // Ipopt sizes MA27's arrays at 5× what the analysis asks for; ours asks for exactly what it uses.
+  options->SetNumericValue("ma27_liw_init_factor", 1.0);
+  options->SetNumericValue("ma27_la_init_factor", 1.0);
   // Our own variable and row scaling (nlp/scaling.hpp): 18–30 iterations cold instead of 41–46.
   options->SetStringValue("nlp_scaling_method", "user-scaling");
   // QAMD ordering: about 35 % less time per iteration than MUMPS's automatic choice on these KKT systems.
@@ -164,12 +183,15 @@ plan::Plan Planner::plan(const task::Task& task, const std::atomic<bool>* cancel
   return out;
 }
 
-Ipopt::ApplicationReturnStatus Planner::solve(Solver& solver, const PlanningProblem& problem, std::string& error) {
+Ipopt::ApplicationReturnStatus Planner::solve(Solver& solver, const PlanningProblem& problem, bool start_budget,
+                                              std::string& error) {
   nlp_->resetCounters();
   auto options = solver.app->Options();
   options->SetStringValue("hessian_approximation",
                           problem.hessian == HessianMode::kLimitedMemory ? "limited-memory" : "exact");
   options->SetNumericValue("tol", problem.tolerance);
+  const bool mumps = problem.linear_solver == LinearSolver::kMumps;
+  options->SetStringValue("linear_solver", mumps ? "mumps" : "ma27");
   options->SetIntegerValue("max_iter", problem.max_iterations);
   // The cubic scheme's rest at the end (q̇ = q̈ = 0 at the last knot) leaves the last knots' rows
   // nearly dependent: without a constant regularization of the constraint block base_goal stalled
@@ -182,6 +204,16 @@ Ipopt::ApplicationReturnStatus Planner::solve(Solver& solver, const PlanningProb
     // Re-optimizing the same TNLP keeps Ipopt's problem structure (Ipopt 3.11 still redoes MUMPS's
     // symbolic analysis on every solve).
     const Ipopt::SmartPtr<Ipopt::TNLP> tnlp(GetRawPtr(nlp_));
+    std::unique_lock<std::mutex> mumps_turn(mumpsMutex(), std::defer_lock);
+    if (mumps) {
+      mumps_turn.lock();
+    } else {
+      loadKktSolver();
+    }
+    // From here: waiting for MUMPS's turn costs no budget. A cold solve after a failed re-plan
+    // gets what is left of the re-plan's.
+    if (start_budget) nlp_->setCpuBudget(problem.time_budget);
+    const linear_solver::KktLayoutHint layout(nlp_->constraintRows());
     status = solver.solved_nlp ? solver.app->ReOptimizeTNLP(tnlp) : solver.app->OptimizeTNLP(tnlp);
     solver.solved_nlp = true;
   } catch (const std::exception& e) {
@@ -217,9 +249,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   Solver* solver = warm ? &replan_ : &cold_;
   std::string fallback;
   {
-    const std::lock_guard<std::mutex> one_solve_at_a_time(solverMutex());
-    nlp_->setCpuBudget(problem.time_budget);  // from here: waiting for the lock costs no budget
-    status = solve(*solver, problem, error);
+    status = solve(*solver, problem, /*start_budget=*/true, error);
     // Not for a cancel, a used-up budget or iteration cap: those would end a cold solve too.
     const bool failed =
         !error.empty() || statusOf(status) == plan::INFEASIBLE || statusOf(status) == plan::INTERNAL_ERROR;
@@ -231,7 +261,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
       warm = false;
       solver = &cold_;
       nlp_->setColdStart();
-      status = solve(*solver, problem, error);
+      status = solve(*solver, problem, /*start_budget=*/false, error);
     }
   }
 

@@ -161,6 +161,8 @@ PlanningProblem build(const Model& model, const task::Task& given) {
         "solver.hessian has no value " + std::to_string(s.hessian()));
   check(task::SolverOptions::Discretization_IsValid(s.discretization()),
         "solver.discretization has no value " + std::to_string(s.discretization()));
+  check(task::SolverOptions::LinearSolver_IsValid(s.linear_solver()),
+        "solver.linear_solver has no value " + std::to_string(s.linear_solver()));
   check(task::Task::ActuatorLimits_IsValid(task.actuator_limits()),
         "actuator_limits has no value " + std::to_string(task.actuator_limits()));
   check(task::Task::SelfCollision_IsValid(task.self_collision()),
@@ -185,6 +187,9 @@ PlanningProblem build(const Model& model, const task::Task& given) {
   check(s.tolerance() >= 0.0 && s.tolerance() < 1.0, "solver.tolerance must be in [0, 1)");
   p.tolerance = s.tolerance();
   p.warm_start = s.warm_start();
+  p.linear_solver = s.linear_solver() == task::SolverOptions::LINEAR_SOLVER_DEFAULT ? TaskDefaults::linear_solver
+                    : s.linear_solver() == task::SolverOptions::MUMPS               ? LinearSolver::kMumps
+                                                                                    : LinearSolver::kSupernodal;
   p.formulation.discretization = s.discretization() == task::SolverOptions::BACKWARD_EULER
                                      ? Discretization::kBackwardEuler
                                      : Discretization::kCubic;

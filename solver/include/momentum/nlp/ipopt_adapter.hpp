@@ -55,6 +55,8 @@ class IpoptAdapter : public Ipopt::TNLP {
   const NlpSolution& solution() const { return solution_; }
   double evaluationSeconds() const { return evaluation_seconds_; }
   int iterations() const { return iterations_; }
+  // Rows of g: the multiplier rows that end Ipopt's KKT matrix (the hint our KKT solver orders by).
+  int constraintRows() const { return problem_.rows(); }
   double constraintViolation() const { return violation_; }
   void resetCounters() {
     evaluation_seconds_ = 0.0;

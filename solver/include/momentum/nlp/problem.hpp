@@ -29,6 +29,11 @@ enum class HessianMode { kExact, kGaussNewton, kLimitedMemory };
 // with the momentum stepped by its own rate variables.
 enum class Discretization { kCubic, kBackwardEuler };
 
+// The linear solver of Ipopt's KKT systems. kSupernodal: ours (solver/src/linear_solver/), a
+// supernodal LDLᵀ ordered for the KKT's stage structure, thread-safe; kMumps: Debian's MUMPS, one
+// solve at a time per process (it keeps module-level state).
+enum class LinearSolver { kSupernodal, kMumps };
+
 // What a task's unset (zero) optional fields mean, in one place: PlanningProblem's initial values, task
 // validation (planner/task_validation.hpp, applyTaskDefaults) and the tools read these.
 struct TaskDefaults {
@@ -40,6 +45,7 @@ struct TaskDefaults {
   static constexpr double tolerance = 1e-6;  // Ipopt's tol
   static constexpr bool actuator_limits = true;
   static constexpr bool self_collision = true;
+  static constexpr LinearSolver linear_solver = LinearSolver::kSupernodal;
 };
 
 // What fixes the NLP's structure (its terms and rows): a planner builds a new NLP when it changes.
@@ -71,6 +77,7 @@ struct PlanningProblem {
   double time_budget = TaskDefaults::time_budget;  // CPU seconds
   int max_iterations = TaskDefaults::max_iterations;
   double tolerance = TaskDefaults::tolerance;
+  LinearSolver linear_solver = TaskDefaults::linear_solver;
   bool warm_start = false;
   // Said about the task but not wrong with it (a deprecated field), for the plan's message.
   std::vector<std::string> warnings;

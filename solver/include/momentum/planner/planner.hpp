@@ -49,7 +49,8 @@ class Planner {
   // The last solution of the problem's goal family (its task name), or nullptr.
   const WarmStart* warmStartFor(const PlanningProblem& problem) const;
   // One Ipopt solve of nlp_ as set up; fills the statistics Ipopt knows and returns its status.
-  Ipopt::ApplicationReturnStatus solve(Solver& solver, const PlanningProblem& problem, std::string& error);
+  Ipopt::ApplicationReturnStatus solve(Solver& solver, const PlanningProblem& problem, bool start_budget,
+                                       std::string& error);
 
   const Model& model_;
   int threads_;

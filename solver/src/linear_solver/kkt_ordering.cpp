@@ -1,0 +1,170 @@
+#include "kkt_ordering.hpp"
+
+#include <cholmod.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace momentum::linear_solver {
+
+namespace {
+
+struct CholmodSession {
+  cholmod_common common;
+  CholmodSession() { cholmod_start(&common); }
+  ~CholmodSession() { cholmod_finish(&common); }
+  CholmodSession(const CholmodSession&) = delete;
+  CholmodSession& operator=(const CholmodSession&) = delete;
+};
+
+// Symmetric adjacency lists (no diagonal, no duplicates) of the 1-based triplets.
+std::vector<std::vector<int>> adjacency(int n, int nz, const int* irn, const int* icn) {
+  std::vector<std::vector<int>> adj(n);
+  for (int k = 0; k < nz; ++k) {
+    const int i = irn[k] - 1, j = icn[k] - 1;
+    if (i < 0 || i >= n || j < 0 || j >= n) {
+      throw std::invalid_argument("entry " + std::to_string(k + 1) + " of the KKT matrix is at (" +
+                                  std::to_string(irn[k]) + ", " + std::to_string(icn[k]) +
+                                  "), outside 1.." + std::to_string(n));
+    }
+    if (i == j) continue;
+    adj[i].push_back(j);
+    adj[j].push_back(i);
+  }
+  for (auto& a : adj) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+  }
+  return adj;
+}
+
+constexpr int kPairingRounds = 3;
+
+}  // namespace
+
+namespace {
+
+// CHOLMOD's order and supernodes of the graph whose nodes are groups of indices (`members`, 1 or 2
+// each, from member_begin), expanded back into indices and column ranges.
+Ordering orderNodes(int n, const std::vector<std::vector<int>>& adj, const std::vector<int>& node,
+                    const std::vector<int>& members, const std::vector<int>& member_begin) {
+  const int nodes = static_cast<int>(member_begin.size()) - 1;
+  std::vector<std::vector<int>> upper(nodes);
+  for (int v = 0; v < n; ++v) {
+    for (int w : adj[v]) {
+      const int a = node[v], b = node[w];
+      if (a < b) upper[b].push_back(a);
+    }
+  }
+  std::size_t entries = 0;
+  for (int b = 0; b < nodes; ++b) {
+    upper[b].push_back(b);  // the diagonal
+    std::sort(upper[b].begin(), upper[b].end());
+    upper[b].erase(std::unique(upper[b].begin(), upper[b].end()), upper[b].end());
+    entries += upper[b].size();
+  }
+
+  CholmodSession session;
+  cholmod_common& c = session.common;
+  c.print = 0;
+  c.supernodal = CHOLMOD_SUPERNODAL;
+  // AMD alone: on these matrices METIS's nested dissection filled 50 % more, and trying both
+  // costs a second ordering on every solve.
+  c.nmethods = 1;
+  c.method[0].ordering = CHOLMOD_AMD;
+  cholmod_sparse* a = cholmod_allocate_sparse(nodes, nodes, entries, 1, 1, 1, CHOLMOD_PATTERN, &c);
+  if (a == nullptr) throw std::runtime_error("CHOLMOD could not allocate the KKT pattern");
+  auto* ap = static_cast<int*>(a->p);
+  auto* ai = static_cast<int*>(a->i);
+  ap[0] = 0;
+  for (int b = 0; b < nodes; ++b) {
+    std::copy(upper[b].begin(), upper[b].end(), ai + ap[b]);
+    ap[b + 1] = ap[b] + static_cast<int>(upper[b].size());
+  }
+  cholmod_factor* l = cholmod_analyze(a, &c);
+  cholmod_free_sparse(&a, &c);
+  if (l == nullptr || !l->is_super) {
+    if (l) cholmod_free_factor(&l, &c);
+    throw std::runtime_error("CHOLMOD's analysis of the KKT pattern failed (status " +
+                             std::to_string(c.status) + ")");
+  }
+  Ordering out;
+  out.perm.reserve(n);
+  const auto* perm = static_cast<const int*>(l->Perm);
+  const auto* super = static_cast<const int*>(l->super);
+  std::vector<int> first_column(nodes + 1);
+  for (int k = 0; k < nodes; ++k) {
+    first_column[k] = static_cast<int>(out.perm.size());
+    const int id = perm[k];
+    for (int m = member_begin[id]; m < member_begin[id + 1]; ++m) out.perm.push_back(members[m]);
+  }
+  first_column[nodes] = n;
+  for (std::size_t t = 0; t <= l->nsuper; ++t) out.supernode_start.push_back(first_column[super[t]]);
+  cholmod_free_factor(&l, &c);
+  return out;
+}
+
+}  // namespace
+
+Ordering orderKkt(int n, int nz, const int* irn, const int* icn, int multiplier_count) {
+  const auto adj = adjacency(n, nz, irn, icn);
+  if (multiplier_count < 0 || multiplier_count > n) multiplier_count = 0;
+  const int primal_count = n - multiplier_count;
+
+  std::vector<int> partner(n, -1);
+  Ordering ordering;
+  for (int round = 0;; ++round) {
+    std::vector<int> node(n, -1), members, member_begin{0};
+    for (int v = 0; v < n; ++v) {
+      if (node[v] >= 0) continue;
+      node[v] = static_cast<int>(member_begin.size()) - 1;
+      members.push_back(v);
+      if (partner[v] >= 0) {
+        node[partner[v]] = node[v];
+        members.push_back(partner[v]);
+      }
+      member_begin.push_back(static_cast<int>(members.size()));
+    }
+    ordering = orderNodes(n, adj, node, members, member_begin);
+    if (round == kPairingRounds) break;
+
+    // A constraint row ordered before every primal variable it couples, none of them in its own
+    // supernode, is a pivot of −δc (or 0) that Bunch–Kaufman cannot pair: pair it with the first of
+    // them to be eliminated. Rows that share a supernode with one are left to the 2 × 2 pivots.
+    std::vector<int> position(n), supernode(n);
+    for (int k = 0; k < n; ++k) position[ordering.perm[k]] = k;
+    for (std::size_t t = 0; t + 1 < ordering.supernode_start.size(); ++t) {
+      for (int k = ordering.supernode_start[t]; k < ordering.supernode_start[t + 1]; ++k) {
+        supernode[ordering.perm[k]] = static_cast<int>(t);
+      }
+    }
+    int paired = 0;
+    for (int row = primal_count; row < n; ++row) {
+      if (partner[row] >= 0) continue;
+      int first = -1;
+      bool early = true;
+      for (int v : adj[row]) {
+        if (v >= primal_count) continue;
+        if (position[v] < position[row] || supernode[v] == supernode[row]) {
+          early = false;
+          break;
+        }
+        if (partner[v] < 0 && (first < 0 || position[v] < position[first])) first = v;
+      }
+      if (early && first >= 0) {
+        partner[first] = row;
+        partner[row] = first;
+        ++paired;
+      }
+    }
+    if (paired == 0) break;
+  }
+  return ordering;
+}
+
+}  // namespace momentum::linear_solver

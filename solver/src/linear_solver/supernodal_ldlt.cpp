@@ -1,0 +1,228 @@
+#include "supernodal_ldlt.hpp"
+
+#include <cblas.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+
+extern "C" void dsytrf_rk_(const char* uplo, const int* n, double* a, const int* lda, double* e,
+                           int* ipiv, double* work, const int* lwork, int* info, std::size_t uplo_len);
+
+namespace momentum::linear_solver {
+
+namespace {
+
+constexpr int kLapackBlock = 64;  // dsytrf_rk's work per column of the block
+constexpr double kSingularPivot = 1e-14;
+
+int columns(const SymbolicView& s, int t) { return s.super_begin[t + 1] - s.super_begin[t]; }
+int rowCount(const SymbolicView& s, int t) { return s.row_begin[t + 1] - s.row_begin[t]; }
+
+// Applies dsytrf_rk's interchanges (as Pᵀ) to the columns of a column-major block.
+void swapColumns(const int* ipiv, int nc, double* block, int rows, int ld) {
+  for (int k = 0; k < nc; ++k) {
+    const int kp = std::abs(ipiv[k]) - 1;
+    if (kp != k) cblas_dswap(rows, block + static_cast<std::ptrdiff_t>(ld) * k, 1,
+                             block + static_cast<std::ptrdiff_t>(ld) * kp, 1);
+  }
+}
+
+}  // namespace
+
+DoubleLayout doubleLayout(int n, int nz, std::int64_t panel_total, int max_nb, int max_nc,
+                          int max_update) {
+  DoubleLayout l{};
+  l.panels = nz;
+  l.offdiag = l.panels + panel_total;
+  l.colmax = l.offdiag + n;
+  l.wide = l.colmax + n;
+  l.update = l.wide + static_cast<std::int64_t>(max_nb) * max_nc;
+  l.lapack = l.update + max_update;
+  l.solve = l.lapack + static_cast<std::int64_t>(kLapackBlock) * std::max(max_nc, 1);
+  l.total = l.solve + n;
+  return l;
+}
+
+FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, double* a, int* ipiv) {
+  const DoubleLayout l = doubleLayout(s.n, s.nz, s.panel_total, s.max_nb, s.max_nc, s.max_update);
+  double* panels = a + l.panels;
+  double* offdiag = a + l.offdiag;
+  double* colmax = a + l.colmax;
+  double* wide = a + l.wide;
+  double* update = a + l.update;
+  double* lapack_work = a + l.lapack;
+
+  // Assemble: every input entry added into its panel slot (duplicates sum, as MA27 does).
+  std::fill(panels, panels + s.panel_total, 0.0);
+  std::fill(colmax, colmax + s.n, 0.0);
+  // Each column's largest input magnitude: the scale its pivot is judged against.
+  const int* iperm = s.perm + s.n;
+  for (int k = 0; k < s.nz; ++k) {
+    panels[s.dest[k]] += a[k];
+    const double v = std::abs(a[k]);
+    double& row_max = colmax[iperm[irn[k] - 1]];
+    double& col_max = colmax[iperm[icn[k] - 1]];
+    row_max = std::max(row_max, v);
+    col_max = std::max(col_max, v);
+  }
+
+  FactorResult result;
+  result.rank = s.n;
+  for (int t = 0; t < s.nsuper; ++t) {
+    const int c0 = s.super_begin[t];
+    const int nc = columns(s, t), nr = rowCount(s, t), nb = nr - nc;
+    double* p = panels + s.panel_begin[t];
+    int* piv = ipiv + c0;
+    double* e = offdiag + c0;
+    const int lwork = kLapackBlock * std::max(nc, 1);
+    int info = 0;
+    dsytrf_rk_("L", &nc, p, &nr, e, piv, lapack_work, &lwork, &info, 1);
+
+    // Inertia and rank from D, each pivot judged against the scale of the column the interchanges
+    // brought to its place.
+    double* scale = lapack_work;
+    for (int k = 0; k < nc; ++k) scale[k] = colmax[c0 + k];
+    for (int k = 0; k < nc; ++k) {
+      const int kp = std::abs(piv[k]) - 1;
+      if (kp != k) std::swap(scale[k], scale[kp]);
+    }
+    for (int k = 0; k < nc; ++k) {
+      const double d = p[k + static_cast<std::ptrdiff_t>(nr) * k];
+      if (piv[k] > 0) {
+        if (!std::isfinite(d) || std::abs(d) <= kSingularPivot * scale[k] || d == 0.0) {
+          --result.rank;
+        } else if (d < 0) {
+          ++result.negative_eigenvalues;
+        }
+      } else {
+        const double c = p[k + 1 + static_cast<std::ptrdiff_t>(nr) * (k + 1)];
+        const double det = d * c - e[k] * e[k];
+        if (!std::isfinite(det) || std::abs(det) <= kSingularPivot * scale[k] * scale[k + 1] ||
+            det == 0.0) {
+          result.rank -= 2;
+        } else if (det < 0) {
+          ++result.negative_eigenvalues;
+        } else if (d + c < 0) {
+          result.negative_eigenvalues += 2;
+        }
+        ++k;
+      }
+    }
+    if (nb == 0) continue;
+
+    // L21 D = A21 P L11⁻ᵀ (kept in `wide` for the updates), then L21 itself in the panel.
+    double* below = p + nc;
+    swapColumns(piv, nc, below, nb, nr);
+    cblas_dtrsm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, nb, nc, 1.0, p, nr,
+                below, nr);
+    for (int j = 0; j < nc; ++j) {
+      std::memcpy(wide + static_cast<std::ptrdiff_t>(nb) * j, below + static_cast<std::ptrdiff_t>(nr) * j,
+                  sizeof(double) * nb);
+    }
+    for (int k = 0; k < nc; ++k) {
+      double* x = below + static_cast<std::ptrdiff_t>(nr) * k;
+      if (piv[k] > 0) {
+        cblas_dscal(nb, 1.0 / p[k + static_cast<std::ptrdiff_t>(nr) * k], x, 1);
+      } else {
+        double* y = x + nr;
+        const double d = p[k + static_cast<std::ptrdiff_t>(nr) * k];
+        const double c = p[k + 1 + static_cast<std::ptrdiff_t>(nr) * (k + 1)];
+        const double det = d * c - e[k] * e[k];
+        for (int i = 0; i < nb; ++i) {
+          const double u = x[i], v = y[i];
+          x[i] = (c * u - e[k] * v) / det;
+          y[i] = (d * v - e[k] * u) / det;
+        }
+        ++k;
+      }
+    }
+
+    // Fan out: for each ancestor whose columns hold rows of this one, (L21 D) L21ᵀ on its rows.
+    for (int g = s.group_begin[t]; g < s.group_begin[t + 1]; ++g) {
+      const int first = s.groups[3 * g], last = s.groups[3 * g + 1], target = s.groups[3 * g + 2];
+      const int m = nb - first, w = last - first;
+      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, m, w, nc, 1.0, wide + first, nb,
+                  below + first, nr, 0.0, update, m);
+      const int* rel = s.relind + s.relind_begin[g];
+      const int tnr = rowCount(s, target);
+      double* tp = panels + s.panel_begin[target];
+      for (int j = 0; j < w; ++j) {
+        double* tcol = tp + static_cast<std::ptrdiff_t>(tnr) * rel[j];
+        const double* ucol = update + static_cast<std::ptrdiff_t>(m) * j;
+        for (int i = j; i < m; ++i) tcol[rel[i]] -= ucol[i];
+      }
+    }
+  }
+  return result;
+}
+
+void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, double* gather) {
+  const DoubleLayout l = doubleLayout(s.n, s.nz, s.panel_total, s.max_nb, s.max_nc, s.max_update);
+  const double* panels = a + l.panels;
+  const double* offdiag = a + l.offdiag;
+  double* y = a + l.solve;
+  for (int k = 0; k < s.n; ++k) y[k] = rhs[s.perm[k]];
+
+  // L y = Pᵀ b, supernode by supernode.
+  for (int t = 0; t < s.nsuper; ++t) {
+    const int c0 = s.super_begin[t];
+    const int nc = columns(s, t), nr = rowCount(s, t), nb = nr - nc;
+    const double* p = panels + s.panel_begin[t];
+    const int* piv = ipiv + c0;
+    double* ys = y + c0;
+    for (int k = 0; k < nc; ++k) {
+      const int kp = std::abs(piv[k]) - 1;
+      if (kp != k) std::swap(ys[k], ys[kp]);
+    }
+    cblas_dtrsv(CblasColMajor, CblasLower, CblasNoTrans, CblasUnit, nc, p, nr, ys, 1);
+    if (nb == 0) continue;
+    cblas_dgemv(CblasColMajor, CblasNoTrans, nb, nc, 1.0, p + nc, nr, ys, 1, 0.0, gather, 1);
+    const int* below = s.rows + s.row_begin[t] + nc;
+    for (int i = 0; i < nb; ++i) y[below[i]] -= gather[i];
+  }
+  // D z = y.
+  for (int t = 0; t < s.nsuper; ++t) {
+    const int c0 = s.super_begin[t];
+    const int nc = columns(s, t), nr = rowCount(s, t);
+    const double* p = panels + s.panel_begin[t];
+    const int* piv = ipiv + c0;
+    double* ys = y + c0;
+    for (int k = 0; k < nc; ++k) {
+      const double d = p[k + static_cast<std::ptrdiff_t>(nr) * k];
+      if (piv[k] > 0) {
+        ys[k] /= d;
+      } else {
+        const double c = p[k + 1 + static_cast<std::ptrdiff_t>(nr) * (k + 1)];
+        const double e = offdiag[c0 + k];
+        const double det = d * c - e * e;
+        const double u = ys[k], v = ys[k + 1];
+        ys[k] = (c * u - e * v) / det;
+        ys[k + 1] = (d * v - e * u) / det;
+        ++k;
+      }
+    }
+  }
+  // Lᵀ x = z, then x ← P x.
+  for (int t = s.nsuper - 1; t >= 0; --t) {
+    const int c0 = s.super_begin[t];
+    const int nc = columns(s, t), nr = rowCount(s, t), nb = nr - nc;
+    const double* p = panels + s.panel_begin[t];
+    const int* piv = ipiv + c0;
+    double* ys = y + c0;
+    if (nb > 0) {
+      const int* below = s.rows + s.row_begin[t] + nc;
+      for (int i = 0; i < nb; ++i) gather[i] = y[below[i]];
+      cblas_dgemv(CblasColMajor, CblasTrans, nb, nc, -1.0, p + nc, nr, gather, 1, 1.0, ys, 1);
+    }
+    cblas_dtrsv(CblasColMajor, CblasLower, CblasTrans, CblasUnit, nc, p, nr, ys, 1);
+    for (int k = nc - 1; k >= 0; --k) {
+      const int kp = std::abs(piv[k]) - 1;
+      if (kp != k) std::swap(ys[k], ys[kp]);
+    }
+  }
+  for (int k = 0; k < s.n; ++k) rhs[s.perm[k]] = y[k];
+}
+
+}  // namespace momentum::linear_solver

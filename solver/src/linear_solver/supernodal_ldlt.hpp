@@ -1,0 +1,34 @@
+#pragma once
+// The numeric half of our supernodal LDLᵀ: factorization with Bunch–Kaufman (rook) pivoting inside
+// each supernode's dense diagonal block (LAPACK's dsytrf_rk), fan-out updates to the ancestors with
+// BLAS-3, and the triangular solves. All memory is the caller's: the panels, the pivots and the
+// scratch space are offsets in two arrays whose sizes `workspaceFor` gives.
+#include <cstdint>
+
+#include "supernodal_symbolic.hpp"
+
+namespace momentum::linear_solver {
+
+// Where each part of the factorization lives in the caller's double array. The input values come
+// first (Ipopt writes them there before every factorization); everything else follows.
+struct DoubleLayout {
+  std::int64_t panels, offdiag, colmax, wide, update, lapack, solve, total;
+};
+DoubleLayout doubleLayout(int n, int nz, std::int64_t panel_total, int max_nb, int max_nc,
+                          int max_update);
+
+struct FactorResult {
+  int negative_eigenvalues = 0;
+  int rank = 0;  // n when nonsingular
+};
+
+// Factorizes the matrix whose values are a[0 .. nz), at the 1-based triplets (irn, icn) the
+// symbolic structure was built from, into `a` and `ipiv` (n ints). Pivots below a relative 1e-14 of
+// their column's largest input entry count as rank deficiency.
+FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, double* a, int* ipiv);
+
+// Solves with the factorization in place of `rhs` (n values, original order); `gather` holds at
+// least max_nb values.
+void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, double* gather);
+
+}  // namespace momentum::linear_solver
