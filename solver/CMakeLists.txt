@@ -27,6 +27,7 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_package(BLAS REQUIRED)
 find_package(LAPACK REQUIRED)
 add_library(momentum_kkt_solver SHARED
+  src/linear_solver/analysis_cache.cpp
   src/linear_solver/kkt_ordering.cpp
   src/linear_solver/supernodal_symbolic.cpp
   src/linear_solver/supernodal_ldlt.cpp

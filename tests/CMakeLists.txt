@@ -50,6 +50,12 @@ if(MOMENTUM_BUILD_BENCHMARKS)
   target_include_directories(model_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(model_bench PRIVATE momentum_planner benchmark::benchmark)
   momentum_target_defaults(model_bench)
+  # Our KKT solver against MUMPS on the experiments' own KKT matrices.
+  find_library(DMUMPS_SEQ dmumps_seq REQUIRED)
+  add_executable(kkt_solver_bench bench/kkt_solver_bench.cpp)
+  target_include_directories(kkt_solver_bench PRIVATE /usr/include/mumps_seq)
+  target_link_libraries(kkt_solver_bench PRIVATE momentum_planner ${DMUMPS_SEQ})
+  momentum_target_defaults(kkt_solver_bench)
 endif()
 
 # momentumd and the client over DDS, as separate processes; dds_probe is a raw DDS participant.

@@ -1,6 +1,7 @@
-// `momentum bench [--runs N] [--threads 1|2] [--hessian ...] [--ignore-limits]`: for each paper experiment at N = 40,
-// dt = 0.1, the cold solve, a warm re-solve after moving the goal 5 cm (base_goal: the ball goal), and a warm re-plan
-// along the plan (from its state 0.1 s in, same goals: what a robot re-planning online does), as medians over runs.
+// `momentum bench [--runs N] [--threads 1|2] [--hessian ...] [--ignore-limits] [--linear-solver ...]`: for each paper
+// experiment at N = 40, dt = 0.1, the cold solve, a warm re-solve after moving the goal 5 cm (base_goal: the ball
+// goal), and a warm re-plan along the plan (from its state 0.1 s in, same goals: what a robot re-planning online does),
+// as medians over runs.
 // `--sweep`: instead, per experiment, eight successive goal moves of 4–10 cm (runs times), each re-planned warm
 // from the last: iterations and milliseconds of each.
 #include <algorithm>
@@ -77,8 +78,13 @@ struct BenchOptions {
   int threads = 2;
   std::string hessian;
   bool sweep_goals = false;
-  bool ignore_limits = false;  // the tasks with actuator_limits: IGNORE_LIMITS, to compare
+  bool ignore_limits = false;                // the tasks with actuator_limits: IGNORE_LIMITS, to compare
+  std::string linear_solver = "supernodal";  // or mumps, or both (interleaved run by run)
 };
+
+task::SolverOptions::LinearSolver linearSolverNamed(const std::string& name) {
+  return name == "mumps" ? task::SolverOptions::MUMPS : task::SolverOptions::SUPERNODAL;
+}
 
 int bench(const BenchOptions& o) {
   const int runs = o.runs, threads = o.threads;
@@ -88,34 +94,43 @@ int bench(const BenchOptions& o) {
     sweep(model, runs, threads);
     return 0;
   }
-  // eval: our callbacks; kkt: Ipopt's KKT solves (MUMPS); ipopt: the rest of Ipopt.
-  std::cout << "experiment      mode   median_ms  iterations  eval_ms  kkt_ms  ipopt_ms  (" << runs
+  // eval: our callbacks; kkt: Ipopt's KKT solves (the linear solver); ipopt: the rest of Ipopt.
+  std::cout << "experiment      mode   solver      median_ms  iterations  eval_ms  kkt_ms  ipopt_ms  (" << runs
             << " runs, medians)\n";
+  const std::vector<std::string> solvers =
+      o.linear_solver == "both" ? std::vector<std::string>{"supernodal", "mumps"} : std::vector{o.linear_solver};
   for (const auto& name : experimentNames()) {
-    task::Task task = loadExperiment(name);
-    if (o.hessian == "limited-memory") task.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
-    if (o.hessian == "gauss-newton") task.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
-    if (o.ignore_limits) task.set_actuator_limits(task::Task::IGNORE_LIMITS);
-    Sample cold, warm, along;
-    for (int r = 0; r < runs; ++r) {
-      Planner planner(model, threads);
-      const plan::Plan first = planner.plan(task);
-      cold.add(first);
-      task::Task moved = task;
-      shiftGoals(moved, 0.05, 0.0, 0.0);
-      moved.mutable_solver()->set_warm_start(true);
-      warm.add(planner.plan(moved));
+    task::Task base = loadExperiment(name);
+    if (o.hessian == "limited-memory") base.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
+    if (o.hessian == "gauss-newton") base.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
+    if (o.ignore_limits) base.set_actuator_limits(task::Task::IGNORE_LIMITS);
+    std::vector<Sample> colds(solvers.size()), warms(solvers.size()), alongs(solvers.size());
+    for (int r = 0; r < runs; ++r)
+      for (std::size_t k = 0; k < solvers.size(); ++k) {
+        Sample &cold = colds[k], &warm = warms[k], &along = alongs[k];
+        task::Task task = base;
+        task.mutable_solver()->set_linear_solver(linearSolverNamed(solvers[k]));
+        Planner planner(model, threads);
+        const plan::Plan first = planner.plan(task);
+        cold.add(first);
+        task::Task moved = task;
+        shiftGoals(moved, 0.05, 0.0, 0.0);
+        moved.mutable_solver()->set_warm_start(true);
+        warm.add(planner.plan(moved));
 
-      // A planner of its own: after `moved`, this one's warm start would be the moved plan.
-      Planner replanner(model, threads);
-      const plan::Plan previous = replanner.plan(task);
-      along.add(replanner.plan(fromKnot(task, previous, 1)));
-    }
-    for (auto [label, s] : {std::pair{"cold", &cold}, std::pair{"warm", &warm}, std::pair{"along", &along}}) {
-      const double wall = median(s->wall), ev = median(s->eval), kkt = median(s->linear);
-      std::cout << std::left << std::setw(16) << name << std::setw(7) << label << std::right << std::setw(9) << wall
-                << std::setw(12) << median(s->iterations) << std::setw(9) << ev << std::setw(8) << kkt << std::setw(10)
-                << median(s->rest) << "\n";
+        // A planner of its own: after `moved`, this one's warm start would be the moved plan.
+        Planner replanner(model, threads);
+        const plan::Plan previous = replanner.plan(task);
+        along.add(replanner.plan(fromKnot(task, previous, 1)));
+      }
+    for (std::size_t k = 0; k < solvers.size(); ++k) {
+      for (auto [label, s] :
+           {std::pair{"cold", &colds[k]}, std::pair{"warm", &warms[k]}, std::pair{"along", &alongs[k]}}) {
+        const double wall = median(s->wall), ev = median(s->eval), kkt = median(s->linear);
+        std::cout << std::left << std::setw(16) << name << std::setw(7) << label << std::setw(11) << solvers[k]
+                  << std::right << std::setw(10) << wall << std::setw(12) << median(s->iterations) << std::setw(9) << ev
+                  << std::setw(8) << kkt << std::setw(10) << median(s->rest) << "\n";
+      }
     }
   }
   return 0;
@@ -132,8 +147,12 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--hessian", o->hessian, "overrides the tasks' Hessian")
       ->check(CLI::IsMember({"exact", "gauss-newton", "limited-memory"}));
   cmd->add_flag("--ignore-limits", o->ignore_limits, "plan without the actuator limits, to compare");
+  cmd->add_option("--linear-solver", o->linear_solver, "the KKT solver; both: side by side, run by run")
+      ->check(CLI::IsMember({"supernodal", "mumps", "both"}))
+      ->capture_default_str();
   cmd->add_flag("--sweep", o->sweep_goals, "instead: eight successive goal moves of 4-10 cm, each re-planned warm");
-  setExamples(*cmd, {"momentum bench --runs 3", "momentum bench --runs 3 --ignore-limits"});
+  setExamples(*cmd, {"momentum bench --runs 3", "momentum bench --runs 3 --ignore-limits",
+                     "momentum bench --runs 3 --linear-solver both"});
   cmd->callback([o, &exit_code] { exit_code = bench(*o); });
 }
 

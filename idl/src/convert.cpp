@@ -85,6 +85,7 @@ wire::TaskSpec_ toWire(const task::Task& task) {
   s.tolerance(task.solver().tolerance());
   s.warm_start(task.solver().warm_start());
   s.discretization(static_cast<uint8_t>(task.solver().discretization()));
+  s.linear_solver(static_cast<uint8_t>(task.solver().linear_solver()));
   s.actuator_limits(static_cast<uint8_t>(task.actuator_limits()));
   s.self_collision(static_cast<uint8_t>(task.self_collision()));
   return s;
@@ -129,6 +130,7 @@ task::Task fromWire(const wire::TaskSpec_& s) {
   t.set_actuator_limits(static_cast<task::Task::ActuatorLimits>(s.actuator_limits()));
   t.set_self_collision(static_cast<task::Task::SelfCollision>(s.self_collision()));
   t.mutable_solver()->set_discretization(static_cast<task::SolverOptions::Discretization>(s.discretization()));
+  t.mutable_solver()->set_linear_solver(static_cast<task::SolverOptions::LinearSolver>(s.linear_solver()));
   return t;
 }
 

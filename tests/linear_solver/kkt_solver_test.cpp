@@ -48,7 +48,10 @@ Kkt stageKkt(int stages, int nx, int nc, double hessian_shift, double delta, uns
       for (int j = i + 1; j < nx; ++j) {
         if (u(rng) > 0.3) continue;
         const int b = s * nx + j;
-        if (u(rng) > 0) k.add(a, b, u(rng)); else k.add(b, a, u(rng));
+        if (u(rng) > 0)
+          k.add(a, b, u(rng));
+        else
+          k.add(b, a, u(rng));
       }
     }
   }
@@ -78,8 +81,8 @@ struct Ma27 {
     std::vector<int> iw1(2 * n), scratch(1);
     int liw = 1, iflag = 0;
     double ops = 0;
-    ma27ad_(&n, &nz, k.irn.data(), k.icn.data(), scratch.data(), &liw, ikeep.data(), iw1.data(), &nsteps,
-            &iflag, icntl, cntl, info, &ops);
+    ma27ad_(&n, &nz, k.irn.data(), k.icn.data(), scratch.data(), &liw, ikeep.data(), iw1.data(), &nsteps, &iflag, icntl,
+            cntl, info, &ops);
   }
   // INFO(1) of the factorization, after sizing the arrays as the analysis asked.
   int factor(const Kkt& k) {
@@ -91,8 +94,8 @@ struct Ma27 {
     std::copy(k.values.begin(), k.values.end(), a.begin());
     int la = static_cast<int>(a.size()), liw = static_cast<int>(iw.size());
     std::vector<int> iw1(2 * n);
-    ma27bd_(&n, &nz, k.irn.data(), k.icn.data(), a.data(), &la, iw.data(), &liw, ikeep.data(), &nsteps,
-            &maxfrt, iw1.data(), icntl, cntl, info);
+    ma27bd_(&n, &nz, k.irn.data(), k.icn.data(), a.data(), &la, iw.data(), &liw, ikeep.data(), &nsteps, &maxfrt,
+            iw1.data(), icntl, cntl, info);
     return info[0];
   }
   Eigen::VectorXd solve(Eigen::VectorXd b) {
@@ -114,9 +117,12 @@ double relativeResidual(const Kkt& k, const Eigen::VectorXd& x, const Eigen::Vec
 }
 
 TEST(KktSolver, SolvesAndCountsNegativeEigenvaluesLikeDenseAlgebra) {
-  struct Case { int stages, nx, nc; double shift, delta; };
-  for (const Case c : {Case{12, 6, 4, 3.0, 1e-8}, Case{20, 9, 5, -0.5, 0.0}, Case{8, 14, 10, 0.0, 1e-6},
-                       Case{30, 4, 3, 1.0, 0.0}}) {
+  struct Case {
+    int stages, nx, nc;
+    double shift, delta;
+  };
+  for (const Case c :
+       {Case{12, 6, 4, 3.0, 1e-8}, Case{20, 9, 5, -0.5, 0.0}, Case{8, 14, 10, 0.0, 1e-6}, Case{30, 4, 3, 1.0, 0.0}}) {
     for (unsigned seed = 1; seed <= 3; ++seed) {
       const Kkt k = stageKkt(c.stages, c.nx, c.nc, c.shift, c.delta, seed);
       const momentum::linear_solver::KktLayoutHint hint(k.constraints);

@@ -328,3 +328,56 @@ TEST_F(Experiments, PlansRoundTripThroughJsonTextAndBinary) {
 
 }  // namespace
 }  // namespace momentum
+
+namespace momentum {
+namespace {
+
+task::Task withLinearSolver(task::Task task, task::SolverOptions::LinearSolver solver) {
+  task.mutable_solver()->set_linear_solver(solver);
+  return task;
+}
+
+// Our KKT solver (libhsl.so behind Ipopt's MA27 interface) plans what MUMPS plans: the same
+// optimum of the same NLP, whatever the factorization's round-off.
+TEST(OurKktSolver, ColdSolvesReachMumpsOptimum) {
+  for (const char* name : {"reach_single", "base_goal"}) {
+    SCOPED_TRACE(name);
+    Planner ours_planner(test::ballbot()), mumps_planner(test::ballbot());
+    const plan::Plan ours = ours_planner.plan(withLinearSolver(loadTask(name), task::SolverOptions::SUPERNODAL));
+    const plan::Plan mumps = mumps_planner.plan(withLinearSolver(loadTask(name), task::SolverOptions::MUMPS));
+    expectBalancedAndFeasible(ours);
+    ASSERT_EQ(mumps.statistics().status(), plan::OK);
+    EXPECT_NEAR(ours.statistics().objective(), mumps.statistics().objective(),
+                1e-5 * std::abs(mumps.statistics().objective()));
+    // Measured: 31 / 24 iterations against MUMPS's 31 / 35.
+    EXPECT_LE(ours.statistics().iterations(), mumps.statistics().iterations() + 5);
+  }
+}
+
+// No process-wide lock with our solver: two planners on two threads solve at the same time, and
+// each gets the plan it gets alone.
+TEST(OurKktSolver, TwoPlannersSolveAtOnce) {
+  const task::Task task = withLinearSolver(loadTask("reach_double"), task::SolverOptions::SUPERNODAL);
+  Planner alone(test::ballbot());
+  const plan::Plan reference = alone.plan(task);
+  ASSERT_EQ(reference.statistics().status(), plan::OK);
+  std::vector<plan::Plan> plans(2);
+  {
+    std::vector<std::thread> threads;
+    for (int i = 0; i < 2; ++i) {
+      threads.emplace_back([&plans, &task, i] {
+        Planner planner(test::ballbot());
+        plans[i] = planner.plan(task);
+      });
+    }
+    for (auto& t : threads) t.join();
+  }
+  for (const auto& p : plans) {
+    ASSERT_EQ(p.statistics().status(), plan::OK) << p.statistics().message();
+    EXPECT_EQ(p.statistics().iterations(), reference.statistics().iterations());
+    EXPECT_DOUBLE_EQ(p.statistics().objective(), reference.statistics().objective());
+  }
+}
+
+}  // namespace
+}  // namespace momentum

@@ -29,8 +29,8 @@ std::vector<std::vector<int>> adjacency(int n, int nz, const int* irn, const int
     const int i = irn[k] - 1, j = icn[k] - 1;
     if (i < 0 || i >= n || j < 0 || j >= n) {
       throw std::invalid_argument("entry " + std::to_string(k + 1) + " of the KKT matrix is at (" +
-                                  std::to_string(irn[k]) + ", " + std::to_string(icn[k]) +
-                                  "), outside 1.." + std::to_string(n));
+                                  std::to_string(irn[k]) + ", " + std::to_string(icn[k]) + "), outside 1.." +
+                                  std::to_string(n));
     }
     if (i == j) continue;
     adj[i].push_back(j);
@@ -90,8 +90,7 @@ Ordering orderNodes(int n, const std::vector<std::vector<int>>& adj, const std::
   cholmod_free_sparse(&a, &c);
   if (l == nullptr || !l->is_super) {
     if (l) cholmod_free_factor(&l, &c);
-    throw std::runtime_error("CHOLMOD's analysis of the KKT pattern failed (status " +
-                             std::to_string(c.status) + ")");
+    throw std::runtime_error("CHOLMOD's analysis of the KKT pattern failed (status " + std::to_string(c.status) + ")");
   }
   Ordering out;
   out.perm.reserve(n);

@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <cstring>
 
-extern "C" void dsytrf_rk_(const char* uplo, const int* n, double* a, const int* lda, double* e,
-                           int* ipiv, double* work, const int* lwork, int* info, std::size_t uplo_len);
+extern "C" void dsytrf_rk_(const char* uplo, const int* n, double* a, const int* lda, double* e, int* ipiv,
+                           double* work, const int* lwork, int* info, std::size_t uplo_len);
 
 namespace momentum::linear_solver {
 
@@ -16,6 +16,7 @@ namespace {
 
 constexpr int kLapackBlock = 64;  // dsytrf_rk's work per column of the block
 constexpr double kSingularPivot = 1e-14;
+constexpr int kScalingPasses = 3;
 
 int columns(const SymbolicView& s, int t) { return s.super_begin[t + 1] - s.super_begin[t]; }
 int rowCount(const SymbolicView& s, int t) { return s.row_begin[t + 1] - s.row_begin[t]; }
@@ -24,20 +25,21 @@ int rowCount(const SymbolicView& s, int t) { return s.row_begin[t + 1] - s.row_b
 void swapColumns(const int* ipiv, int nc, double* block, int rows, int ld) {
   for (int k = 0; k < nc; ++k) {
     const int kp = std::abs(ipiv[k]) - 1;
-    if (kp != k) cblas_dswap(rows, block + static_cast<std::ptrdiff_t>(ld) * k, 1,
-                             block + static_cast<std::ptrdiff_t>(ld) * kp, 1);
+    if (kp != k)
+      cblas_dswap(rows, block + static_cast<std::ptrdiff_t>(ld) * k, 1, block + static_cast<std::ptrdiff_t>(ld) * kp,
+                  1);
   }
 }
 
 }  // namespace
 
-DoubleLayout doubleLayout(int n, int nz, std::int64_t panel_total, int max_nb, int max_nc,
-                          int max_update) {
+DoubleLayout doubleLayout(int n, int nz, std::int64_t panel_total, int max_nb, int max_nc, int max_update) {
   DoubleLayout l{};
   l.panels = nz;
   l.offdiag = l.panels + panel_total;
   l.colmax = l.offdiag + n;
-  l.wide = l.colmax + n;
+  l.scaling = l.colmax + n;
+  l.wide = l.scaling + n;
   l.update = l.wide + static_cast<std::int64_t>(max_nb) * max_nc;
   l.lapack = l.update + max_update;
   l.solve = l.lapack + static_cast<std::int64_t>(kLapackBlock) * std::max(max_nc, 1);
@@ -54,18 +56,36 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
   double* update = a + l.update;
   double* lapack_work = a + l.lapack;
 
-  // Assemble: every input entry added into its panel slot (duplicates sum, as MA27 does).
+  // Symmetric scaling D A D (Ruiz's equilibration in the max norm): the diagonal of an interior-
+  // point KKT matrix spans 1e-8 to 1e8 near the solution, and Bunch–Kaufman's pivot choices inside
+  // a supernode, which cannot be delayed to its parent, are only as good as the matrix's scaling.
+  // Without it, warm re-plans took 1.3–1.9× the iterations they take with MUMPS (which scales).
+  // The inertia of D A D is that of A.
+  const int* iperm = s.perm + s.n;
+  double* scaling = a + l.scaling;  // by new index
+  std::fill(scaling, scaling + s.n, 1.0);
+  for (int pass = 0; pass < kScalingPasses; ++pass) {
+    std::fill(colmax, colmax + s.n, 0.0);
+    for (int k = 0; k < s.nz; ++k) {
+      const int i = iperm[irn[k] - 1], j = iperm[icn[k] - 1];
+      const double v = std::abs(a[k]) * scaling[i] * scaling[j];
+      colmax[i] = std::max(colmax[i], v);
+      colmax[j] = std::max(colmax[j], v);
+    }
+    for (int i = 0; i < s.n; ++i) {
+      if (colmax[i] > 0.0 && std::isfinite(colmax[i])) scaling[i] /= std::sqrt(colmax[i]);
+    }
+  }
+  // Assemble: every scaled entry added into its panel slot (duplicates sum, as MA27 does), and each
+  // column's largest scaled magnitude, the scale its pivot is judged against.
   std::fill(panels, panels + s.panel_total, 0.0);
   std::fill(colmax, colmax + s.n, 0.0);
-  // Each column's largest input magnitude: the scale its pivot is judged against.
-  const int* iperm = s.perm + s.n;
   for (int k = 0; k < s.nz; ++k) {
-    panels[s.dest[k]] += a[k];
-    const double v = std::abs(a[k]);
-    double& row_max = colmax[iperm[irn[k] - 1]];
-    double& col_max = colmax[iperm[icn[k] - 1]];
-    row_max = std::max(row_max, v);
-    col_max = std::max(col_max, v);
+    const int i = iperm[irn[k] - 1], j = iperm[icn[k] - 1];
+    const double v = a[k] * scaling[i] * scaling[j];
+    panels[s.dest[k]] += v;
+    colmax[i] = std::max(colmax[i], std::abs(v));
+    colmax[j] = std::max(colmax[j], std::abs(v));
   }
 
   FactorResult result;
@@ -99,8 +119,7 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
       } else {
         const double c = p[k + 1 + static_cast<std::ptrdiff_t>(nr) * (k + 1)];
         const double det = d * c - e[k] * e[k];
-        if (!std::isfinite(det) || std::abs(det) <= kSingularPivot * scale[k] * scale[k + 1] ||
-            det == 0.0) {
+        if (!std::isfinite(det) || std::abs(det) <= kSingularPivot * scale[k] * scale[k + 1] || det == 0.0) {
           result.rank -= 2;
         } else if (det < 0) {
           ++result.negative_eigenvalues;
@@ -115,8 +134,7 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
     // L21 D = A21 P L11⁻ᵀ (kept in `wide` for the updates), then L21 itself in the panel.
     double* below = p + nc;
     swapColumns(piv, nc, below, nb, nr);
-    cblas_dtrsm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, nb, nc, 1.0, p, nr,
-                below, nr);
+    cblas_dtrsm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, nb, nc, 1.0, p, nr, below, nr);
     for (int j = 0; j < nc; ++j) {
       std::memcpy(wide + static_cast<std::ptrdiff_t>(nb) * j, below + static_cast<std::ptrdiff_t>(nr) * j,
                   sizeof(double) * nb);
@@ -143,8 +161,8 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
     for (int g = s.group_begin[t]; g < s.group_begin[t + 1]; ++g) {
       const int first = s.groups[3 * g], last = s.groups[3 * g + 1], target = s.groups[3 * g + 2];
       const int m = nb - first, w = last - first;
-      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, m, w, nc, 1.0, wide + first, nb,
-                  below + first, nr, 0.0, update, m);
+      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, m, w, nc, 1.0, wide + first, nb, below + first, nr, 0.0,
+                  update, m);
       const int* rel = s.relind + s.relind_begin[g];
       const int tnr = rowCount(s, target);
       double* tp = panels + s.panel_begin[target];
@@ -163,7 +181,9 @@ void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, doubl
   const double* panels = a + l.panels;
   const double* offdiag = a + l.offdiag;
   double* y = a + l.solve;
-  for (int k = 0; k < s.n; ++k) y[k] = rhs[s.perm[k]];
+  const double* scaling = a + l.scaling;
+  // A = D⁻¹ (D A D) D⁻¹: x = D (D A D)⁻¹ D b.
+  for (int k = 0; k < s.n; ++k) y[k] = rhs[s.perm[k]] * scaling[k];
 
   // L y = Pᵀ b, supernode by supernode.
   for (int t = 0; t < s.nsuper; ++t) {
@@ -222,7 +242,7 @@ void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, doubl
       if (kp != k) std::swap(ys[k], ys[kp]);
     }
   }
-  for (int k = 0; k < s.n; ++k) rhs[s.perm[k]] = y[k];
+  for (int k = 0; k < s.n; ++k) rhs[s.perm[k]] = y[k] * scaling[k];
 }
 
 }  // namespace momentum::linear_solver

@@ -12,10 +12,9 @@ namespace momentum::linear_solver {
 // Where each part of the factorization lives in the caller's double array. The input values come
 // first (Ipopt writes them there before every factorization); everything else follows.
 struct DoubleLayout {
-  std::int64_t panels, offdiag, colmax, wide, update, lapack, solve, total;
+  std::int64_t panels, offdiag, colmax, scaling, wide, update, lapack, solve, total;
 };
-DoubleLayout doubleLayout(int n, int nz, std::int64_t panel_total, int max_nb, int max_nc,
-                          int max_update);
+DoubleLayout doubleLayout(int n, int nz, std::int64_t panel_total, int max_nb, int max_nc, int max_update);
 
 struct FactorResult {
   int negative_eigenvalues = 0;

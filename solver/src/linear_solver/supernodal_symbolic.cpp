@@ -47,8 +47,8 @@ Symbolic analyseSymbolic(int n, int nz, const int* irn, const int* icn, const Or
   for (int k = 0; k < nz; ++k) {
     if (irn[k] < 1 || irn[k] > n || icn[k] < 1 || icn[k] > n) {
       throw std::invalid_argument("entry " + std::to_string(k + 1) + " of the KKT matrix is at (" +
-                                  std::to_string(irn[k]) + ", " + std::to_string(icn[k]) +
-                                  "), outside 1.." + std::to_string(n));
+                                  std::to_string(irn[k]) + ", " + std::to_string(icn[k]) + "), outside 1.." +
+                                  std::to_string(n));
     }
     const int a = s.iperm[irn[k] - 1], b = s.iperm[icn[k] - 1];
     if (a != b) ++col_count[std::min(a, b) + 1];
@@ -82,8 +82,8 @@ Symbolic analyseSymbolic(int n, int nz, const int* irn, const int* icn, const Or
       for (int p = col_count[c]; p < col_count[c + 1]; ++p) add(lower[p]);
     }
     for (int child : children[t]) {
-      for (int p = s.row_begin[child] + (s.super_begin[child + 1] - s.super_begin[child]);
-           p < s.row_begin[child + 1]; ++p) {
+      for (int p = s.row_begin[child] + (s.super_begin[child + 1] - s.super_begin[child]); p < s.row_begin[child + 1];
+           ++p) {
         add(s.rows[p]);
       }
     }
@@ -139,14 +139,6 @@ Symbolic analyseSymbolic(int n, int nz, const int* irn, const int* icn, const Or
       }
       s.relind_begin.push_back(checkedInt(static_cast<std::int64_t>(s.relind.size()), "updates"));
       s.max_update = std::max(s.max_update, (nb - first) * (last - first));
-      {
-        const int* rel = s.relind.data() + s.relind_begin[s.relind_begin.size() - 2];
-        bool contiguous = true;
-        for (int i = 1; i < nb - first; ++i) contiguous = contiguous && rel[i] == rel[0] + i;
-        const double vol = double(nb - first) * (last - first);
-        s.scatter_volume += vol;
-        if (contiguous) s.contiguous_volume += vol;
-      }
       first = last;
     }
     s.group_begin[t + 1] = static_cast<int>(s.groups.size());
@@ -165,8 +157,19 @@ namespace {
 
 // Header slots.
 enum : int {
-  kSlotMagic, kSlotStamp, kSlotN, kSlotNz, kSlotNsuper, kSlotNgroups, kSlotRows, kSlotRelind,
-  kSlotMaxNr, kSlotMaxNc, kSlotMaxNb, kSlotMaxUpdate, kSlotSize
+  kSlotMagic,
+  kSlotStamp,
+  kSlotN,
+  kSlotNz,
+  kSlotNsuper,
+  kSlotNgroups,
+  kSlotRows,
+  kSlotRelind,
+  kSlotMaxNr,
+  kSlotMaxNc,
+  kSlotMaxNb,
+  kSlotMaxUpdate,
+  kSlotSize
 };
 
 }  // namespace

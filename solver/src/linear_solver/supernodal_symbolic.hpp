@@ -14,8 +14,8 @@ namespace momentum::linear_solver {
 
 // The elimination order and the supernode partition, as the ordering step chose them.
 struct Ordering {
-  std::vector<int> perm;            // new index → original index (0-based)
-  std::vector<int> supernode_start; // first new column of each supernode, then n
+  std::vector<int> perm;             // new index → original index (0-based)
+  std::vector<int> supernode_start;  // first new column of each supernode, then n
 };
 
 // One update from a supernode to one of its ancestors: the rows [first, last) of the supernode's
@@ -31,18 +31,17 @@ struct Symbolic {
   int n = 0;
   int nz = 0;
   std::vector<int> perm, iperm;
-  std::vector<int> super_begin;   // nsuper + 1
-  std::vector<int> row_begin;     // nsuper + 1, into rows
-  std::vector<int> rows;          // new indices, own columns first, then sorted rows below
-  std::vector<int> panel_begin;   // nsuper + 1, offsets of the panels (doubles)
-  std::vector<int> dest;          // per input entry, its offset in the panels
-  std::vector<int> group_begin;   // nsuper + 1, into groups
+  std::vector<int> super_begin;  // nsuper + 1
+  std::vector<int> row_begin;    // nsuper + 1, into rows
+  std::vector<int> rows;         // new indices, own columns first, then sorted rows below
+  std::vector<int> panel_begin;  // nsuper + 1, offsets of the panels (doubles)
+  std::vector<int> dest;         // per input entry, its offset in the panels
+  std::vector<int> group_begin;  // nsuper + 1, into groups
   std::vector<UpdateGroup> groups;
   std::vector<int> relind_begin;  // per group + 1, into relind
   std::vector<int> relind;        // per group, rows [first, nb) as local rows of the target
   int max_nr = 0, max_nc = 0, max_nb = 0, max_update = 0;
-  double flops = 0;               // of one factorization
-  double scatter_volume = 0, contiguous_volume = 0;
+  double flops = 0;  // of one factorization
 };
 
 // Builds the symbolic factorization of the pattern (1-based triplets, either triangle, duplicates

@@ -106,7 +106,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
   auto options = app->Options();
   const char* print = std::getenv("MOMENTUM_IPOPT_PRINT_LEVEL");  // for diagnosing solves
   options->SetIntegerValue("print_level", print ? std::atoi(print) : 0);
-  options->SetStringValue("sb", "yes");  // no banner
+  options->SetStringValue("sb", "yes");               // no banner
   options->SetStringValue("linear_solver", "mumps");  // per solve: Planner::solve
   // Ipopt sizes MA27's arrays at 5× what the analysis asks for; ours asks for exactly what it uses.
   options->SetNumericValue("ma27_liw_init_factor", 1.0);

@@ -31,7 +31,8 @@ enum class Discretization { kCubic, kBackwardEuler };
 
 // The linear solver of Ipopt's KKT systems. kSupernodal: ours (solver/src/linear_solver/), a
 // supernodal LDLᵀ ordered for the KKT's stage structure, thread-safe; kMumps: Debian's MUMPS, one
-// solve at a time per process (it keeps module-level state).
+// solve at a time per process (it keeps module-level state), the default while ours counts the
+// inertia of near-solution matrices less reliably (warm re-plans take 1.5–1.9× the iterations).
 enum class LinearSolver { kSupernodal, kMumps };
 
 // What a task's unset (zero) optional fields mean, in one place: PlanningProblem's initial values, task
@@ -45,7 +46,7 @@ struct TaskDefaults {
   static constexpr double tolerance = 1e-6;  // Ipopt's tol
   static constexpr bool actuator_limits = true;
   static constexpr bool self_collision = true;
-  static constexpr LinearSolver linear_solver = LinearSolver::kSupernodal;
+  static constexpr LinearSolver linear_solver = LinearSolver::kMumps;
 };
 
 // What fixes the NLP's structure (its terms and rows): a planner builds a new NLP when it changes.
