@@ -9,7 +9,7 @@ FROM ${BASE} AS build
 ENV DEBIAN_FRONTEND=noninteractive
 RUN apt-get update -qq && apt-get install -y -qq --no-install-recommends \
       build-essential cmake ninja-build pkg-config ca-certificates \
-      libeigen3-dev coinor-libipopt-dev liblapack-dev libblas-dev liburdfdom-dev libprotobuf-dev protobuf-compiler \
+      libeigen3-dev coinor-libipopt-dev liblapack-dev libblas-dev libsuitesparse-dev liburdfdom-dev libprotobuf-dev protobuf-compiler \
       libspdlog-dev libfmt-dev libdart-dev libdart-utils-urdf-dev libopenblas0-pthread \
       libfastrtps-dev libfastcdr-dev fastddsgen nodejs npm libgtest-dev libcli11-dev \
     && rm -rf /var/lib/apt/lists/*
