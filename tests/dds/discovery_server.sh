@@ -23,14 +23,14 @@ for _ in $(seq 50); do
 done
 check "the client sees both daemons through the server" "$work/status" "fleet-b"
 clients=()
-for i in 1 2 3 4; do
+for i in 1 2 3 4 5 6; do
   "$cli" submit "$work/tasks/base_goal.pbtxt" --domain "$domain" --profile "$work/client.xml" --timeout 600 > "$work/job_$i" 2>&1 &
   clients+=($!)
   sleep 0.3
 done
 wait "${clients[@]}"
 cat "$work"/job_* > "$work/jobs"
-check_count "every job planned" "$work/jobs" "^base_goal: OK" 4
+check_count "every job planned" "$work/jobs" "^base_goal: OK" 6
 check "fleet-a planned some" "$work/fleet-a.log" "status=OK"
 check "fleet-b planned some" "$work/fleet-b.log" "status=OK"
 finish
