@@ -1,9 +1,11 @@
 // Our KKT solver against MUMPS on the same matrices: every KKT matrix of the three experiments'
-// cold solves (captured as our solver factorized them), factorized and solved by both, one after
-// the other, on one thread each. Prints per experiment the medians of factorization and back-solve
+// cold solves and of their warm re-plans (goal moved 5 cm in x; base_goal: the ball goal),
+// captured as our solver factorized them, factorized and solved by both, one after the other, on
+// one thread each. Prints per experiment the medians of factorization and back-solve
 // time, their ratios, the inertia agreement and the worst relative residual of each solver.
 //
-//   build/tests/kkt_solver_bench [--repeat R] [--only ours|mumps]   (--only: for profiling one)
+//   build/tests/kkt_solver_bench [--repeat R] [--only ours|mumps] [--verbose]   (--only: to profile one;
+//   --verbose: each matrix whose inertia the two count differently)
 #include <dmumps_c.h>
 
 #include <algorithm>
@@ -160,37 +162,62 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
     if (std::string(argv[i]) == "--only") only = argv[i + 1];
   }
+  const bool verbose = std::string(argv[argc - 1]) == "--verbose";
   const momentum::Model model = momentum::loadModel(momentum::configDir() + "/ballbot/model.pbtxt");
-  std::printf("%-13s %8s %9s %9s %7s %9s %9s %7s %9s %12s %12s\n", "experiment", "matrices", "ours_ms", "mumps_ms",
+  std::printf("%-19s %8s %9s %9s %7s %9s %9s %7s %9s %12s %12s\n", "experiment", "matrices", "ours_ms", "mumps_ms",
               "ratio", "ours_bs", "mumps_bs", "ratio", "inertia=", "ours_resid", "mumps_resid");
   std::vector<double> all_ratios;
   for (const char* name : {"reach_single", "reach_double", "base_goal"}) {
     momentum::task::Task task;
     momentum::readMessage(momentum::configDir() + "/tasks/" + name + ".pbtxt", &task);
     task.mutable_solver()->set_time_budget(600.0);
-    std::vector<CapturedKkt> matrices;
+    task.mutable_solver()->set_linear_solver(momentum::task::SolverOptions::SUPERNODAL);  // to capture
+    std::vector<CapturedKkt> cold, warm;
     {
       momentum::Planner planner(model, 1);
-      momentum::linear_solver::captureKktMatrices(&matrices);
+      momentum::linear_solver::captureKktMatrices(&cold);
+      planner.plan(task);
+      momentum::linear_solver::captureKktMatrices(nullptr);
+      if (task.end_effectors_size() == 0) task.mutable_base()->set_x(task.base().x() + 0.05);
+      for (auto& e : *task.mutable_end_effectors()) e.mutable_position()->set_x(e.position().x() + 0.05);
+      task.mutable_solver()->set_warm_start(true);
+      momentum::linear_solver::captureKktMatrices(&warm);
       planner.plan(task);
       momentum::linear_solver::captureKktMatrices(nullptr);
     }
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    std::vector<double> rhs(matrices.front().n);
-    for (auto& v : rhs) v = u(rng);
-    const Timings ours = only == "mumps" ? Timings{} : timeOurs(matrices, rhs, repeat);
-    const Timings mumps = only == "ours" ? Timings{} : timeMumps(matrices, rhs, repeat);
-    int agree = 0;
-    for (std::size_t i = 0; i < std::min(ours.negative.size(), mumps.negative.size()); ++i)
-      agree += ours.negative[i] == mumps.negative[i];
-    const double f_ratio = median(mumps.factor_ms) / median(ours.factor_ms);
-    all_ratios.push_back(f_ratio);
-    std::printf("%-13s %8zu %9.2f %9.2f %6.2fx %9.3f %9.3f %6.2fx %5d/%-3zu %12.1e %12.1e\n", name, matrices.size(),
-                median(ours.factor_ms), median(mumps.factor_ms), f_ratio, median(ours.solve_ms), median(mumps.solve_ms),
-                median(mumps.solve_ms) / median(ours.solve_ms), agree, ours.negative.size(), ours.worst_residual,
-                mumps.worst_residual);
+    if (const char* dbg = std::getenv("KKT_DBG_VAR")) {
+      const int var = std::atoi(dbg);
+      const auto& k = cold.front();
+      for (std::size_t e = 0; e < k.values.size(); ++e) {
+        if (k.irn[e] - 1 == var || k.icn[e] - 1 == var)
+          std::printf("  (%d, %d) = %g\n", k.irn[e] - 1, k.icn[e] - 1, k.values[e]);
+      }
+    }
+    for (const auto& [mode, matrices] : {std::pair<const char*, const std::vector<CapturedKkt>&>{"cold", cold},
+                                         std::pair<const char*, const std::vector<CapturedKkt>&>{"warm", warm}}) {
+      const std::string label = std::string(name) + " " + mode;
+      std::mt19937 rng(7);
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      std::vector<double> rhs(matrices.front().n);
+      for (auto& v : rhs) v = u(rng);
+      const Timings ours = only == "mumps" ? Timings{} : timeOurs(matrices, rhs, repeat);
+      const Timings mumps = only == "ours" ? Timings{} : timeMumps(matrices, rhs, repeat);
+      int agree = 0;
+      for (std::size_t i = 0; i < std::min(ours.negative.size(), mumps.negative.size()); ++i)
+        if (ours.negative[i] == mumps.negative[i]) {
+          ++agree;
+        } else if (verbose) {
+          std::printf("  %s matrix %zu: %d negative eigenvalues by ours, %d by MUMPS\n", label.c_str(), i,
+                      ours.negative[i], mumps.negative[i]);
+        }
+      const double f_ratio = median(mumps.factor_ms) / median(ours.factor_ms);
+      if (std::string(mode) == "cold") all_ratios.push_back(f_ratio);
+      std::printf("%-19s %8zu %9.2f %9.2f %6.2fx %9.3f %9.3f %6.2fx %5d/%-3zu %12.1e %12.1e\n", label.c_str(),
+                  matrices.size(), median(ours.factor_ms), median(mumps.factor_ms), f_ratio, median(ours.solve_ms),
+                  median(mumps.solve_ms), median(mumps.solve_ms) / median(ours.solve_ms), agree, ours.negative.size(),
+                  ours.worst_residual, mumps.worst_residual);
+    }
   }
-  std::printf("factorization speed-up, median over the experiments: %.2fx\n", median(all_ratios));
+  std::printf("factorization speed-up, median over the experiments' cold solves: %.2fx\n", median(all_ratios));
   return 0;
 }

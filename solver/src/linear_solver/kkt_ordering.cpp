@@ -44,6 +44,7 @@ std::vector<std::vector<int>> adjacency(int n, int nz, const int* irn, const int
 }
 
 constexpr int kPairingRounds = 3;
+constexpr int kMaxGroup = 8;  // indices ordered as one node at most
 
 }  // namespace
 
@@ -115,26 +116,35 @@ Ordering orderKkt(int n, int nz, const int* irn, const int* icn, int multiplier_
   if (multiplier_count < 0 || multiplier_count > n) multiplier_count = 0;
   const int primal_count = n - multiplier_count;
 
-  std::vector<int> partner(n, -1);
+  // Groups of indices ordered as one node (union–find), so that they share a supernode.
+  std::vector<int> parent(n), group_size(n, 1);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&parent](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
   Ordering ordering;
   for (int round = 0;; ++round) {
     std::vector<int> node(n, -1), members, member_begin{0};
-    for (int v = 0; v < n; ++v) {
-      if (node[v] >= 0) continue;
-      node[v] = static_cast<int>(member_begin.size()) - 1;
-      members.push_back(v);
-      if (partner[v] >= 0) {
-        node[partner[v]] = node[v];
-        members.push_back(partner[v]);
+    std::vector<std::vector<int>> by_root(n);
+    for (int v = 0; v < n; ++v) by_root[root(v)].push_back(v);
+    for (int r = 0; r < n; ++r) {
+      if (by_root[r].empty()) continue;
+      for (int v : by_root[r]) {
+        node[v] = static_cast<int>(member_begin.size()) - 1;
+        members.push_back(v);
       }
       member_begin.push_back(static_cast<int>(members.size()));
     }
     ordering = orderNodes(n, adj, node, members, member_begin);
     if (round == kPairingRounds) break;
 
-    // A constraint row ordered before every primal variable it couples, none of them in its own
-    // supernode, is a pivot of −δc (or 0) that Bunch–Kaufman cannot pair: pair it with the first of
-    // them to be eliminated. Rows that share a supernode with one are left to the 2 × 2 pivots.
+    // An index whose pivot may be zero, ordered before every index of the other kind it couples
+    // and sharing a supernode with none of them, is a pivot Bunch–Kaufman cannot pair: pair it
+    // with the first of them to be eliminated. Such indices are the constraint rows (a diagonal of
+    // −δc or 0) and the primal variables without Hessian couplings, whose diagonal is 0 where the
+    // Lagrangian is linear in them and they have no bounds. Those sharing a supernode with a
+    // partner are left to the 2 × 2 pivots.
     std::vector<int> position(n), supernode(n);
     for (int k = 0; k < n; ++k) position[ordering.perm[k]] = k;
     for (std::size_t t = 0; t + 1 < ordering.supernode_start.size(); ++t) {
@@ -142,22 +152,26 @@ Ordering orderKkt(int n, int nz, const int* irn, const int* icn, int multiplier_
         supernode[ordering.perm[k]] = static_cast<int>(t);
       }
     }
+    auto isRow = [primal_count](int v) { return v >= primal_count; };
     int paired = 0;
-    for (int row = primal_count; row < n; ++row) {
-      if (partner[row] >= 0) continue;
+    for (int v = 0; v < n; ++v) {
+      if (group_size[root(v)] > 1) continue;
+      const bool row = isRow(v);
+      if (!row && std::any_of(adj[v].begin(), adj[v].end(), [&](int w) { return !isRow(w); })) continue;
       int first = -1;
       bool early = true;
-      for (int v : adj[row]) {
-        if (v >= primal_count) continue;
-        if (position[v] < position[row] || supernode[v] == supernode[row]) {
+      for (int w : adj[v]) {
+        if (isRow(w) == row) continue;
+        if (position[w] < position[v] || supernode[w] == supernode[v]) {
           early = false;
           break;
         }
-        if (partner[v] < 0 && (first < 0 || position[v] < position[first])) first = v;
+        if (group_size[root(w)] < kMaxGroup && (first < 0 || position[w] < position[first])) first = w;
       }
       if (early && first >= 0) {
-        partner[first] = row;
-        partner[row] = first;
+        const int a = root(v), b = root(first);
+        parent[a] = b;
+        group_size[b] += group_size[a];
         ++paired;
       }
     }

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <cstdio>
+#include <cstdlib>
 
 extern "C" void dsytrf_rk_(const char* uplo, const int* n, double* a, const int* lda, double* e, int* ipiv,
                            double* work, const int* lwork, int* info, std::size_t uplo_len);
@@ -15,7 +17,7 @@ namespace momentum::linear_solver {
 namespace {
 
 constexpr int kLapackBlock = 64;  // dsytrf_rk's work per column of the block
-constexpr double kSingularPivot = 1e-14;
+constexpr double kStaticPivot = 1e-8;  // relative to its column's scaled magnitude
 constexpr int kScalingPasses = 3;
 
 int columns(const SymbolicView& s, int t) { return s.super_begin[t + 1] - s.super_begin[t]; }
@@ -100,8 +102,19 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
     int info = 0;
     dsytrf_rk_("L", &nc, p, &nr, e, piv, lapack_work, &lwork, &info, 1);
 
+    // L21 D = A21 P L11⁻ᵀ, in the panel for now.
+    double* below = p + nc;
+    if (nb > 0) {
+      swapColumns(piv, nc, below, nb, nr);
+      cblas_dtrsm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, nb, nc, 1.0, p, nr, below, nr);
+    }
+
     // Inertia and rank from D, each pivot judged against the scale of the column the interchanges
-    // brought to its place.
+    // brought to its place. A zero 1 × 1 pivot whose column goes on below the supernode is not a
+    // zero of the matrix: its partner is an ancestor's row, where MA27 or MUMPS would delay it to.
+    // It becomes a static pivot instead, small and positive: the inertia of [ε a; a c] is one
+    // positive and one negative eigenvalue, as is that of [0 a; a c], and the error ε makes is
+    // Ipopt's iterative refinement's to remove.
     double* scale = lapack_work;
     for (int k = 0; k < nc; ++k) scale[k] = colmax[c0 + k];
     for (int k = 0; k < nc; ++k) {
@@ -109,9 +122,17 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
       if (kp != k) std::swap(scale[k], scale[kp]);
     }
     for (int k = 0; k < nc; ++k) {
-      const double d = p[k + static_cast<std::ptrdiff_t>(nr) * k];
+      double& d = p[k + static_cast<std::ptrdiff_t>(nr) * k];
       if (piv[k] > 0) {
-        if (!std::isfinite(d) || std::abs(d) <= kSingularPivot * scale[k] || d == 0.0) {
+        if (d == 0.0 && nb > 0 && scale[k] > 0.0) {
+          const double* column = below + static_cast<std::ptrdiff_t>(nr) * k;
+          const bool coupled_below = std::any_of(column, column + nb, [](double v) { return v != 0.0; });
+          if (coupled_below) {
+            d = kStaticPivot * scale[k];
+            ++result.static_pivots;
+          }
+        }
+        if (!std::isfinite(d) || d == 0.0) {
           --result.rank;
         } else if (d < 0) {
           ++result.negative_eigenvalues;
@@ -119,7 +140,7 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
       } else {
         const double c = p[k + 1 + static_cast<std::ptrdiff_t>(nr) * (k + 1)];
         const double det = d * c - e[k] * e[k];
-        if (!std::isfinite(det) || std::abs(det) <= kSingularPivot * scale[k] * scale[k + 1] || det == 0.0) {
+        if (!std::isfinite(det) || det == 0.0) {
           result.rank -= 2;
         } else if (det < 0) {
           ++result.negative_eigenvalues;
@@ -131,10 +152,7 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
     }
     if (nb == 0) continue;
 
-    // L21 D = A21 P L11⁻ᵀ (kept in `wide` for the updates), then L21 itself in the panel.
-    double* below = p + nc;
-    swapColumns(piv, nc, below, nb, nr);
-    cblas_dtrsm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, nb, nc, 1.0, p, nr, below, nr);
+    // Keep L21 D in `wide` for the updates, and turn the panel into L21.
     for (int j = 0; j < nc; ++j) {
       std::memcpy(wide + static_cast<std::ptrdiff_t>(nb) * j, below + static_cast<std::ptrdiff_t>(nr) * j,
                   sizeof(double) * nb);
@@ -142,16 +160,19 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
     for (int k = 0; k < nc; ++k) {
       double* x = below + static_cast<std::ptrdiff_t>(nr) * k;
       if (piv[k] > 0) {
-        cblas_dscal(nb, 1.0 / p[k + static_cast<std::ptrdiff_t>(nr) * k], x, 1);
+        // A zero pivot left (rank deficiency, counted above) passes nothing on, not infinities.
+        const double d = p[k + static_cast<std::ptrdiff_t>(nr) * k];
+        cblas_dscal(nb, d != 0.0 && std::isfinite(d) ? 1.0 / d : 0.0, x, 1);
       } else {
         double* y = x + nr;
         const double d = p[k + static_cast<std::ptrdiff_t>(nr) * k];
         const double c = p[k + 1 + static_cast<std::ptrdiff_t>(nr) * (k + 1)];
         const double det = d * c - e[k] * e[k];
+        const double inv = det != 0.0 && std::isfinite(det) ? 1.0 / det : 0.0;
         for (int i = 0; i < nb; ++i) {
           const double u = x[i], v = y[i];
-          x[i] = (c * u - e[k] * v) / det;
-          y[i] = (d * v - e[k] * u) / det;
+          x[i] = (c * u - e[k] * v) * inv;
+          y[i] = (d * v - e[k] * u) * inv;
         }
         ++k;
       }
@@ -212,14 +233,15 @@ void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, doubl
     for (int k = 0; k < nc; ++k) {
       const double d = p[k + static_cast<std::ptrdiff_t>(nr) * k];
       if (piv[k] > 0) {
-        ys[k] /= d;
+        ys[k] = d != 0.0 ? ys[k] / d : 0.0;
       } else {
         const double c = p[k + 1 + static_cast<std::ptrdiff_t>(nr) * (k + 1)];
         const double e = offdiag[c0 + k];
         const double det = d * c - e * e;
+        const double inv = det != 0.0 ? 1.0 / det : 0.0;
         const double u = ys[k], v = ys[k + 1];
-        ys[k] = (c * u - e * v) / det;
-        ys[k + 1] = (d * v - e * u) / det;
+        ys[k] = (c * u - e * v) * inv;
+        ys[k + 1] = (d * v - e * u) * inv;
         ++k;
       }
     }

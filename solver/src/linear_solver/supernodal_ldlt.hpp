@@ -19,11 +19,13 @@ DoubleLayout doubleLayout(int n, int nz, std::int64_t panel_total, int max_nb, i
 struct FactorResult {
   int negative_eigenvalues = 0;
   int rank = 0;  // n when nonsingular
+  int static_pivots = 0;  // zero pivots replaced by small ones (see factorize)
 };
 
 // Factorizes the matrix whose values are a[0 .. nz), at the 1-based triplets (irn, icn) the
-// symbolic structure was built from, into `a` and `ipiv` (n ints). Pivots below a relative 1e-14 of
-// their column's largest input entry count as rank deficiency.
+// symbolic structure was built from, into `a` and `ipiv` (n ints). A zero pivot coupled to rows
+// below its supernode becomes a static pivot; one that is not, or a non-finite one, counts as rank
+// deficiency.
 FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, double* a, int* ipiv);
 
 // Solves with the factorization in place of `rhs` (n values, original order); `gather` holds at
