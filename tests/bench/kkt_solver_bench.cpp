@@ -62,6 +62,7 @@ struct Timings {
   std::vector<double> factor_ms, solve_ms;
   std::vector<int> negative;
   double worst_residual = 0;
+  double mflop = 0;  // ours: one factorization in the order of the last analysis
 };
 
 Timings timeOurs(const std::vector<CapturedKkt>& matrices, const std::vector<double>& rhs, int repeat) {
@@ -76,6 +77,7 @@ Timings timeOurs(const std::vector<CapturedKkt>& matrices, const std::vector<dou
   const momentum::linear_solver::KktLayoutHint hint(first.constraint_rows);
   ma27ad_(&n, &nz, first.irn.data(), first.icn.data(), scratch.data(), &liw, ikeep.data(), iw1.data(), &nsteps, &iflag,
           icntl, cntl, info, &ops);
+  t.mflop = ops / 1e6;
   std::vector<int> iw(info[5]);
   std::vector<double> a(std::max(info[4], nz)), w, x;
   liw = static_cast<int>(iw.size());
@@ -212,6 +214,7 @@ int main(int argc, char** argv) {
         }
       const double f_ratio = median(mumps.factor_ms) / median(ours.factor_ms);
       if (std::string(mode) == "cold") all_ratios.push_back(f_ratio);
+      if (verbose) std::printf("  %s: %.1f Mflop a factorization in our order\n", label.c_str(), ours.mflop);
       std::printf("%-19s %8zu %9.2f %9.2f %6.2fx %9.3f %9.3f %6.2fx %5d/%-3zu %12.1e %12.1e\n", label.c_str(),
                   matrices.size(), median(ours.factor_ms), median(mumps.factor_ms), f_ratio, median(ours.solve_ms),
                   median(mumps.solve_ms), median(mumps.solve_ms) / median(ours.solve_ms), agree, ours.negative.size(),

@@ -139,12 +139,11 @@ Ordering orderKkt(int n, int nz, const int* irn, const int* icn, int multiplier_
     ordering = orderNodes(n, adj, node, members, member_begin);
     if (round == kPairingRounds) break;
 
-    // An index whose pivot may be zero, ordered before every index of the other kind it couples
-    // and sharing a supernode with none of them, is a pivot Bunch–Kaufman cannot pair: pair it
-    // with the first of them to be eliminated. Such indices are the constraint rows (a diagonal of
-    // −δc or 0) and the primal variables without Hessian couplings, whose diagonal is 0 where the
-    // Lagrangian is linear in them and they have no bounds. Those sharing a supernode with a
-    // partner are left to the 2 × 2 pivots.
+    // A constraint row (its diagonal −δc, or 0) ordered before every primal variable it couples,
+    // none of them in its own supernode, is a pivot Bunch–Kaufman cannot pair: group it with the
+    // first of them to be eliminated. Rows that share a supernode with one are left to the 2 × 2
+    // pivots; primal variables with a zero diagonal to the static pivots (supernodal_ldlt.cpp):
+    // grouping those too cost 33 % more flops and gave the same iterations.
     std::vector<int> position(n), supernode(n);
     for (int k = 0; k < n; ++k) position[ordering.perm[k]] = k;
     for (std::size_t t = 0; t + 1 < ordering.supernode_start.size(); ++t) {
@@ -152,16 +151,13 @@ Ordering orderKkt(int n, int nz, const int* irn, const int* icn, int multiplier_
         supernode[ordering.perm[k]] = static_cast<int>(t);
       }
     }
-    auto isRow = [primal_count](int v) { return v >= primal_count; };
     int paired = 0;
-    for (int v = 0; v < n; ++v) {
+    for (int v = primal_count; v < n; ++v) {
       if (group_size[root(v)] > 1) continue;
-      const bool row = isRow(v);
-      if (!row && std::any_of(adj[v].begin(), adj[v].end(), [&](int w) { return !isRow(w); })) continue;
       int first = -1;
       bool early = true;
       for (int w : adj[v]) {
-        if (isRow(w) == row) continue;
+        if (w >= primal_count) continue;
         if (position[w] < position[v] || supernode[w] == supernode[v]) {
           early = false;
           break;

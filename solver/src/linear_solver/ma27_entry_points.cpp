@@ -34,6 +34,7 @@ namespace entry {
 thread_local int t_constraint_rows = 0;
 thread_local std::vector<CapturedKkt>* t_capture = nullptr;
 
+// IW: the symbolic structure, then the pivots (N).
 std::int64_t intsNeeded(const Symbolic& s) { return serializedSize(s) + s.n; }
 
 std::int64_t doublesNeeded(const Symbolic& s) {
@@ -127,42 +128,47 @@ void ma27ad_(int* n, int* nz, const int* irn, const int* icn, int* /*iw*/, int* 
   }
 }
 
-void ma27bd_(int* n, int* nz, const int* irn, const int* icn, double* a, int* la, int* iw, int* liw, int* ikeep,
-             int* nsteps, int* maxfrt, int* /*iw1*/, int* /*icntl*/, double* /*cntl*/, int* info) {
-  std::fill(info, info + 20, 0);
-  const int stamp = ikeep[2 * *n];
-  const std::span<int> iw_span(iw, static_cast<std::size_t>(std::max(*liw, 0)));
-  ls::SymbolicView view{};
+namespace {
+
+// Puts the symbolic structure of the analysis `stamp` into IW (unless it is there) and views it.
+// Returns MA27's INFO(1): 0, −3 / −4 with INFO(2) the size needed, −5.
+int viewSymbolic(int n, int nz, const int* irn, const int* icn, int stamp, const int* ikeep, std::span<int> iw,
+                 int la, int* info, ls::SymbolicView& view) {
   try {
-    if (!ls::deserialize(iw_span, stamp, view)) {
+    if (!ls::deserialize(iw, stamp, view)) {
       // IW is new memory: the structure comes from the cache, or is built again from IKEEP.
       const auto cached = ls::analysisWithStamp(stamp);
       const ls::Symbolic rebuilt =
-          cached ? ls::Symbolic{} : ls::analyseSymbolic(*n, *nz, irn, icn, ls::entry::orderingFromKeep(*n, ikeep));
+          cached ? ls::Symbolic{} : ls::analyseSymbolic(n, nz, irn, icn, ls::entry::orderingFromKeep(n, ikeep));
       const ls::Symbolic& s = cached ? cached->symbolic : rebuilt;
-      if (s.n != *n || s.nz != *nz) {
-        info[0] = -5;
-        return;
-      }
-      if (ls::entry::intsNeeded(s) > *liw) {
-        info[0] = -3;
+      if (s.n != n || s.nz != nz) return -5;
+      if (ls::entry::intsNeeded(s) > static_cast<std::int64_t>(iw.size())) {
         info[1] = ls::entry::clampToInt(ls::entry::intsNeeded(s));
-        return;
+        return -3;
       }
-      ls::serialize(s, stamp, iw_span);
-      ls::deserialize(iw_span, stamp, view);
+      ls::serialize(s, stamp, iw);
+      ls::deserialize(iw, stamp, view);
     }
   } catch (const std::exception&) {
-    info[0] = -5;
-    return;
+    return -5;
   }
   const ls::DoubleLayout layout =
       ls::doubleLayout(view.n, view.nz, view.panel_total, view.max_nb, view.max_nc, view.max_update);
-  if (layout.total > *la) {
-    info[0] = -4;
+  if (layout.total > la) {
     info[1] = ls::entry::clampToInt(layout.total);
-    return;
+    return -4;
   }
+  return 0;
+}
+
+}  // namespace
+
+void ma27bd_(int* n, int* nz, const int* irn, const int* icn, double* a, int* la, int* iw, int* liw, int* ikeep,
+             int* nsteps, int* maxfrt, int* /*iw1*/, int* /*icntl*/, double* /*cntl*/, int* info) {
+  std::fill(info, info + 20, 0);
+  const std::span<int> iw_span(iw, static_cast<std::size_t>(std::max(*liw, 0)));
+  ls::SymbolicView view{};
+  if ((info[0] = viewSymbolic(*n, *nz, irn, icn, ikeep[2 * *n], ikeep, iw_span, *la, info, view)) != 0) return;
   if (ls::entry::t_capture != nullptr) {
     ls::entry::t_capture->push_back({*n, ls::hintedConstraintRows(), std::vector<int>(irn, irn + *nz),
                                      std::vector<int>(icn, icn + *nz), std::vector<double>(a, a + *nz)});

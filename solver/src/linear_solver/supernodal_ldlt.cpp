@@ -18,7 +18,7 @@ namespace {
 
 constexpr int kLapackBlock = 64;  // dsytrf_rk's work per column of the block
 constexpr double kStaticPivot = 1e-8;  // relative to its column's scaled magnitude
-constexpr int kScalingPasses = 3;
+constexpr int kScalingPasses = 1;
 
 int columns(const SymbolicView& s, int t) { return s.super_begin[t + 1] - s.super_begin[t]; }
 int rowCount(const SymbolicView& s, int t) { return s.row_begin[t + 1] - s.row_begin[t]; }
@@ -126,8 +126,7 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
       if (piv[k] > 0) {
         if (d == 0.0 && nb > 0 && scale[k] > 0.0) {
           const double* column = below + static_cast<std::ptrdiff_t>(nr) * k;
-          const bool coupled_below = std::any_of(column, column + nb, [](double v) { return v != 0.0; });
-          if (coupled_below) {
+          if (std::any_of(column, column + nb, [](double v) { return v != 0.0; })) {
             d = kStaticPivot * scale[k];
             ++result.static_pivots;
           }

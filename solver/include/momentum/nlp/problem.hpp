@@ -46,7 +46,7 @@ struct TaskDefaults {
   static constexpr double tolerance = 1e-6;  // Ipopt's tol
   static constexpr bool actuator_limits = true;
   static constexpr bool self_collision = true;
-  static constexpr LinearSolver linear_solver = LinearSolver::kMumps;
+  static constexpr LinearSolver linear_solver = LinearSolver::kSupernodal;
 };
 
 // What fixes the NLP's structure (its terms and rows): a planner builds a new NLP when it changes.
