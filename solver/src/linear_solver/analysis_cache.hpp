@@ -26,5 +26,4 @@ std::shared_ptr<const Analysis> analysisFor(int n, int nz, const int* irn, const
 // The cached analysis with this stamp, or null once it has been evicted.
 std::shared_ptr<const Analysis> analysisWithStamp(int stamp);
 
-
 }  // namespace momentum::linear_solver

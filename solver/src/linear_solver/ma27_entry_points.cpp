@@ -132,8 +132,8 @@ namespace {
 
 // Puts the symbolic structure of the analysis `stamp` into IW (unless it is there) and views it.
 // Returns MA27's INFO(1): 0, −3 / −4 with INFO(2) the size needed, −5.
-int viewSymbolic(int n, int nz, const int* irn, const int* icn, int stamp, const int* ikeep, std::span<int> iw,
-                 int la, int* info, ls::SymbolicView& view) {
+int viewSymbolic(int n, int nz, const int* irn, const int* icn, int stamp, const int* ikeep, std::span<int> iw, int la,
+                 int* info, ls::SymbolicView& view) {
   try {
     if (!ls::deserialize(iw, stamp, view)) {
       // IW is new memory: the structure comes from the cache, or is built again from IKEEP.

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstring>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 extern "C" void dsytrf_rk_(const char* uplo, const int* n, double* a, const int* lda, double* e, int* ipiv,
                            double* work, const int* lwork, int* info, std::size_t uplo_len);
@@ -16,8 +16,8 @@ namespace momentum::linear_solver {
 
 namespace {
 
-constexpr int kLapackBlock = 64;  // dsytrf_rk's work per column of the block
-constexpr double kStaticPivot = 1e-8;  // relative to its column's scaled magnitude
+constexpr int kLapackBlock = 64;       // dsytrf_rk's work per column of the block
+constexpr double kStaticPivot = 1e-8;  // in the scaled matrix, whose columns peak at about 1
 constexpr int kScalingPasses = 1;
 
 int columns(const SymbolicView& s, int t) { return s.super_begin[t + 1] - s.super_begin[t]; }
@@ -78,16 +78,13 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
       if (colmax[i] > 0.0 && std::isfinite(colmax[i])) scaling[i] /= std::sqrt(colmax[i]);
     }
   }
-  // Assemble: every scaled entry added into its panel slot (duplicates sum, as MA27 does), and each
-  // column's largest scaled magnitude, the scale its pivot is judged against.
+  // Assemble: every scaled entry added into its panel slot (duplicates sum, as MA27 does). After
+  // the scaling every column's largest entry is about 1; colmax keeps the last pass's, so that a
+  // column of zeros stays recognisable.
   std::fill(panels, panels + s.panel_total, 0.0);
-  std::fill(colmax, colmax + s.n, 0.0);
   for (int k = 0; k < s.nz; ++k) {
     const int i = iperm[irn[k] - 1], j = iperm[icn[k] - 1];
-    const double v = a[k] * scaling[i] * scaling[j];
-    panels[s.dest[k]] += v;
-    colmax[i] = std::max(colmax[i], std::abs(v));
-    colmax[j] = std::max(colmax[j], std::abs(v));
+    panels[s.dest[k]] += a[k] * scaling[i] * scaling[j];
   }
 
   FactorResult result;
@@ -109,12 +106,12 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
       cblas_dtrsm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, nb, nc, 1.0, p, nr, below, nr);
     }
 
-    // Inertia and rank from D, each pivot judged against the scale of the column the interchanges
-    // brought to its place. A zero 1 × 1 pivot whose column goes on below the supernode is not a
+    // Inertia and rank from D. A zero 1 × 1 pivot whose column goes on below the supernode is not a
     // zero of the matrix: its partner is an ancestor's row, where MA27 or MUMPS would delay it to.
     // It becomes a static pivot instead, small and positive: the inertia of [ε a; a c] is one
     // positive and one negative eigenvalue, as is that of [0 a; a c], and the error ε makes is
     // Ipopt's iterative refinement's to remove.
+    // The input magnitude of the column the interchanges brought to each place (0: a zero column).
     double* scale = lapack_work;
     for (int k = 0; k < nc; ++k) scale[k] = colmax[c0 + k];
     for (int k = 0; k < nc; ++k) {
@@ -127,7 +124,7 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
         if (d == 0.0 && nb > 0 && scale[k] > 0.0) {
           const double* column = below + static_cast<std::ptrdiff_t>(nr) * k;
           if (std::any_of(column, column + nb, [](double v) { return v != 0.0; })) {
-            d = kStaticPivot * scale[k];
+            d = kStaticPivot;
             ++result.static_pivots;
           }
         }

@@ -18,7 +18,7 @@ DoubleLayout doubleLayout(int n, int nz, std::int64_t panel_total, int max_nb, i
 
 struct FactorResult {
   int negative_eigenvalues = 0;
-  int rank = 0;  // n when nonsingular
+  int rank = 0;           // n when nonsingular
   int static_pivots = 0;  // zero pivots replaced by small ones (see factorize)
 };
 
