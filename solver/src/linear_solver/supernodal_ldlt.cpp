@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -19,6 +18,7 @@ namespace {
 constexpr int kLapackBlock = 64;       // dsytrf_rk's work per column of the block
 constexpr double kStaticPivot = 1e-8;  // in the scaled matrix, whose columns peak at about 1
 constexpr int kScalingPasses = 1;
+constexpr int kInlineUpdateColumns = 4;  // supernodes this narrow update their ancestors without BLAS
 
 int columns(const SymbolicView& s, int t) { return s.super_begin[t + 1] - s.super_begin[t]; }
 int rowCount(const SymbolicView& s, int t) { return s.row_begin[t + 1] - s.row_begin[t]; }
@@ -30,6 +30,38 @@ void swapColumns(const int* ipiv, int nc, double* block, int rows, int ld) {
     if (kp != k)
       cblas_dswap(rows, block + static_cast<std::ptrdiff_t>(ld) * k, 1, block + static_cast<std::ptrdiff_t>(ld) * kp,
                   1);
+  }
+}
+
+// Bounded Bunch–Kaufman on a 2 × 2 diagonal block [a b; b c] (column-major, leading dimension ld),
+// in dsytrf_rk's convention: a 1 × 1 pivot on a (or on c, rows interchanged) when it is at least α
+// times the coupling, the 2 × 2 block as one pivot otherwise (its off-diagonal in e, zero in the
+// factor). Half the remaining supernodes are two columns; this spares them a LAPACK call.
+void factorTwoByTwo(double* p, int ld, int* piv, double* e) {
+  constexpr double kAlpha = 0.6403882032022076;  // (1 + √17) / 8
+  double& a = p[0];
+  double& b = p[1];
+  double& c = p[1 + static_cast<std::ptrdiff_t>(ld)];
+  e[0] = e[1] = 0.0;
+  if (std::abs(a) >= kAlpha * std::abs(b) && a != 0.0) {
+    piv[0] = 1;
+    piv[1] = 2;
+    b /= a;
+    c -= b * b * a;
+  } else if (std::abs(c) >= kAlpha * std::abs(b) && c != 0.0) {
+    piv[0] = 2;  // rows and columns 1 and 2 interchanged
+    piv[1] = 2;
+    std::swap(a, c);
+    b /= a;
+    c -= b * b * a;
+  } else if (b != 0.0) {
+    piv[0] = -1;
+    piv[1] = -2;
+    e[0] = b;
+    b = 0.0;
+  } else {  // a zero block: two zero pivots
+    piv[0] = 1;
+    piv[1] = 2;
   }
 }
 
@@ -95,15 +127,36 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
     double* p = panels + s.panel_begin[t];
     int* piv = ipiv + c0;
     double* e = offdiag + c0;
-    const int lwork = kLapackBlock * std::max(nc, 1);
-    int info = 0;
-    dsytrf_rk_("L", &nc, p, &nr, e, piv, lapack_work, &lwork, &info, 1);
+    if (nc == 1) {
+      // A third of the supernodes are one column: its pivot is its diagonal, no LAPACK call.
+      piv[0] = 1;
+      e[0] = 0.0;
+    } else if (nc == 2) {
+      factorTwoByTwo(p, nr, piv, e);
+    } else {
+      const int lwork = kLapackBlock * nc;
+      int info = 0;
+      dsytrf_rk_("L", &nc, p, &nr, e, piv, lapack_work, &lwork, &info, 1);
+    }
 
     // L21 D = A21 P L11⁻ᵀ, in the panel for now.
     double* below = p + nc;
-    if (nb > 0) {
+    if (nb > 0 && nc > 1) {
       swapColumns(piv, nc, below, nb, nr);
-      cblas_dtrsm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, nb, nc, 1.0, p, nr, below, nr);
+      if (nc <= kInlineUpdateColumns) {
+        // below ← below L11⁻ᵀ, column by column (L11 unit lower).
+        for (int k = 1; k < nc; ++k) {
+          double* bk = below + static_cast<std::ptrdiff_t>(nr) * k;
+          for (int j = 0; j < k; ++j) {
+            const double lkj = p[k + static_cast<std::ptrdiff_t>(nr) * j];
+            if (lkj == 0.0) continue;
+            const double* bj = below + static_cast<std::ptrdiff_t>(nr) * j;
+            for (int i = 0; i < nb; ++i) bk[i] -= bj[i] * lkj;
+          }
+        }
+      } else {
+        cblas_dtrsm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, nb, nc, 1.0, p, nr, below, nr);
+      }
     }
 
     // Inertia and rank from D. A zero 1 × 1 pivot whose column goes on below the supernode is not a
@@ -158,7 +211,8 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
       if (piv[k] > 0) {
         // A zero pivot left (rank deficiency, counted above) passes nothing on, not infinities.
         const double d = p[k + static_cast<std::ptrdiff_t>(nr) * k];
-        cblas_dscal(nb, d != 0.0 && std::isfinite(d) ? 1.0 / d : 0.0, x, 1);
+        const double inv = d != 0.0 && std::isfinite(d) ? 1.0 / d : 0.0;
+        for (int i = 0; i < nb; ++i) x[i] *= inv;
       } else {
         double* y = x + nr;
         const double d = p[k + static_cast<std::ptrdiff_t>(nr) * k];
@@ -178,11 +232,25 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
     for (int g = s.group_begin[t]; g < s.group_begin[t + 1]; ++g) {
       const int first = s.groups[3 * g], last = s.groups[3 * g + 1], target = s.groups[3 * g + 2];
       const int m = nb - first, w = last - first;
-      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, m, w, nc, 1.0, wide + first, nb, below + first, nr, 0.0,
-                  update, m);
       const int* rel = s.relind + s.relind_begin[g];
       const int tnr = rowCount(s, target);
       double* tp = panels + s.panel_begin[target];
+      if (nc <= kInlineUpdateColumns) {
+        // Few columns: the products summed in place, straight into the target. A BLAS call's
+        // overhead (argument checks, OpenBLAS's buffer lock) outweighs a rank-1 to rank-4 update.
+        for (int j = 0; j < w; ++j) {
+          double* tcol = tp + static_cast<std::ptrdiff_t>(tnr) * rel[j];
+          for (int k = 0; k < nc; ++k) {
+            const double ljk = below[first + j + static_cast<std::ptrdiff_t>(nr) * k];
+            if (ljk == 0.0) continue;
+            const double* wk = wide + static_cast<std::ptrdiff_t>(nb) * k + first;
+            for (int i = j; i < m; ++i) tcol[rel[i]] -= wk[i] * ljk;
+          }
+        }
+        continue;
+      }
+      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, m, w, nc, 1.0, wide + first, nb, below + first, nr, 0.0,
+                  update, m);
       for (int j = 0; j < w; ++j) {
         double* tcol = tp + static_cast<std::ptrdiff_t>(tnr) * rel[j];
         const double* ucol = update + static_cast<std::ptrdiff_t>(m) * j;
