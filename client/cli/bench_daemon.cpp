@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "commands.hpp"
 #include "connection.hpp"
@@ -21,6 +22,7 @@ namespace {
 struct BenchDaemonOptions {
   Connection c;
   int runs = 20, jobs = 20;
+  std::string linear_solver = "supernodal";
 };
 
 int benchDaemon(const BenchDaemonOptions& o) {
@@ -34,6 +36,8 @@ int benchDaemon(const BenchDaemonOptions& o) {
   }
   task::Task base = loadExperiment("reach_single");
   base.mutable_solver()->set_warm_start(true);
+  base.mutable_solver()->set_linear_solver(o.linear_solver == "mumps" ? task::SolverOptions::MUMPS
+                                                                      : task::SolverOptions::SUPERNODAL);
   {
     // Warm every worker up (the first solve of a horizon is cold).
     std::vector<client::Submission> first;
@@ -102,8 +106,11 @@ void addBenchDaemonCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs", o->jobs, "warm re-plans for the throughput, two per worker in flight")
       ->check(wholeNumber(1, 100000))
       ->capture_default_str();
+  cmd->add_option("--linear-solver", o->linear_solver, "the KKT solver of the jobs (MUMPS: one solve at a time)")
+      ->check(CLI::IsMember({"supernodal", "mumps"}))
+      ->capture_default_str();
   addConnectionOptions(*cmd, o->c);
-  setExamples(*cmd, {"momentum bench-daemon --domain 7"});
+  setExamples(*cmd, {"momentum bench-daemon --domain 7", "momentum bench-daemon --domain 7 --linear-solver mumps"});
   cmd->callback([o, &exit_code] { exit_code = benchDaemon(*o); });
 }
 
