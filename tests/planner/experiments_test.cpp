@@ -355,7 +355,7 @@ TEST(OurKktSolver, ColdSolvesReachMumpsOptimum) {
 }
 
 // No process-wide lock with our solver: two planners on two threads solve at the same time, and
-// each gets the plan it gets alone.
+// each gets the plan it gets alone, charged for its own CPU time only (the budget's clock).
 TEST(OurKktSolver, TwoPlannersSolveAtOnce) {
   const task::Task task = withLinearSolver(loadTask("reach_double"), task::SolverOptions::SUPERNODAL);
   Planner alone(test::ballbot());
@@ -376,6 +376,8 @@ TEST(OurKktSolver, TwoPlannersSolveAtOnce) {
     ASSERT_EQ(p.statistics().status(), plan::OK) << p.statistics().message();
     EXPECT_EQ(p.statistics().iterations(), reference.statistics().iterations());
     EXPECT_DOUBLE_EQ(p.statistics().objective(), reference.statistics().objective());
+    // The process's CPU clock would charge each about twice the solo solve's.
+    EXPECT_LT(p.statistics().cpu_time(), 1.7 * reference.statistics().cpu_time());
   }
 }
 

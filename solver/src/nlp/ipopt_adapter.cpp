@@ -31,7 +31,7 @@ IpoptAdapter::IpoptAdapter(const Model& model, int intervals, const Formulation&
 }
 
 void IpoptAdapter::setCpuBudget(double seconds) {
-  cpu_start_ = std::clock();
+  cpu_start_ = jobCpuSeconds();
   cpu_budget_ = seconds;
   out_of_time_ = false;
 }
@@ -156,7 +156,7 @@ bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter
     progress_->infeasibility.store(inf_pr, std::memory_order_relaxed);
     progress_->iteration.store(iter, std::memory_order_release);
   }
-  if (static_cast<double>(std::clock() - cpu_start_) / CLOCKS_PER_SEC > cpu_budget_) {
+  if (jobCpuSeconds() - cpu_start_ > cpu_budget_) {
     out_of_time_ = true;
     return false;
   }

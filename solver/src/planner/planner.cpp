@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "momentum/common/cpu_time.hpp"
 #include "momentum/linear_solver/kkt_layout_hint.hpp"
 #include "momentum/planner/plan_report.hpp"
 #include "momentum/planner/task_validation.hpp"
@@ -77,8 +78,6 @@ const char* ipoptStatusName(Ipopt::ApplicationReturnStatus s) {
   }
   return "Unknown";
 }
-
-double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 // Debian's MUMPS (libmumps-seq 5.5) keeps module-level state: two Ipopt solves running at once in
 // one process crash inside dmumps_load_mem_update. So MUMPS solves take turns, process-wide. Ours
@@ -226,13 +225,15 @@ Ipopt::ApplicationReturnStatus Planner::solve(Solver& solver, const PlanningProb
 
 plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>* cancel, SolveProgress* progress) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = cpuSeconds();
+  // The job's own CPU time: this thread's, and the knot evaluator worker's while it solves.
+  const double thread_cpu_start = threadCpuSeconds();
   if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots() ||
       !(nlp_->problem().constraints().formulation() == problem.formulation)) {
     nlp_ = new IpoptAdapter(model_, problem.intervals, problem.formulation, threads_);
     warm_.clear();
     cold_.solved_nlp = replan_.solved_nlp = false;
   }
+  const double worker_cpu_start = nlp_->problem().evaluatorWorkerCpuSeconds();
   const WarmStart* previous = problem.warm_start ? warmStartFor(problem) : nullptr;
   bool warm = previous != nullptr;
   nlp_->setProblem(problem);
@@ -296,7 +297,8 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
                      warnings);
   stats->set_iterations(nlp_->iterations());
   stats->set_wall_time(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
-  stats->set_cpu_time(cpuSeconds() - cpu_start);
+  stats->set_cpu_time(threadCpuSeconds() - thread_cpu_start + nlp_->problem().evaluatorWorkerCpuSeconds() -
+                      worker_cpu_start);
   stats->set_objective(solution.objective);
   stats->set_constraint_violation(nlp_->constraintViolation());
   stats->set_function_evaluation_time(nlp_->evaluationSeconds());

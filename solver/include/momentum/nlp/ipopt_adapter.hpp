@@ -10,6 +10,7 @@
 #include <ctime>
 #include <vector>
 
+#include "momentum/common/cpu_time.hpp"
 #include "momentum/nlp/solve_progress.hpp"
 #include "momentum/nlp/trajectory_problem.hpp"
 
@@ -55,6 +56,9 @@ class IpoptAdapter : public Ipopt::TNLP {
   const NlpSolution& solution() const { return solution_; }
   double evaluationSeconds() const { return evaluation_seconds_; }
   int iterations() const { return iterations_; }
+  // CPU seconds this NLP's solves have used: the calling thread's and the knot evaluator worker's,
+  // not the process's (a daemon's workers solve at once).
+  double jobCpuSeconds() { return threadCpuSeconds() + problem_.evaluatorWorkerCpuSeconds(); }
   // Rows of g: the multiplier rows that end Ipopt's KKT matrix (the hint our KKT solver orders by).
   int constraintRows() const { return problem_.rows(); }
   double constraintViolation() const { return violation_; }
@@ -100,7 +104,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   NlpSolution solution_;
   const std::atomic<bool>* cancel_ = nullptr;
   SolveProgress* progress_ = nullptr;
-  std::clock_t cpu_start_ = 0;
+  double cpu_start_ = 0.0;  // jobCpuSeconds() at setCpuBudget
   double cpu_budget_ = 0.0;
   bool out_of_time_ = false;
   double evaluation_seconds_ = 0.0;

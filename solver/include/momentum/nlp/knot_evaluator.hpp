@@ -9,6 +9,7 @@
 
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/dynamics.hpp"
+#include "momentum/common/cpu_time.hpp"
 #include "momentum/model/data.hpp"
 #include "momentum/nlp/variable_layout.hpp"
 
@@ -51,6 +52,9 @@ class KnotEvaluator {
   // and the caller (thread 0); without a worker the caller runs all of them as thread 0.
   using RangeTask = void (*)(void* context, int begin, int end, int thread);
   void parallelFor(RangeTask task, void* context);
+
+  // CPU seconds the worker thread has used (0 without one): with the caller's, a solve's own.
+  double workerCpuSeconds() { return threadCpuSeconds(worker_); }
 
  private:
   void evaluateRange(int begin, int end);

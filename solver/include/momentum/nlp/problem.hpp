@@ -30,9 +30,8 @@ enum class HessianMode { kExact, kGaussNewton, kLimitedMemory };
 enum class Discretization { kCubic, kBackwardEuler };
 
 // The linear solver of Ipopt's KKT systems. kSupernodal: ours (solver/src/linear_solver/), a
-// supernodal LDLᵀ ordered for the KKT's stage structure, thread-safe; kMumps: Debian's MUMPS, one
-// solve at a time per process (it keeps module-level state), the default while ours counts the
-// inertia of near-solution matrices less reliably (warm re-plans take 1.5–1.9× the iterations).
+// supernodal LDLᵀ ordered for the KKT's stage structure, thread-safe, the default; kMumps: Debian's
+// MUMPS, one solve at a time per process (it keeps module-level state).
 enum class LinearSolver { kSupernodal, kMumps };
 
 // What a task's unset (zero) optional fields mean, in one place: PlanningProblem's initial values, task

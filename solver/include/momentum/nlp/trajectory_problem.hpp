@@ -26,6 +26,8 @@ class TrajectoryProblem {
   const ConstraintSet& constraints() const { return constraints_; }
   const CostSum& cost() const { return cost_; }
   int variables() const { return layout_.size(); }
+  // CPU seconds of the knot evaluator's worker thread (the solving thread's are its own).
+  double evaluatorWorkerCpuSeconds() { return evaluator_.workerCpuSeconds(); }
   int rows() const { return constraints_.size(); }
   int jacobianNonZeros() const { return constraints_.nonZeros(); }
   int hessianNonZeros() const { return hessian_.nonZeros(); }
