@@ -45,12 +45,8 @@ std::vector<std::vector<int>> adjacency(int n, int nz, const int* irn, const int
 constexpr int kPairingRounds = 3;
 constexpr int kMaxGroup = 8;  // indices ordered as one node at most
 
-}  // namespace
-
-namespace {
-
-// CHOLMOD's order and supernodes of the graph whose nodes are groups of indices (`members`, 1 or 2
-// each, from member_begin), expanded back into indices and column ranges.
+// CHOLMOD's order and supernodes of the graph whose nodes are groups of indices (`members`, from
+// member_begin), expanded back into indices and column ranges.
 Ordering orderNodes(int n, const std::vector<std::vector<int>>& adj, const std::vector<int>& node,
                     const std::vector<int>& members, const std::vector<int>& member_begin) {
   const int nodes = static_cast<int>(member_begin.size()) - 1;

@@ -5,17 +5,16 @@
 namespace momentum::linear_solver {
 
 // Orders the pattern (1-based triplets) for a supernodal LDLᵀ. `multiplier_count` says that the last
-// rows are constraint rows, whose diagonal is zero or nearly so (Ipopt's augmented system is
+// rows are constraint rows, whose diagonal is −δc or 0 (Ipopt's augmented system is
 // [x, s | y_c, y_d]); 0 when unknown.
 //
-// Why the pairing: a constraint row eliminated on its own is a zero pivot. Each constraint row is
-// matched with one primal variable it couples (greedily, fewest couplings first, so slacks pair
-// with their own rows), and the pair is ordered as one node, so that it always falls inside one
-// supernode whose Bunch–Kaufman factorization can take the 2 × 2 pivot [h a; a 0], nonsingular
-// whenever a ≠ 0. The order itself is CHOLMOD's (AMD, and METIS nested dissection where that
-// fills less) on the graph of the pairs, and so are the supernodes (relaxed amalgamation): an
-// interior-point KKT matrix of a trajectory optimization, ordered this way, is eliminated knot by
-// knot with only the states between knots in the separators.
+// The order and the supernodes are CHOLMOD's: AMD (METIS's nested dissection filled 50 % more on
+// our matrices) and its relaxed amalgamation. A constraint row that AMD puts before every primal
+// variable it couples, with none of them in its supernode, would be a lone pivot of −δc or 0 that
+// Bunch–Kaufman inside the supernode cannot pair; such a row is grouped with the first of those
+// variables and the graph of groups ordered again (a few rounds), so that the pair shares a
+// supernode and the 2 × 2 pivot [h a; a −δc] is there to take. Grouping every row (a matching)
+// cost 75 % more flops; grouping only these, 10 %.
 Ordering orderKkt(int n, int nz, const int* irn, const int* icn, int multiplier_count);
 
 }  // namespace momentum::linear_solver

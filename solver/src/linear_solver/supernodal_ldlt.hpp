@@ -1,8 +1,10 @@
 #pragma once
-// The numeric half of our supernodal LDLᵀ: factorization with Bunch–Kaufman (rook) pivoting inside
-// each supernode's dense diagonal block (LAPACK's dsytrf_rk), fan-out updates to the ancestors with
-// BLAS-3, and the triangular solves. All memory is the caller's: the panels, the pivots and the
-// scratch space are offsets in two arrays whose sizes `workspaceFor` gives.
+// The numeric half of our supernodal LDLᵀ: a symmetric scaling, bounded Bunch–Kaufman pivoting
+// inside each supernode's dense diagonal block (LAPACK's dsytrf_rk; by hand for one or two
+// columns), static pivots where a zero pivot cannot be delayed, fan-out updates to the ancestors
+// (BLAS-3, inline for narrow supernodes), and the triangular solves. All memory is the caller's:
+// the panels, the pivots and the scratch space are offsets in two arrays (doubleLayout; the pivots
+// are n ints).
 #include <cstdint>
 
 #include "supernodal_symbolic.hpp"
