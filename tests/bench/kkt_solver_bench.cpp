@@ -187,14 +187,6 @@ int main(int argc, char** argv) {
       planner.plan(task);
       momentum::linear_solver::captureKktMatrices(nullptr);
     }
-    if (const char* dbg = std::getenv("KKT_DBG_VAR")) {
-      const int var = std::atoi(dbg);
-      const auto& k = cold.front();
-      for (std::size_t e = 0; e < k.values.size(); ++e) {
-        if (k.irn[e] - 1 == var || k.icn[e] - 1 == var)
-          std::printf("  (%d, %d) = %g\n", k.irn[e] - 1, k.icn[e] - 1, k.values[e]);
-      }
-    }
     for (const auto& [mode, matrices] : {std::pair<const char*, const std::vector<CapturedKkt>&>{"cold", cold},
                                          std::pair<const char*, const std::vector<CapturedKkt>&>{"warm", warm}}) {
       const std::string label = std::string(name) + " " + mode;

@@ -33,6 +33,20 @@ void swapColumns(const int* ipiv, int nc, double* block, int rows, int ld) {
   }
 }
 
+// 1 / det of a 2 × 2 pivot [d e; e c]; 0 for a singular or non-finite one (counted as rank
+// deficiency), which then passes nothing on instead of infinities.
+double inverseDeterminant(double d, double c, double e) {
+  const double det = d * c - e * e;
+  return det != 0.0 && std::isfinite(det) ? 1.0 / det : 0.0;
+}
+
+// (u, v) ← (u, v) [d e; e c]⁻¹, with inv from inverseDeterminant.
+void applyTwoByTwoInverse(double d, double c, double e, double inv, double& u, double& v) {
+  const double u0 = u, v0 = v;
+  u = (c * u0 - e * v0) * inv;
+  v = (d * v0 - e * u0) * inv;
+}
+
 // Bounded Bunch–Kaufman on a 2 × 2 diagonal block [a b; b c] (column-major, leading dimension ld),
 // in dsytrf_rk's convention: a 1 × 1 pivot on a (or on c, rows interchanged) when it is at least α
 // times the coupling, the 2 × 2 block as one pivot otherwise (its off-diagonal in e, zero in the
@@ -217,13 +231,8 @@ FactorResult factorize(const SymbolicView& s, const int* irn, const int* icn, do
         double* y = x + nr;
         const double d = p[k + static_cast<std::ptrdiff_t>(nr) * k];
         const double c = p[k + 1 + static_cast<std::ptrdiff_t>(nr) * (k + 1)];
-        const double det = d * c - e[k] * e[k];
-        const double inv = det != 0.0 && std::isfinite(det) ? 1.0 / det : 0.0;
-        for (int i = 0; i < nb; ++i) {
-          const double u = x[i], v = y[i];
-          x[i] = (c * u - e[k] * v) * inv;
-          y[i] = (d * v - e[k] * u) * inv;
-        }
+        const double inv = inverseDeterminant(d, c, e[k]);
+        for (int i = 0; i < nb; ++i) applyTwoByTwoInverse(d, c, e[k], inv, x[i], y[i]);
         ++k;
       }
     }
@@ -301,11 +310,7 @@ void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, doubl
       } else {
         const double c = p[k + 1 + static_cast<std::ptrdiff_t>(nr) * (k + 1)];
         const double e = offdiag[c0 + k];
-        const double det = d * c - e * e;
-        const double inv = det != 0.0 ? 1.0 / det : 0.0;
-        const double u = ys[k], v = ys[k + 1];
-        ys[k] = (c * u - e * v) * inv;
-        ys[k + 1] = (d * v - e * u) * inv;
+        applyTwoByTwoInverse(d, c, e, inverseDeterminant(d, c, e), ys[k], ys[k + 1]);
         ++k;
       }
     }
