@@ -10,6 +10,7 @@ add_library(momentum_model
   src/algorithms/kinematics.cpp
   src/algorithms/centroidal.cpp
   src/algorithms/dynamics.cpp
+  src/algorithms/weighted_inverse_dynamics.cpp
   src/algorithms/collision.cpp
 )
 target_include_directories(momentum_model PUBLIC include)

@@ -5,6 +5,7 @@
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
+#include "momentum/algorithms/weighted_inverse_dynamics.hpp"
 #include "support/random_state.hpp"
 
 namespace momentum {
@@ -57,13 +58,34 @@ BENCHMARK_F(ModelFixture, Crba)(benchmark::State& st) {
   }
 }
 
-// The analytic derivatives of rnea over q, q̇ and q̈ (the arm torque rows' Jacobian, and per
-// direction of the exact Hessian's sweep).
+// The analytic derivatives of rnea over q, q̇ and q̈ (the arm torque rows' Jacobian, once a knot).
 BENCHMARK_F(ModelFixture, InverseDynamicsDerivatives)(benchmark::State& st) {
   InverseDynamicsDerivatives out(model);
   for (auto _ : st) {
     computeInverseDynamicsDerivatives(model, state_.q, state_.qd, state_.qdd, out);
     benchmark::DoNotOptimize(out.dq.data());
+  }
+}
+
+// The gradient of one weighted sum wᵀ τ (per direction of the exact Hessian's sweep), and its
+// (q̇, q̇) curvature (once a knot).
+BENCHMARK_F(ModelFixture, WeightedInverseDynamicsGradient)(benchmark::State& st) {
+  WeightedInverseDynamics out(model);
+  const VectorX w = VectorX::LinSpaced(model.nq(), -1.0, 1.0);
+  for (auto _ : st) {
+    computeWeightedInverseDynamicsGradient(model, state_.q, state_.qd, state_.qdd, w, out);
+    benchmark::DoNotOptimize(out.dq.data());
+  }
+}
+
+BENCHMARK_F(ModelFixture, WeightedInverseDynamicsVelocityHessian)(benchmark::State& st) {
+  WeightedInverseDynamics out(model);
+  const VectorX w = VectorX::LinSpaced(model.nq(), -1.0, 1.0);
+  computeWeightedInverseDynamicsGradient(model, state_.q, state_.qd, state_.qdd, w, out);
+  MatrixX hessian(model.nq(), model.nq());
+  for (auto _ : st) {
+    computeWeightedInverseDynamicsVelocityHessian(model, out, hessian);
+    benchmark::DoNotOptimize(hessian.data());
   }
 }
 

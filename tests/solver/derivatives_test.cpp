@@ -4,6 +4,7 @@
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
+#include "momentum/algorithms/weighted_inverse_dynamics.hpp"
 #include "support/random_state.hpp"
 
 namespace momentum {
@@ -52,6 +53,36 @@ TEST_F(Derivatives, InverseDynamicsWithRespectToConfigurationVelocityAndAccelera
     ASSERT_LE(test::relativeError(analytic.dq, dq), kTolerance) << "state " << i;
     ASSERT_LE(test::relativeError(analytic.dqd, dqd), kTolerance) << "state " << i;
     ASSERT_LE(test::relativeError(analytic.dqdd, dqdd), kTolerance) << "state " << i;
+  }
+}
+
+// The O(n) gradient of wᵀ τ against the full Jacobians (each checked against finite differences
+// above) contracted with w, and its (q̇, q̇) curvature against central differences of the full
+// model's q̇ Jacobian, contracted: Σ_i w_i ∂²τ_i/∂q̇².
+TEST_F(Derivatives, WeightedInverseDynamicsGradientAndVelocityCurvature) {
+  InverseDynamicsDerivatives full(model);
+  WeightedInverseDynamics weighted(model);
+  MatrixX hessian(model.nq(), model.nq());
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int i = 0; i < kStates; ++i) {
+    const auto s = test::randomState(model, rng);
+    VectorX w(model.nq());
+    for (int c = 0; c < model.nq(); ++c) w[c] = normal(rng);
+    computeInverseDynamicsDerivatives(model, s.q, s.qd, s.qdd, full);
+    computeWeightedInverseDynamicsGradient(model, s.q, s.qd, s.qdd, w, weighted);
+    ASSERT_LE(test::relativeError(weighted.tau, full.tau), 1e-14) << "state " << i;
+    ASSERT_LE(test::relativeError(weighted.dq, VectorX(full.dq.transpose() * w)), 1e-10) << "state " << i;
+    ASSERT_LE(test::relativeError(weighted.dqd, VectorX(full.dqd.transpose() * w)), 1e-10) << "state " << i;
+    ASSERT_LE(test::relativeError(weighted.dqdd, VectorX(full.dqdd.transpose() * w)), 1e-10) << "state " << i;
+
+    computeWeightedInverseDynamicsVelocityHessian(model, weighted, hessian);
+    InverseDynamicsDerivatives other(model);
+    const MatrixX numeric = numericJacobian(s.qd, [&](const VectorX& qd) {
+      computeInverseDynamicsDerivatives(model, s.q, qd, s.qdd, other);
+      return VectorX(other.dqd.transpose() * w);
+    });
+    ASSERT_LE(test::relativeError(hessian, numeric), kTolerance) << "state " << i;
+    ASSERT_LE((hessian - hessian.transpose()).norm(), 1e-12 * hessian.norm()) << "state " << i;
   }
 }
 

@@ -18,10 +18,9 @@ void bodyInertias(const Model& model, Data& data) {
   }
 }
 
-// Rolling ball: kinetic energy ½ (I_b / r_b²) |ṗ|², so its generalized inertia is diagonal on (p_x, p_y).
-double ballSpinInertia(const Model& model) { return model.ball_inertia / (model.ball_radius * model.ball_radius); }
-
 }  // namespace
+
+double ballSpinInertia(const Model& model) { return model.ball_inertia / (model.ball_radius * model.ball_radius); }
 
 void rnea(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
           const Eigen::Ref<const VectorX>& qdd) {

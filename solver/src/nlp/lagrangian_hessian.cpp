@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "momentum/algorithms/weighted_inverse_dynamics.hpp"
 #include "momentum/nlp/cost_terms.hpp"
 
 namespace momentum {
@@ -12,8 +13,12 @@ LagrangianHessian::Workspace::Workspace(const Model& model)
       plus(static_cast<size_t>(3 * model.nq()), 0.0),
       at_x(static_cast<size_t>(3 * model.nq()), 0.0),
       hessian(MatrixX::Zero(3 * model.nq(), model.nq())),
-      torque_multipliers(VectorX::Zero(model.nq())),
-      metric_derivative(MatrixX::Zero(model.nq(), model.nq())) {}
+      dynamics(model),
+      torque_weights(VectorX::Zero(model.nq())),
+      dynamics_plus(static_cast<size_t>(3 * model.nq()), 0.0),
+      dynamics_at_x(static_cast<size_t>(3 * model.nq()), 0.0),
+      dynamics_hessian(MatrixX::Zero(3 * model.nq(), model.nq())),
+      velocity_hessian(MatrixX::Zero(model.nq(), model.nq())) {}
 
 LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& layout, const ConstraintSet& constraints,
                                      KnotEvaluator& eval)
@@ -116,23 +121,51 @@ void LagrangianHessian::blocks(int begin, int end, int thread) {
 }
 
 void LagrangianHessian::kinematicGradient(int k, const KnotKinematics& kk, Workspace& work, double* grad) const {
-  // ∇ over (q, q̇, q̈) of the kinematic constraint rows' λᵀ g and of σ · the kinematic cost terms.
+  // ∇ over (q, q̇, q̈) of the kinematic constraint rows' λᵀ g and of σ · the kinematic cost terms;
+  // the rows through the inverse dynamics are dynamicsGradient's.
   std::fill(grad, grad + 3 * layout_.nq(), 0.0);
   for (const auto& term : constraints_.terms()) {
-    if (term->kinematic()) term->addKinematicGradient(kk, lambda_ + constraints_.rows().row(term->block(), k), grad);
+    if (term->kinematic() && !term->throughInverseDynamics()) {
+      term->addKinematicGradient(kk, lambda_ + constraints_.rows().row(term->block(), k), grad);
+    }
   }
   cost_->addKinematicGradient(x_, kk, k, sigma_, costData(work), grad);
+}
+
+void LagrangianHessian::dynamicsGradient(int k, const Eigen::Ref<const VectorX>& q, Workspace& work,
+                                         double* grad) const {
+  // ∇ over (q, q̇, q̈) of λᵀ g of the rows through the inverse dynamics, Σ_c w_c(q) τ_c: the
+  // weighted inverse dynamics' gradient (w held) and the weights' own.
+  const int nq = layout_.nq();
+  work.torque_weights.setZero();
+  for (const auto& term : constraints_.terms()) {
+    if (term->throughInverseDynamics()) {
+      term->addInverseDynamicsWeights(q, lambda_ + constraints_.rows().row(term->block(), k),
+                                      work.torque_weights.data());
+    }
+  }
+  const Eigen::Map<const VectorX> qd(x_ + layout_.qd(k), nq), qdd(x_ + layout_.qdd(k), nq);
+  computeWeightedInverseDynamicsGradient(model_, q, qd, qdd, work.torque_weights, work.dynamics);
+  Eigen::Map<VectorX>(grad, nq) = work.dynamics.dq;
+  Eigen::Map<VectorX>(grad + nq, nq) = work.dynamics.dqd;
+  Eigen::Map<VectorX>(grad + 2 * nq, nq) = work.dynamics.dqdd;
+  for (const auto& term : constraints_.terms()) {
+    if (term->throughInverseDynamics()) {
+      term->addInverseDynamicsWeightGradient(q, work.dynamics.tau, lambda_ + constraints_.rows().row(term->block(), k),
+                                             grad);
+    }
+  }
 }
 
 void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* block) const {
   // Forward differences along each q_j of the analytic gradient, from the knot's kinematics at x
   // (already evaluated): half the kinematics evaluations of central differences, the same
   // iteration counts on the paper's experiments. The gradient is linear in q̇ except through the
-  // momentum rate and the inverse dynamics, so one sweep over q gives the q-q, q̇-q and q̈-q blocks;
-  // the q̇-q̇ block follows from the q̈-q block B: with B_ij = λᵀ ∂A_i/∂q_j, λᵀ Ȧ q̇ = q̇ᵀ B q̇ and
-  // λᵀ A q̈ has q̈-q block B; for τ, whose q̇ part is q̇ᵀ Γ q̇ with Christoffel symbols
-  // Γ_ijk = ½ (∂_k M_ij + ∂_j M_ik − ∂_i M_jk), it is B + Bᵀ − Σ_i λ_i ∂_i M, and ∂_i M comes with
-  // the same sweep (the inverse dynamics' q̈ derivative is M).
+  // momentum rate and the inverse dynamics, so one sweep over q gives the q-q, q̇-q and q̈-q blocks.
+  // The kinematic rows' q̇-q̇ block follows from their q̈-q block B: with B_ij = λᵀ ∂A_i/∂q_j,
+  // λᵀ Ȧ q̇ = q̇ᵀ B q̇ and λᵀ A q̈ has q̈-q block B. The inverse dynamics' comes analytically
+  // (computeWeightedInverseDynamicsVelocityHessian): its weights may turn with q, which that rule
+  // would take for curvature in q̇.
   const int nq = layout_.nq();
   constexpr double kStep = 1e-7;  // about √ε for joint angles of order one
   const Eigen::Map<const VectorX> qd(x_ + layout_.qd(k), nq);
@@ -143,14 +176,8 @@ void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* bloc
   const KnotKinematics& at_x = eval_.knot(k);
   kinematicGradient(k, at_x, work, work.at_x.data());
   if (dynamics) {
-    work.torque_multipliers.setZero();
-    for (const auto& term : constraints_.terms()) {
-      if (term->throughInverseDynamics()) {
-        term->addInverseDynamicsMultipliers(at_x, lambda_ + constraints_.rows().row(term->block(), k),
-                                            work.torque_multipliers.data());
-      }
-    }
-    work.metric_derivative.setZero();
+    dynamicsGradient(k, work.q, work, work.dynamics_at_x.data());
+    computeWeightedInverseDynamicsVelocityHessian(model_, work.dynamics, work.velocity_hessian);
   }
   const int rows = rate ? 3 * nq : 2 * nq;
   for (int j = 0; j < nq; ++j) {
@@ -161,28 +188,31 @@ void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* bloc
     } else {
       evaluateKnotKinematics(model_, work.q, qd, work.kinematics);
     }
-    if (dynamics) {
-      computeInverseDynamicsDerivatives(model_, work.q, qd, qdd, work.kinematics.inverse_dynamics);
-      work.metric_derivative +=
-          (work.torque_multipliers[j] / kStep) * (work.kinematics.inverse_dynamics.dqdd - at_x.inverse_dynamics.dqdd);
-    }
     kinematicGradient(k, work.kinematics, work, work.plus.data());
+    if (dynamics) dynamicsGradient(k, work.q, work, work.dynamics_plus.data());
     work.q[j] = q0;
     for (int i = 0; i < rows; ++i) {
-      work.hessian(i, j) = (work.plus[static_cast<size_t>(i)] - work.at_x[static_cast<size_t>(i)]) / kStep;
+      const auto iu = static_cast<size_t>(i);
+      work.hessian(i, j) = (work.plus[iu] - work.at_x[iu]) / kStep;
+      if (dynamics) work.dynamics_hessian(i, j) = (work.dynamics_plus[iu] - work.dynamics_at_x[iu]) / kStep;
     }
   }
+  if (!dynamics) work.dynamics_hessian.setZero();
+  const MatrixX& kin = work.hessian;
+  const MatrixX& dyn = work.dynamics_hessian;
   const int q = layout_.q(0), qdot = layout_.qd(0), qddot = layout_.qdd(0);
   for (int i = 0; i < nq; ++i) {
-    for (int j = 0; j <= i; ++j) block[slot(q + i, q + j)] += 0.5 * (work.hessian(i, j) + work.hessian(j, i));
-    for (int j = 0; j < nq; ++j) block[slot(qdot + i, q + j)] += work.hessian(nq + i, j);
+    for (int j = 0; j <= i; ++j) {
+      block[slot(q + i, q + j)] += 0.5 * (kin(i, j) + kin(j, i) + dyn(i, j) + dyn(j, i));
+    }
+    for (int j = 0; j < nq; ++j) block[slot(qdot + i, q + j)] += kin(nq + i, j) + dyn(nq + i, j);
   }
   if (!rate) return;
   for (int i = 0; i < nq; ++i) {
-    for (int j = 0; j < nq; ++j) block[slot(qddot + i, q + j)] += work.hessian(2 * nq + i, j);
+    for (int j = 0; j < nq; ++j) block[slot(qddot + i, q + j)] += kin(2 * nq + i, j) + dyn(2 * nq + i, j);
     for (int j = 0; j <= i; ++j) {
-      double v = work.hessian(2 * nq + i, j) + work.hessian(2 * nq + j, i);
-      if (dynamics) v -= 0.5 * (work.metric_derivative(i, j) + work.metric_derivative(j, i));
+      double v = kin(2 * nq + i, j) + kin(2 * nq + j, i);
+      if (dynamics) v += work.velocity_hessian(i, j);
       block[slot(qdot + i, qdot + j)] += v;
     }
   }

@@ -13,6 +13,10 @@ namespace momentum {
 void rnea(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
           const Eigen::Ref<const VectorX>& qdd);
 
+// The rolling ball's spin: kinetic energy ½ (I_b / r_b²) |ṗ|², so its generalized inertia is
+// I_b / r_b² on each of (p_x, p_y), added to M there.
+double ballSpinInertia(const Model& model);
+
 // Joint-space mass matrix (composite rigid body algorithm) into data.mass_matrix.
 void crba(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q);
 

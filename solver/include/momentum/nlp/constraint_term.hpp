@@ -45,14 +45,17 @@ class ConstraintTerm {
   // Rows through ḣ = A(q) q̈ + Ȧ(q, q̇) q̇ (the knot's kinematics then include the momentum rate):
   // quadratic in q̇, with a (q̇, q̇) curvature the Hessian takes from their (q̈, q) block.
   virtual bool throughAcceleration() const { return false; }
-  // Rows through the full model's inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q) (the Hessian's
-  // sweep then computes its derivatives too): quadratic in q̇ with Christoffel symbols of M, so their
-  // (q̇, q̇) curvature is the (q̈, q) block B's B + Bᵀ less Σ_i λ_i ∂M/∂q_i. The term gives the
-  // multipliers per coordinate (λᵀ g as Σ_i w_i τ_i at `kk`), added to per_coordinate[0 .. nq); a
-  // term whose weights w depend on q corrects the (q̇, q̇) block in its own addHessian.
+  // Rows through the full model's inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q): λᵀ g = Σ_c w_c τ_c
+  // with weights w(q, λ). The Hessian's sweep takes their gradient from the weighted inverse
+  // dynamics (weighted_inverse_dynamics.hpp) instead of addKinematicGradient, and their (q̇, q̇)
+  // curvature analytically. The term gives the weights at q, added to per_coordinate[0 .. nq), and
+  // the gradient of the weights themselves, Σ_c τ_c ∇w_c over (q, q̇, q̈), added to grad[0 .. 3 nq).
   virtual bool throughInverseDynamics() const { return false; }
-  virtual void addInverseDynamicsMultipliers(const KnotKinematics&, const double* /*lambda*/,
-                                             double* /*per_coordinate*/) const {}
+  virtual void addInverseDynamicsWeights(const Eigen::Ref<const VectorX>& /*q*/, const double* /*lambda*/,
+                                         double* /*per_coordinate*/) const {}
+  virtual void addInverseDynamicsWeightGradient(const Eigen::Ref<const VectorX>& /*q*/,
+                                                const Eigen::Ref<const VectorX>& /*tau*/, const double* /*lambda*/,
+                                                double* /*grad*/) const {}
   // Rows whose curvature the Hessian leaves out (Gauss-Newton on them): inequalities whose
   // multipliers are zero except where a limit is active.
   virtual bool curvatureOmitted() const { return false; }

@@ -9,6 +9,7 @@
 // kinematics at x, and adds the rest analytically; kGaussNewton leaves the kinematic curvature out.
 #include <vector>
 
+#include "momentum/algorithms/weighted_inverse_dynamics.hpp"
 #include "momentum/nlp/constraint_set.hpp"
 #include "momentum/nlp/cost_sum.hpp"
 
@@ -38,14 +39,20 @@ class LagrangianHessian {
     VectorX q;
     std::vector<double> plus, at_x;  // the kinematic gradient over (q, q̇) at q + h e_j and at q
     MatrixX hessian;                 // 3 nq × nq: rows (q, q̇, q̈), columns q
-    VectorX torque_multipliers;      // λ per coordinate of the rows through the inverse dynamics
-    MatrixX metric_derivative;       // Σ_i λ_i ∂M/∂q_i
-    CostSum::Data cost, predictor;   // the two costs' term data
-    int outside = 0;                 // entries refused in this eval_h
+    // The rows through the inverse dynamics: their weights on τ, gradients and differences, and
+    // their (q̇, q̇) curvature.
+    WeightedInverseDynamics dynamics;
+    VectorX torque_weights;
+    std::vector<double> dynamics_plus, dynamics_at_x;
+    MatrixX dynamics_hessian;
+    MatrixX velocity_hessian;
+    CostSum::Data cost, predictor;  // the two costs' term data
+    int outside = 0;                // entries refused in this eval_h
   };
   void add(int i, int j);
   void blocks(int begin, int end, int thread);
   void kinematicGradient(int k, const KnotKinematics& kk, Workspace& work, double* grad) const;
+  void dynamicsGradient(int k, const Eigen::Ref<const VectorX>& q, Workspace& work, double* grad) const;
   void addKinematicHessian(int k, Workspace& work, double* block) const;
   CostSum::Data& costData(Workspace& work) const { return predictor_ ? work.predictor : work.cost; }
 

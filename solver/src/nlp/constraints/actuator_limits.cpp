@@ -1,8 +1,5 @@
 #include "momentum/nlp/constraints/actuator_limits.hpp"
 
-#include <algorithm>
-#include <utility>
-
 #include "momentum/algorithms/dynamics.hpp"
 
 namespace momentum {
@@ -72,32 +69,21 @@ void ActuatorLimitConstraint::addKinematicGradient(const KnotKinematics& kk, con
       grad[2 * nq + j] += w * d.dqdd(row, j);
     }
   });
-  const DriveYawReaction s = driveYawReaction(model_, d.q);
-  grad[kLeanX] -= lambda[kYawInput] * s.x_dlean_x * d.tau[kBallX];
-  grad[kLeanY] -= lambda[kYawInput] * (s.x_dlean_y * d.tau[kBallX] + s.y_dlean_y * d.tau[kBallY]);
+  addInverseDynamicsWeightGradient(d.q, d.tau, lambda, grad);
 }
 
-void ActuatorLimitConstraint::addInverseDynamicsMultipliers(const KnotKinematics& kk, const double* lambda,
-                                                            double* per_coordinate) const {
-  forEachWeight(kk.inverse_dynamics.q, lambda, [&](int row, double w) { per_coordinate[row] += w; });
+void ActuatorLimitConstraint::addInverseDynamicsWeights(const Eigen::Ref<const VectorX>& q, const double* lambda,
+                                                        double* per_coordinate) const {
+  forEachWeight(q, lambda, [&](int row, double w) { per_coordinate[row] += w; });
 }
 
-void ActuatorLimitConstraint::addHessian(const TermContext& c, int k, const double* lambda, EntrySink add) const {
-  // The Hessian's rule for the (q̇, q̇) block (from the (q̈, q) block, see ConstraintTerm) takes the
-  // weights on τ as constant; the yaw row's weights on the ball rows turn with the lean, which adds
-  // E_ij = Σ_c ∂_j w_c M_ci to its (q̈, q) block and must not reach (q̇, q̇): subtract E + Eᵀ there.
-  const InverseDynamicsDerivatives& d = c.eval.knot(k).inverse_dynamics;
-  const DriveYawReaction s = driveYawReaction(model_, d.q);
-  const double l = lambda[kYawInput];
-  const int qd = c.layout.qd(k);
-  for (int i = 0; i < model_.nq(); ++i) {
-    const double e_x = -l * s.x_dlean_x * d.dqdd(kBallX, i);
-    const double e_y = -l * (s.x_dlean_y * d.dqdd(kBallX, i) + s.y_dlean_y * d.dqdd(kBallY, i));
-    for (const auto& [j, e] : {std::pair{kLeanX, e_x}, std::pair{kLeanY, e_y}}) {
-      add(qd + std::max(i, j), qd + std::min(i, j), -e);
-      if (i == j) add(qd + i, qd + i, -e);
-    }
-  }
+void ActuatorLimitConstraint::addInverseDynamicsWeightGradient(const Eigen::Ref<const VectorX>& q,
+                                                               const Eigen::Ref<const VectorX>& tau,
+                                                               const double* lambda, double* grad) const {
+  // The yaw row's weights on the ball rows turn with the lean.
+  const DriveYawReaction s = driveYawReaction(model_, q);
+  grad[kLeanX] -= lambda[kYawInput] * s.x_dlean_x * tau[kBallX];
+  grad[kLeanY] -= lambda[kYawInput] * (s.x_dlean_y * tau[kBallX] + s.y_dlean_y * tau[kBallY]);
 }
 
 }  // namespace momentum

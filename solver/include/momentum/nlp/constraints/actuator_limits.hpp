@@ -22,9 +22,10 @@ class ActuatorLimitConstraint final : public ConstraintTerm {
   bool throughAcceleration() const override { return true; }
   bool throughInverseDynamics() const override { return true; }
   void addKinematicGradient(const KnotKinematics& kk, const double* lambda, double* grad) const override;
-  void addInverseDynamicsMultipliers(const KnotKinematics& kk, const double* lambda,
-                                     double* per_coordinate) const override;
-  void addHessian(const TermContext& c, int k, const double* lambda, EntrySink add) const override;
+  void addInverseDynamicsWeights(const Eigen::Ref<const VectorX>& q, const double* lambda,
+                                 double* per_coordinate) const override;
+  void addInverseDynamicsWeightGradient(const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& tau,
+                                        const double* lambda, double* grad) const override;
 
  private:
   // λᵀ u as weights on τ's coordinates, add(coordinate, weight): each input its own coordinate,
