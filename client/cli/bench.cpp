@@ -62,11 +62,12 @@ void sweep(const Model& model, int runs, int threads) {
 struct Sample {
   // rest: Ipopt's own time, per solve (the median of the differences; a difference of the medians
   // of three runs came out negative).
-  std::vector<double> wall, eval, linear, rest, iterations;
+  std::vector<double> wall, eval, hessian, linear, rest, iterations;
   void add(const plan::Plan& p) {
     const auto& s = p.statistics();
     wall.push_back(s.wall_time() * 1e3);
     eval.push_back(s.function_evaluation_time() * 1e3);
+    hessian.push_back(s.hessian_evaluation_time() * 1e3);
     linear.push_back(s.linear_solver_time() * 1e3);
     rest.push_back((s.wall_time() - s.function_evaluation_time() - s.linear_solver_time()) * 1e3);
     iterations.push_back(s.iterations());
@@ -94,8 +95,9 @@ int bench(const BenchOptions& o) {
     sweep(model, runs, threads);
     return 0;
   }
-  // eval: our callbacks; kkt: Ipopt's KKT solves (the linear solver); ipopt: the rest of Ipopt.
-  std::cout << "experiment      mode   solver      median_ms  iterations  eval_ms  kkt_ms  ipopt_ms  (" << runs
+  // eval: our callbacks, hess of them the Lagrangian Hessian; kkt: Ipopt's KKT solves (the linear
+  // solver); ipopt: the rest of Ipopt.
+  std::cout << "experiment      mode   solver      median_ms  iterations  eval_ms  hess_ms  kkt_ms  ipopt_ms  (" << runs
             << " runs, medians)\n";
   const std::vector<std::string> solvers =
       o.linear_solver == "both" ? std::vector<std::string>{"supernodal", "mumps"} : std::vector{o.linear_solver};
@@ -129,7 +131,8 @@ int bench(const BenchOptions& o) {
         const double wall = median(s->wall), ev = median(s->eval), kkt = median(s->linear);
         std::cout << std::left << std::setw(16) << name << std::setw(7) << label << std::setw(11) << solvers[k]
                   << std::right << std::setw(10) << wall << std::setw(12) << median(s->iterations) << std::setw(9) << ev
-                  << std::setw(8) << kkt << std::setw(10) << median(s->rest) << "\n";
+                  << std::setw(9) << median(s->hessian) << std::setw(8) << kkt << std::setw(10) << median(s->rest)
+                  << "\n";
       }
     }
   }

@@ -181,6 +181,7 @@ wire::PlanResult_ toWire(const plan::Plan& p) {
   ws.queue_time(s.queue_time());
   ws.linear_solver_time(s.linear_solver_time());
   ws.reference_dynamic_consistency(s.reference_dynamic_consistency());
+  ws.hessian_evaluation_time(s.hessian_evaluation_time());
   const auto& g = p.goal_errors();
   auto& wg = r.goal_errors();
   for (const auto& e : g.end_effectors()) {
@@ -251,6 +252,7 @@ plan::Plan fromWire(const wire::PlanResult_& r) {
   s->set_queue_time(ws.queue_time());
   s->set_linear_solver_time(ws.linear_solver_time());
   s->set_reference_dynamic_consistency(ws.reference_dynamic_consistency());
+  s->set_hessian_evaluation_time(ws.hessian_evaluation_time());
   const auto& wg = r.goal_errors();
   auto* g = p.mutable_goal_errors();
   for (size_t e = 0; e < wg.end_effector_names().size(); ++e) {

@@ -11,3 +11,4 @@ float64 dynamic_consistency
 float64 queue_time
 float64 linear_solver_time               # s of solver_time in Ipopt's KKT solves (MUMPS)
 float64 reference_dynamic_consistency    # N m, on the cubic Hermite the controller tracks
+float64 hessian_evaluation_time          # s of function_evaluation_time in the Lagrangian Hessian

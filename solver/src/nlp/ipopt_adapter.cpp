@@ -136,6 +136,7 @@ bool IpoptAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipop
                           const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
                           Ipopt::Number* values) {
   Stopwatch watch(evaluation_seconds_);
+  Stopwatch hessian_watch(hessian_seconds_);
   if (values == nullptr) {
     problem_.hessianStructure(iRow, jCol);
     return true;

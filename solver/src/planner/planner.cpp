@@ -302,6 +302,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   stats->set_objective(solution.objective);
   stats->set_constraint_violation(nlp_->constraintViolation());
   stats->set_function_evaluation_time(nlp_->evaluationSeconds());
+  stats->set_hessian_evaluation_time(nlp_->hessianSeconds());
   stats->set_solver_time(std::max(0.0, stats->wall_time() - nlp_->evaluationSeconds()));
   if (solver->solved_nlp && Ipopt::IsValid(solver->app->IpoptDataObject())) {
     stats->set_linear_solver_time(

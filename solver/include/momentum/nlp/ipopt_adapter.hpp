@@ -55,6 +55,7 @@ class IpoptAdapter : public Ipopt::TNLP {
 
   const NlpSolution& solution() const { return solution_; }
   double evaluationSeconds() const { return evaluation_seconds_; }
+  double hessianSeconds() const { return hessian_seconds_; }  // of evaluationSeconds, in eval_h
   int iterations() const { return iterations_; }
   // CPU seconds this NLP's solves have used: the calling thread's and the knot evaluator worker's,
   // not the process's (a daemon's workers solve at once).
@@ -64,6 +65,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   double constraintViolation() const { return violation_; }
   void resetCounters() {
     evaluation_seconds_ = 0.0;
+    hessian_seconds_ = 0.0;
     iterations_ = 0;
   }
 
@@ -108,6 +110,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   double cpu_budget_ = 0.0;
   bool out_of_time_ = false;
   double evaluation_seconds_ = 0.0;
+  double hessian_seconds_ = 0.0;
   int iterations_ = 0;
   double violation_ = 0.0;
 };
