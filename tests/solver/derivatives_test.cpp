@@ -135,6 +135,33 @@ TEST_F(Derivatives, CentroidalBiasIsTheMomentumRateAtZeroAcceleration) {
   }
 }
 
+// ḣ = A q̈ + Ȧ q̇ against the time derivative of the momentum along q(t) = q + t q̇ + ½ t² q̈, and
+// its Jacobians against central differences of it.
+TEST_F(Derivatives, MomentumRateAndItsJacobians) {
+  MomentumRate rate(model), other(model);
+  Data d(model);
+  const auto rate_at = [&](const VectorX& q, const VectorX& qd, const VectorX& qdd) {
+    computeCentroidalDerivatives(model, d, q, qd);
+    computeMomentumRate(model, d, q, qd, qdd, other);
+    return Vector6(other.value);
+  };
+  for (int i = 0; i < kStates; ++i) {
+    const auto s = test::randomState(model, rng);
+    computeCentroidalDerivatives(model, data, s.q, s.qd);
+    computeMomentumRate(model, data, s.q, s.qd, s.qdd, rate);
+    const auto momentum_at = [&](double t) {
+      computeCentroidal(model, d, s.q + t * s.qd + 0.5 * t * t * s.qdd, s.qd + t * s.qdd);
+      return Vector6(d.momentum);
+    };
+    const Vector6 numeric = (momentum_at(kStep) - momentum_at(-kStep)) / (2.0 * kStep);
+    ASSERT_LE(test::relativeError(rate.value, numeric), kTolerance) << "state " << i;
+    const MatrixX dq = numericJacobian(s.q, [&](const VectorX& q) { return rate_at(q, s.qd, s.qdd); });
+    const MatrixX dqd = numericJacobian(s.qd, [&](const VectorX& qd) { return rate_at(s.q, qd, s.qdd); });
+    ASSERT_LE(test::relativeError(rate.dq, dq), kTolerance) << "state " << i;
+    ASSERT_LE(test::relativeError(rate.dqd, dqd), kTolerance) << "state " << i;
+  }
+}
+
 TEST_F(Derivatives, FrameJacobians) {
   for (int i = 0; i < kStates; ++i) {
     const auto s = test::randomState(model, rng);

@@ -1,6 +1,7 @@
 #include "momentum/algorithms/centroidal.hpp"
 
 #include "momentum/algorithms/kinematics.hpp"
+#include "momentum/common/check_argument.hpp"
 
 namespace momentum {
 namespace {
@@ -77,30 +78,59 @@ void computeCentroidalDerivatives(const Model& model, Data& data, const Eigen::R
 }
 
 MomentumRate::MomentumRate(const Model& model)
-    : dq(Matrix6X::Zero(6, model.nq())), dqd(Matrix6X::Zero(6, model.nq())), scratch(model), q_shifted(model.nq()) {}
+    : dq(Matrix6X::Zero(6, model.nq())),
+      dqd(Matrix6X::Zero(6, model.nq())),
+      acceleration(static_cast<size_t>(model.nq()), Vector6::Zero()),
+      force(static_cast<size_t>(model.nq()), Vector6::Zero()),
+      coupling(static_cast<size_t>(model.nq()), Matrix6::Zero()) {}
 
 void computeMomentumRate(const Model& model, const Data& at, const Eigen::Ref<const VectorX>& q,
                          const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd, MomentumRate& out) {
-  out.value.noalias() = at.centroidal_matrix * qdd;
-  out.value += at.centroidal_bias;
-  // A(q) q̈ is A(q) v at v = q̈: its q-Jacobian is d(A v)/dq there.
-  computeCentroidalDerivatives(model, out.scratch, q, qdd);
-  out.dq = out.scratch.momentum_dq;
-  // Ȧ q̇ = Σ_j ∂(A q̇)/∂q_j q̇_j = d/dε [A(q + ε q̇) q̇] is quadratic in q̇: its q̇-Jacobian is
-  // d(A q̇)/dq + Ȧ, and its q-Jacobian the derivative of d(A q̇)/dq along q̇. Both derivatives along
-  // q̇ are central differences over one direction (two evaluations, not 2 nq): a step of 1e-4 rad
-  // along it keeps truncation near 1e-9 and rounding near 1e-12, relative.
-  out.dqd = at.momentum_dq;
-  const double speed = qd.norm();
-  if (speed == 0.0) return;  // Ȧ q̇ and both of its Jacobians vanish at rest
-  constexpr double kStep = 1e-4;
-  const double eps = kStep / speed;
-  for (const double sign : {1.0, -1.0}) {
-    out.q_shifted = q + (sign * eps) * qd;
-    computeCentroidalDerivatives(model, out.scratch, out.q_shifted, qd);
-    out.dq += (sign / (2.0 * eps)) * out.scratch.momentum_dq;
-    out.dqd += (sign / (2.0 * eps)) * out.scratch.centroidal_matrix;
+  MOMENTUM_CHECK_ARGUMENT_SIZE(q.size(), model.nq(), "q");
+  MOMENTUM_CHECK_ARGUMENT_SIZE(qd.size(), model.nq(), "qd");
+  MOMENTUM_CHECK_ARGUMENT_SIZE(qdd.size(), model.nq(), "qdd");
+  const int n = model.nq();
+  for (int b = 0; b < n; ++b) {
+    const auto bu = static_cast<size_t>(b);
+    const int parent = model.joints[bu].parent;
+    const Vector6& s = at.joint_motion[bu];
+    const Vector6& v = at.body_velocity[bu];
+    const Vector6 a_parent = parent < 0 ? Vector6::Zero() : out.acceleration[static_cast<size_t>(parent)];
+    out.acceleration[bu] = a_parent + s * qdd[b] + crossMotion(v, s) * qd[b];
+    const Matrix6& inertia = at.body_inertia[bu];
+    out.force[bu] = inertia * out.acceleration[bu] + crossForce(v, inertia * v);
+    out.coupling[bu].noalias() = inertia * crossMotionMatrix(v);
   }
+  for (int b = n - 1; b > 0; --b) {
+    const int parent = model.joints[static_cast<size_t>(b)].parent;
+    if (parent < 0) continue;
+    out.force[static_cast<size_t>(parent)] += out.force[static_cast<size_t>(b)];
+    out.coupling[static_cast<size_t>(parent)] += out.coupling[static_cast<size_t>(b)];
+  }
+  for (int j = 0; j < n; ++j) {
+    const auto ju = static_cast<size_t>(j);
+    const int parent = model.joints[ju].parent;
+    const Vector6 v_parent = parent < 0 ? Vector6::Zero() : at.body_velocity[static_cast<size_t>(parent)];
+    const Vector6 a_parent = parent < 0 ? Vector6::Zero() : out.acceleration[static_cast<size_t>(parent)];
+    const Vector6& s = at.joint_motion[ju];
+    const Matrix6& composite = at.subtree_inertia[ju];
+    const Vector6& h = at.subtree_momentum[ju];
+    const Matrix6 y = out.coupling[ju] + out.coupling[ju].transpose();
+    const Vector6 u = crossMotion(s, v_parent);
+    out.dq.col(j) = crossForce(s, out.force[ju]) - composite * crossMotion(s, a_parent) +
+                    composite * crossMotion(u, v_parent) + y * u - crossForce(u, h);
+    out.dqd.col(j) = -(y * s) - 2.0 * (composite * u) + crossForce(s, h);
+  }
+  // From the origin to the COM, and the ball's spin (its inertia times ω_ball(q̈)).
+  const Vector6& rate = out.force[0];  // every body hangs below joint 0
+  const Vector3 l_rate = rate.head<3>();
+  out.value.head<3>() = l_rate;
+  out.value.tail<3>() =
+      rate.tail<3>() - at.com.cross(l_rate) + model.ball_inertia * ballAngularVelocity(model, qdd[kBallX], qdd[kBallY]);
+  const Matrix3 cx = skew(at.com);
+  out.dq.bottomRows<3>().noalias() -= cx * out.dq.topRows<3>();
+  out.dq.bottomRows<3>().noalias() += skew(l_rate) * at.com_jacobian;
+  out.dqd.bottomRows<3>().noalias() -= cx * out.dqd.topRows<3>();
 }
 
 }  // namespace momentum

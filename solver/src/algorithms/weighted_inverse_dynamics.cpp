@@ -4,19 +4,6 @@
 #include "momentum/common/check_argument.hpp"
 
 namespace momentum {
-namespace {
-
-// [m ×] for a motion vector m: (m ×) x = crossMotion(m, x).
-Matrix6 crossMotionMatrix(const Vector6& m) {
-  Matrix6 out = Matrix6::Zero();
-  const Matrix3 angular = skew(m.tail<3>());
-  out.topLeftCorner<3, 3>() = angular;
-  out.topRightCorner<3, 3>() = skew(m.head<3>());
-  out.bottomRightCorner<3, 3>() = angular;
-  return out;
-}
-
-}  // namespace
 
 WeightedInverseDynamics::WeightedInverseDynamics(const Model& model)
     : q(VectorX::Zero(model.nq())),

@@ -31,6 +31,16 @@ inline Vector6 crossMotion(const Vector6& a, const Vector6& b) {
   return out;
 }
 
+// [a ×] for a motion vector a: crossMotionMatrix(a) b = crossMotion(a, b).
+inline Matrix6 crossMotionMatrix(const Vector6& a) {
+  Matrix6 out = Matrix6::Zero();
+  const Matrix3 angular = skew(a.tail<3>());
+  out.topLeftCorner<3, 3>() = angular;
+  out.topRightCorner<3, 3>() = skew(a.head<3>());
+  out.bottomRightCorner<3, 3>() = angular;
+  return out;
+}
+
 // a x* f for a motion vector a and a force vector f.
 inline Vector6 crossForce(const Vector6& a, const Vector6& f) {
   Vector6 out;
