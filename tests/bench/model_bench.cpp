@@ -84,7 +84,7 @@ BENCHMARK_F(ModelFixture, WeightedInverseDynamicsVelocityHessian)(benchmark::Sta
   computeWeightedInverseDynamicsGradient(model, state_.q, state_.qd, state_.qdd, w, out);
   MatrixX hessian(model.nq(), model.nq());
   for (auto _ : st) {
-    computeWeightedInverseDynamicsVelocityHessian(model, out, hessian);
+    computeWeightedInverseDynamicsVelocityHessian(model, out.scratch, out, hessian);
     benchmark::DoNotOptimize(hessian.data());
   }
 }

@@ -75,7 +75,7 @@ TEST_F(Derivatives, WeightedInverseDynamicsGradientAndVelocityCurvature) {
     ASSERT_LE(test::relativeError(weighted.dqd, VectorX(full.dqd.transpose() * w)), 1e-10) << "state " << i;
     ASSERT_LE(test::relativeError(weighted.dqdd, VectorX(full.dqdd.transpose() * w)), 1e-10) << "state " << i;
 
-    computeWeightedInverseDynamicsVelocityHessian(model, weighted, hessian);
+    computeWeightedInverseDynamicsVelocityHessian(model, weighted.scratch, weighted, hessian);
     InverseDynamicsDerivatives other(model);
     const MatrixX numeric = numericJacobian(s.qd, [&](const VectorX& qd) {
       computeInverseDynamicsDerivatives(model, s.q, qd, s.qdd, other);

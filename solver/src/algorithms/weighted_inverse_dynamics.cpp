@@ -1,18 +1,20 @@
 #include "momentum/algorithms/weighted_inverse_dynamics.hpp"
 
+#include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/common/check_argument.hpp"
 
 namespace momentum {
 
 WeightedInverseDynamics::WeightedInverseDynamics(const Model& model)
-    : q(VectorX::Zero(model.nq())),
-      w(VectorX::Zero(model.nq())),
+    : w(VectorX::Zero(model.nq())),
       tau(VectorX::Zero(model.nq())),
       dq(VectorX::Zero(model.nq())),
       dqd(VectorX::Zero(model.nq())),
       dqdd(VectorX::Zero(model.nq())),
       scratch(model),
+      acceleration(static_cast<size_t>(model.nq()), Vector6::Zero()),
+      force(static_cast<size_t>(model.nq()), Vector6::Zero()),
       weight_motion(static_cast<size_t>(model.nq()), Vector6::Zero()),
       weighted_inertia(static_cast<size_t>(model.nq()), Vector6::Zero()),
       velocity_product(static_cast<size_t>(model.nq()), Vector6::Zero()),
@@ -21,13 +23,40 @@ WeightedInverseDynamics::WeightedInverseDynamics(const Model& model)
 void computeWeightedInverseDynamicsGradient(const Model& model, const Eigen::Ref<const VectorX>& q,
                                             const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd,
                                             const Eigen::Ref<const VectorX>& w, WeightedInverseDynamics& out) {
+  computeCentroidal(model, out.scratch, q, qd);
+  computeWeightedInverseDynamicsGradient(model, out.scratch, qd, qdd, w, out);
+}
+
+void computeWeightedInverseDynamicsGradient(const Model& model, const Data& d, const Eigen::Ref<const VectorX>& qd,
+                                            const Eigen::Ref<const VectorX>& qdd, const Eigen::Ref<const VectorX>& w,
+                                            WeightedInverseDynamics& out) {
+  MOMENTUM_CHECK_ARGUMENT_SIZE(qd.size(), model.nq(), "qd");
+  MOMENTUM_CHECK_ARGUMENT_SIZE(qdd.size(), model.nq(), "qdd");
   MOMENTUM_CHECK_ARGUMENT_SIZE(w.size(), model.nq(), "w");
-  Data& d = out.scratch;
   const int n = model.nq();
-  rnea(model, d, q, qd, qdd);  // each body's v, a, I, and the subtree forces F
-  out.q = q;
+  Vector6 gravity = Vector6::Zero();
+  gravity[2] = model.gravity;
   out.w = w;
-  out.tau = d.tau;
+  // rnea's passes over the given kinematics: τ_j = S_j · F_j.
+  for (int b = 0; b < n; ++b) {
+    const auto bu = static_cast<size_t>(b);
+    const int parent = model.joints[bu].parent;
+    const Vector6& s = d.joint_motion[bu];
+    const Vector6& v = d.body_velocity[bu];
+    out.acceleration[bu] =
+        (parent < 0 ? gravity : out.acceleration[static_cast<size_t>(parent)]) + s * qdd[b] + crossMotion(v, s) * qd[b];
+    const Matrix6& inertia = d.body_inertia[bu];
+    out.force[bu] = inertia * out.acceleration[bu] + crossForce(v, inertia * v);
+  }
+  for (int b = n - 1; b >= 0; --b) {
+    const auto bu = static_cast<size_t>(b);
+    out.tau[b] = d.joint_motion[bu].dot(out.force[bu]);
+    const int parent = model.joints[bu].parent;
+    if (parent >= 0) out.force[static_cast<size_t>(parent)] += out.force[bu];
+  }
+  const double spin = ballSpinInertia(model);
+  out.tau[kBallX] += spin * qdd[kBallX];
+  out.tau[kBallY] += spin * qdd[kBallY];
   for (int b = 0; b < n; ++b) {
     const auto bu = static_cast<size_t>(b);
     const int parent = model.joints[bu].parent;
@@ -46,34 +75,30 @@ void computeWeightedInverseDynamicsGradient(const Model& model, const Eigen::Ref
     out.weighted_inertia[static_cast<size_t>(parent)] += out.weighted_inertia[static_cast<size_t>(b)];
     out.velocity_product[static_cast<size_t>(parent)] += out.velocity_product[static_cast<size_t>(b)];
   }
-  Vector6 gravity = Vector6::Zero();
-  gravity[2] = model.gravity;
   for (int j = 0; j < n; ++j) {
     const auto ju = static_cast<size_t>(j);
     const int parent = model.joints[ju].parent;
     const auto pu = static_cast<size_t>(parent);
     const Vector6 v_parent = parent < 0 ? Vector6::Zero() : d.body_velocity[pu];
-    const Vector6 a_parent = parent < 0 ? gravity : d.body_acceleration[pu];
+    const Vector6 a_parent = parent < 0 ? gravity : out.acceleration[pu];
     const Vector6 w_parent = parent < 0 ? Vector6::Zero() : out.weight_motion[pu];
     const Vector6& s = d.joint_motion[ju];
     const Vector6& p = out.weighted_inertia[ju];
     const Vector6& x = out.velocity_product[ju];
     const Vector6 s_x_vp = crossMotion(s, v_parent);
-    out.dq[j] = -crossMotion(s, w_parent).dot(d.body_force[ju]) - crossMotion(s, a_parent).dot(p) +
+    out.dq[j] = -crossMotion(s, w_parent).dot(out.force[ju]) - crossMotion(s, a_parent).dot(p) +
                 crossMotion(s_x_vp, v_parent).dot(p) - s_x_vp.dot(x);
     out.dqd[j] = s.dot(x) - 2.0 * s_x_vp.dot(p);
     out.dqdd[j] = s.dot(p);
   }
-  const double spin = ballSpinInertia(model);
   out.dqdd[kBallX] += spin * w[kBallX];
   out.dqdd[kBallY] += spin * w[kBallY];
 }
 
-void computeWeightedInverseDynamicsVelocityHessian(const Model& model, WeightedInverseDynamics& at,
+void computeWeightedInverseDynamicsVelocityHessian(const Model& model, const Data& d, WeightedInverseDynamics& at,
                                                    Eigen::Ref<MatrixX> hessian) {
   MOMENTUM_CHECK_ARGUMENT_SIZE(hessian.rows(), model.nq(), "hessian's rows");
   MOMENTUM_CHECK_ARGUMENT_SIZE(hessian.cols(), model.nq(), "hessian's columns");
-  const Data& d = at.scratch;
   const int n = model.nq();
   for (int b = 0; b < n; ++b) {
     const auto bu = static_cast<size_t>(b);

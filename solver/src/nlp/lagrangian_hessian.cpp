@@ -132,8 +132,8 @@ void LagrangianHessian::kinematicGradient(int k, const KnotKinematics& kk, Works
   cost_->addKinematicGradient(x_, kk, k, sigma_, costData(work), grad);
 }
 
-void LagrangianHessian::dynamicsGradient(int k, const Eigen::Ref<const VectorX>& q, Workspace& work,
-                                         double* grad) const {
+void LagrangianHessian::dynamicsGradient(int k, const Eigen::Ref<const VectorX>& q, const Data& kinematics,
+                                         Workspace& work, double* grad) const {
   // ∇ over (q, q̇, q̈) of λᵀ g of the rows through the inverse dynamics, Σ_c w_c(q) τ_c: the
   // weighted inverse dynamics' gradient (w held) and the weights' own.
   const int nq = layout_.nq();
@@ -145,7 +145,7 @@ void LagrangianHessian::dynamicsGradient(int k, const Eigen::Ref<const VectorX>&
     }
   }
   const Eigen::Map<const VectorX> qd(x_ + layout_.qd(k), nq), qdd(x_ + layout_.qdd(k), nq);
-  computeWeightedInverseDynamicsGradient(model_, q, qd, qdd, work.torque_weights, work.dynamics);
+  computeWeightedInverseDynamicsGradient(model_, kinematics, qd, qdd, work.torque_weights, work.dynamics);
   Eigen::Map<VectorX>(grad, nq) = work.dynamics.dq;
   Eigen::Map<VectorX>(grad + nq, nq) = work.dynamics.dqd;
   Eigen::Map<VectorX>(grad + 2 * nq, nq) = work.dynamics.dqdd;
@@ -176,8 +176,8 @@ void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* bloc
   const KnotKinematics& at_x = eval_.knot(k);
   kinematicGradient(k, at_x, work, work.at_x.data());
   if (dynamics) {
-    dynamicsGradient(k, work.q, work, work.dynamics_at_x.data());
-    computeWeightedInverseDynamicsVelocityHessian(model_, work.dynamics, work.velocity_hessian);
+    dynamicsGradient(k, work.q, at_x.data, work, work.dynamics_at_x.data());
+    computeWeightedInverseDynamicsVelocityHessian(model_, at_x.data, work.dynamics, work.velocity_hessian);
   }
   const int rows = rate ? 3 * nq : 2 * nq;
   for (int j = 0; j < nq; ++j) {
@@ -189,7 +189,7 @@ void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* bloc
       evaluateKnotKinematics(model_, work.q, qd, work.kinematics);
     }
     kinematicGradient(k, work.kinematics, work, work.plus.data());
-    if (dynamics) dynamicsGradient(k, work.q, work, work.dynamics_plus.data());
+    if (dynamics) dynamicsGradient(k, work.q, work.kinematics.data, work, work.dynamics_plus.data());
     work.q[j] = q0;
     for (int i = 0; i < rows; ++i) {
       const auto iu = static_cast<size_t>(i);

@@ -23,24 +23,32 @@ namespace momentum {
 
 struct WeightedInverseDynamics {
   explicit WeightedInverseDynamics(const Model& model);
-  VectorX q, w;           // where, and with which weights, it was evaluated
-  VectorX tau;            // τ(q, q̇, q̈)
-  VectorX dq, dqd, dqdd;  // ∇ of wᵀ τ over q, q̇, q̈
-  Data scratch;
+  VectorX w;                              // the weights it was evaluated with
+  VectorX tau;                            // τ(q, q̇, q̈)
+  VectorX dq, dqd, dqdd;                  // ∇ of wᵀ τ over q, q̇, q̈
+  Data scratch;                           // the kinematics, for the overload that computes them
+  std::vector<Vector6> acceleration;      // a_b, gravity as the base's upward acceleration
+  std::vector<Vector6> force;             // f_b, then per subtree F_j
   std::vector<Vector6> weight_motion;     // w_b
   std::vector<Vector6> weighted_inertia;  // P_j, then per subtree
   std::vector<Vector6> velocity_product;  // X_j, per subtree
   std::vector<Matrix6> weight_coupling;   // N_j, per subtree (the velocity Hessian's)
 };
 
-// τ and the gradient of wᵀ τ at (q, q̇, q̈).
+// τ and the gradient of wᵀ τ at (q, q̇, q̈), from `kinematics`: the body poses, joint motions, body
+// velocities and inertias at (q, q̇), as computeCentroidal leaves them.
+void computeWeightedInverseDynamicsGradient(const Model& model, const Data& kinematics,
+                                            const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd,
+                                            const Eigen::Ref<const VectorX>& w, WeightedInverseDynamics& out);
+// The same, computing the kinematics at q into out.scratch first.
 void computeWeightedInverseDynamicsGradient(const Model& model, const Eigen::Ref<const VectorX>& q,
                                             const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd,
                                             const Eigen::Ref<const VectorX>& w, WeightedInverseDynamics& out);
 
-// ∂²(wᵀ τ)/∂q̇² (symmetric, nq × nq) at the q and w of the last gradient call on `at`, into hessian.
-// It does not depend on q̇ or q̈.
-void computeWeightedInverseDynamicsVelocityHessian(const Model& model, WeightedInverseDynamics& at,
-                                                   Eigen::Ref<MatrixX> hessian);
+// ∂²(wᵀ τ)/∂q̇² (symmetric, nq × nq) at the q and w of the last gradient call on `at`, with the
+// same `kinematics` (out.scratch after the second overload), into hessian. It does not depend on
+// q̇ or q̈.
+void computeWeightedInverseDynamicsVelocityHessian(const Model& model, const Data& kinematics,
+                                                   WeightedInverseDynamics& at, Eigen::Ref<MatrixX> hessian);
 
 }  // namespace momentum

@@ -52,7 +52,9 @@ class LagrangianHessian {
   void add(int i, int j);
   void blocks(int begin, int end, int thread);
   void kinematicGradient(int k, const KnotKinematics& kk, Workspace& work, double* grad) const;
-  void dynamicsGradient(int k, const Eigen::Ref<const VectorX>& q, Workspace& work, double* grad) const;
+  // `kinematics`: the knot's at q (its computeCentroidal state).
+  void dynamicsGradient(int k, const Eigen::Ref<const VectorX>& q, const Data& kinematics, Workspace& work,
+                        double* grad) const;
   void addKinematicHessian(int k, Workspace& work, double* block) const;
   CostSum::Data& costData(Workspace& work) const { return predictor_ ? work.predictor : work.cost; }
 
