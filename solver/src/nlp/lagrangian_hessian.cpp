@@ -22,7 +22,18 @@ LagrangianHessian::Workspace::Workspace(const Model& model)
 
 LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& layout, const ConstraintSet& constraints,
                                      KnotEvaluator& eval)
-    : model_(model), layout_(layout), constraints_(constraints), eval_(eval), work_(2, Workspace(model)) {
+    : model_(model), layout_(layout), constraints_(constraints), eval_(eval) {
+  for (const auto& term : constraints.terms()) {
+    if (term->kinematic() && term->sweptRowByRow()) {
+      row_by_row_rows_ += term->rows();
+      row_by_row_max_ = std::max(row_by_row_max_, term->rows());
+    }
+  }
+  Workspace prototype(model);
+  prototype.row_gradients = MatrixX::Zero(3 * model.nq(), row_by_row_rows_);
+  prototype.row_lambda.assign(static_cast<size_t>(row_by_row_max_), 0.0);
+  prototype.baseline.assign(static_cast<size_t>(3 * model.nq()), 0.0);
+  work_.assign(2, prototype);
   const int n = layout.perKnot();
   slot_.assign(static_cast<size_t>(n * n), -1);
   // The kinematic curvature: (q, q) and (q̇, q), where the kinematic gradients live, and for rows
@@ -125,11 +136,44 @@ void LagrangianHessian::kinematicGradient(int k, const KnotKinematics& kk, Works
   // the rows through the inverse dynamics are dynamicsGradient's.
   std::fill(grad, grad + 3 * layout_.nq(), 0.0);
   for (const auto& term : constraints_.terms()) {
-    if (term->kinematic() && !term->throughInverseDynamics()) {
+    if (term->kinematic() && !term->throughInverseDynamics() && !term->sweptRowByRow()) {
       term->addKinematicGradient(kk, lambda_ + constraints_.rows().row(term->block(), k), grad);
     }
   }
   cost_->addKinematicGradient(x_, kk, k, sigma_, costData(work), grad);
+}
+
+void LagrangianHessian::rowGradientsAtX(int k, const KnotKinematics& kk, Workspace& work) const {
+  work.row_gradients.setZero();
+  int column = 0;
+  for (const auto& term : constraints_.terms()) {
+    if (!term->kinematic() || !term->sweptRowByRow()) continue;
+    const double* lambda = lambda_ + constraints_.rows().row(term->block(), k);
+    for (int r = 0; r < term->rows(); ++r, ++column) {
+      std::fill(work.row_lambda.begin(), work.row_lambda.end(), 0.0);
+      work.row_lambda[static_cast<size_t>(r)] = lambda[r];
+      term->addKinematicGradient(kk, work.row_lambda.data(), work.row_gradients.col(column).data());
+    }
+  }
+}
+
+void LagrangianHessian::addMovingRowGradients(int k, int direction, const KnotKinematics& kk, Workspace& work,
+                                              double* grad) const {
+  int column = 0;
+  for (const auto& term : constraints_.terms()) {
+    if (!term->kinematic() || !term->sweptRowByRow()) continue;
+    const double* lambda = lambda_ + constraints_.rows().row(term->block(), k);
+    bool any = false;
+    for (int r = 0; r < term->rows(); ++r, ++column) {
+      const bool moves = term->rowMovesWith(r, direction);
+      work.row_lambda[static_cast<size_t>(r)] = moves ? lambda[r] : 0.0;
+      if (!moves) continue;
+      any = true;
+      const auto g = work.row_gradients.col(column);
+      for (int i = 0; i < g.size(); ++i) work.baseline[static_cast<size_t>(i)] += g[i];
+    }
+    if (any) term->addKinematicGradient(kk, work.row_lambda.data(), grad);
+  }
 }
 
 void LagrangianHessian::dynamicsGradient(int k, const Eigen::Ref<const VectorX>& q, const Data& kinematics,
@@ -175,6 +219,7 @@ void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* bloc
   work.q = Eigen::Map<const VectorX>(x_ + layout_.q(k), nq);
   const KnotKinematics& at_x = eval_.knot(k);
   kinematicGradient(k, at_x, work, work.at_x.data());
+  if (row_by_row_rows_ > 0) rowGradientsAtX(k, at_x, work);
   if (dynamics) {
     dynamicsGradient(k, work.q, at_x.data, work, work.dynamics_at_x.data());
     computeWeightedInverseDynamicsVelocityHessian(model_, at_x.data, work.dynamics, work.velocity_hessian);
@@ -189,11 +234,13 @@ void LagrangianHessian::addKinematicHessian(int k, Workspace& work, double* bloc
       evaluateKnotKinematics(model_, work.q, qd, work.kinematics);
     }
     kinematicGradient(k, work.kinematics, work, work.plus.data());
+    work.baseline = work.at_x;
+    if (row_by_row_rows_ > 0) addMovingRowGradients(k, j, work.kinematics, work, work.plus.data());
     if (dynamics) dynamicsGradient(k, work.q, work.kinematics.data, work, work.dynamics_plus.data());
     work.q[j] = q0;
     for (int i = 0; i < rows; ++i) {
       const auto iu = static_cast<size_t>(i);
-      work.hessian(i, j) = (work.plus[iu] - work.at_x[iu]) / kStep;
+      work.hessian(i, j) = (work.plus[iu] - work.baseline[iu]) / kStep;
       if (dynamics) work.dynamics_hessian(i, j) = (work.dynamics_plus[iu] - work.dynamics_at_x[iu]) / kStep;
     }
   }

@@ -60,6 +60,12 @@ class ConstraintTerm {
   // multipliers are zero except where a limit is active.
   virtual bool curvatureOmitted() const { return false; }
   virtual void addKinematicGradient(const KnotKinematics&, const double* /*lambda*/, double* /*grad*/) const {}
+  // Whether row `row`'s gradient can change along q_coordinate at all. A term that says so per row
+  // (sweptRowByRow) has only those rows differenced along each q_j by the exact Hessian's sweep:
+  // the others' curvature along q_j is zero, and computing them again would cost as much as the
+  // rest (addKinematicGradient skips rows whose λ is 0).
+  virtual bool sweptRowByRow() const { return false; }
+  virtual bool rowMovesWith(int /*row*/, int /*coordinate*/) const { return true; }
 
   const RowBlock& block() const { return block_; }
   void setBlock(const RowBlock& block) { block_ = block; }

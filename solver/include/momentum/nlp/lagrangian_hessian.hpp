@@ -46,12 +46,22 @@ class LagrangianHessian {
     std::vector<double> dynamics_plus, dynamics_at_x;
     MatrixX dynamics_hessian;
     MatrixX velocity_hessian;
+    // The rows swept one by one (ConstraintTerm::sweptRowByRow): each row's λ-weighted gradient at
+    // x, the λ of the rows that move along the current q_j, and the baseline along it.
+    MatrixX row_gradients;  // 3 nq × such rows
+    std::vector<double> row_lambda;
+    std::vector<double> baseline;
     CostSum::Data cost, predictor;  // the two costs' term data
     int outside = 0;                // entries refused in this eval_h
   };
   void add(int i, int j);
   void blocks(int begin, int end, int thread);
   void kinematicGradient(int k, const KnotKinematics& kk, Workspace& work, double* grad) const;
+  // The rows swept one by one: at x each row's gradient into work.row_gradients; along q_j
+  // (direction >= 0) the gradient at `kk` of the rows that move along it, added to grad, and their
+  // gradients at x added to work.baseline.
+  void rowGradientsAtX(int k, const KnotKinematics& kk, Workspace& work) const;
+  void addMovingRowGradients(int k, int direction, const KnotKinematics& kk, Workspace& work, double* grad) const;
   // `kinematics`: the knot's at q (its computeCentroidal state).
   void dynamicsGradient(int k, const Eigen::Ref<const VectorX>& q, const Data& kinematics, Workspace& work,
                         double* grad) const;
@@ -65,6 +75,8 @@ class LagrangianHessian {
   std::vector<int> slot_;         // local (i, j), i >= j → slot within a knot's block, or −1
   std::vector<int> rows_, cols_;  // local, per slot
   int per_knot_ = 0;
+  int row_by_row_rows_ = 0;      // rows of the terms swept row by row, per knot
+  int row_by_row_max_ = 0;       // the most rows of one such term
   std::vector<Workspace> work_;  // one per thread
 
   // The arguments of the values() call in progress, read by both threads.

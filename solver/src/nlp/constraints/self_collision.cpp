@@ -31,7 +31,14 @@ SelfCollisionConstraint::SelfCollisionConstraint(const Model& model) : model_(mo
     groups_[it->second].pairs.push_back(static_cast<int>(i));
   }
   for (auto& group : groups_) {
+    group.moves_relative.assign(static_cast<size_t>(model.nq()), 0);
     for (int j = 0; j < model.nq(); ++j) {
+      for (int p : group.pairs) {
+        const CollisionPair& pair = model.collision_pairs[static_cast<size_t>(p)];
+        const bool first = model.isAncestorOrSelf(j, model.collision_shapes[static_cast<size_t>(pair.first)].body);
+        const bool second = model.isAncestorOrSelf(j, model.collision_shapes[static_cast<size_t>(pair.second)].body);
+        if (first != second) group.moves_relative[static_cast<size_t>(j)] = 1;
+      }
       if (std::any_of(group.pairs.begin(), group.pairs.end(),
                       [&](int p) { return movesPair(model, model.collision_pairs[static_cast<size_t>(p)], j); })) {
         group.columns.push_back(j);

@@ -24,6 +24,12 @@ class SelfCollisionConstraint final : public ConstraintTerm {
   void calcDiff(const TermContext& c, int k, EntrySink emit) const override;
   bool kinematic() const override { return true; }
   void addKinematicGradient(const KnotKinematics& kk, const double* lambda, double* grad) const override;
+  // A group's distances change only with the coordinates that move one shape of a pair and not
+  // the other: not with the base's, which carry both.
+  bool sweptRowByRow() const override { return true; }
+  bool rowMovesWith(int row, int coordinate) const override {
+    return groups_[static_cast<size_t>(row)].moves_relative[static_cast<size_t>(coordinate)] != 0;
+  }
 
   // 1/m: a pair 1 cm farther than the closest weighs e^-1.5 of it; two pairs equally close hold
   // d_soft 4.6 mm below their distance. base_goal (its left hand held off the body) took 35 / 11 /
@@ -32,8 +38,9 @@ class SelfCollisionConstraint final : public ConstraintTerm {
 
  private:
   struct Group {
-    std::vector<int> pairs;    // into Model::collision_pairs
-    std::vector<int> columns;  // the coordinates that move any of them
+    std::vector<int> pairs;            // into Model::collision_pairs
+    std::vector<int> columns;          // the coordinates that move any of them
+    std::vector<char> moves_relative;  // per coordinate: moves one shape of a pair but not the other
   };
   // The group's smooth minimum; with add, also its gradient: add(coordinate, value) per pair and
   // coordinate (the same coordinate more than once).
