@@ -120,6 +120,10 @@ set_tests_properties(security.dds PROPERTIES TIMEOUT 600 LABELS dds)
 add_test(NAME dds.client_interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/client_interrupt.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 82)
 set_tests_properties(dds.client_interrupt PROPERTIES TIMEOUT 900 LABELS dds)
+# Only the requester cancels its job: a participant cancelling every job on the progress topic.
+add_test(NAME dds.foreign_cancel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/foreign_cancel.sh
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> $<TARGET_FILE:dds_probe> ${MOMENTUM_CONFIG_DIR} 84)
+set_tests_properties(dds.foreign_cancel PROPERTIES TIMEOUT 900 LABELS dds)
 add_test(NAME dds.load_small COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/load_small.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 76)
 set_tests_properties(dds.load_small PROPERTIES TIMEOUT 900 LABELS dds)

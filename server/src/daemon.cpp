@@ -234,6 +234,7 @@ void Daemon::onRequests(DataReader* reader) {
                   std::move(std::get<PlanningProblem>(validated)),
                   std::move(task),
                   info.sample_identity,
+                  participantOf(info.sample_identity),
                   std::chrono::steady_clock::now()};
     switch (board_.admit(std::move(job), &held)) {
       case Admission::kQueued:
@@ -291,7 +292,14 @@ void Daemon::onCancels(DataReader* reader) {
   while (reader->take_next_sample(&cancel, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     std::optional<DaemonJob> waiting;
-    switch (board_.cancel(jobKey(cancel.client_id(), cancel.request_id()), &waiting)) {
+    switch (
+        board_.cancel(jobKey(cancel.client_id(), cancel.request_id()), participantOf(info.sample_identity), &waiting)) {
+      case Cancellation::kNotOwner:
+        // Job keys can be read on the progress topic: only the participant that sent the request
+        // may cancel it.
+        spdlog::warn("job id={} client={} cancel refused: sent by another participant than the request",
+                     cancel.request_id(), cancel.client_id());
+        break;
       case Cancellation::kRunning:
         spdlog::info("job id={} client={} cancel requested while running", cancel.request_id(), cancel.client_id());
         break;

@@ -62,6 +62,12 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   };
   using Board = JobBoard<eprosima::fastrtps::rtps::SampleIdentity, transport::wire::PlanResult_>;
   using DaemonJob = Board::JobT;
+  // The identity that owns a job (JobBoard's Job::owner): the DDS participant of the writer of
+  // `sample` (the GUID prefix its request writer and cancel writer share).
+  static std::string participantOf(const eprosima::fastrtps::rtps::SampleIdentity& sample) {
+    const auto& prefix = sample.writer_guid().guidPrefix.value;
+    return {reinterpret_cast<const char*>(prefix), sizeof(prefix)};
+  }
   static Requester requesterOf(const DaemonJob& job) {
     return {job.client_id, job.request_id, job.task.name(), job.reply};
   }

@@ -36,6 +36,9 @@ struct Job {
   PlanningProblem problem;  // validated once, on arrival
   task::Task task;          // as planned (defaults and robot state filled in), for the plan's echo
   Reply reply;
+  // Who may cancel it: an opaque identity of the requester (the daemon's: the DDS participant that
+  // wrote the request). Empty: anyone.
+  std::string owner;
   std::chrono::steady_clock::time_point received;
 };
 
@@ -46,12 +49,14 @@ struct HeldJob {
   int worker = -1;
   bool cancelled = false;  // cancelled after a worker took it from the queue, before it started
   std::chrono::steady_clock::time_point received;
+  std::string owner;  // Job::owner
 };
 
 // kConflict: the id was used before (held or cached) for a different task.
 enum class Arrival { kNew, kCached, kHeld, kConflict, kShuttingDown };
 enum class Admission { kQueued, kBusy, kHeld, kShuttingDown };
-enum class Cancellation { kNotHeld, kRunning, kRemovedFromQueue, kBeforeStart };
+// kNotOwner: the job is held, but the cancel came from someone other than its requester.
+enum class Cancellation { kNotHeld, kNotOwner, kRunning, kRemovedFromQueue, kBeforeStart };
 
 template <class Reply, class Result>
 class JobBoard {
@@ -91,7 +96,7 @@ class JobBoard {
     if (!accepting_) return Admission::kShuttingDown;
     if (held_.count(job.key)) return Admission::kHeld;
     const std::string key = job.key;
-    HeldJob entry{job.client_id, job.request_id, job.fingerprint, -1, false, job.received};
+    HeldJob entry{job.client_id, job.request_id, job.fingerprint, -1, false, job.received, job.owner};
     if (!queue_.push(std::move(job))) return Admission::kBusy;
     held_[key] = entry;
     *held = entry;
@@ -137,11 +142,13 @@ class JobBoard {
     }
   }
 
-  // A cancel for `key`: a queued job is removed and returned in *removed (answer it CANCELLED).
-  Cancellation cancel(const std::string& key, std::optional<JobT>* removed) {
+  // A cancel for `key` from `owner`: a queued job is removed and returned in *removed (answer it
+  // CANCELLED). Only the job's owner (Job::owner) may cancel it.
+  Cancellation cancel(const std::string& key, const std::string& owner, std::optional<JobT>* removed) {
     std::lock_guard<std::mutex> lock(held_mutex_);
     const auto it = held_.find(key);
     if (it == held_.end()) return Cancellation::kNotHeld;  // not ours, or finished
+    if (!it->second.owner.empty() && it->second.owner != owner) return Cancellation::kNotOwner;
     if (it->second.worker >= 0) {
       cancel_[static_cast<size_t>(it->second.worker)]->store(true);
       return Cancellation::kRunning;

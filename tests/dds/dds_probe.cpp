@@ -13,6 +13,8 @@
 //                                                  whose lengths lie, on the request topic
 //   dds_probe oversized DOMAIN PROFILE              writes a well-formed request of 4 MB
 //   dds_probe summaries DOMAIN PROFILE N TIMEOUT_S  prints N tracking summaries of the controller
+//   dds_probe cancel_all DOMAIN PROFILE SECONDS     cancels every job it sees on the progress topic
+//                                                  (from a participant that requested none of them)
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -24,6 +26,7 @@
 #include <cstring>
 #include <iostream>
 #include <random>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -90,6 +93,45 @@ DataWriterQos reliableWriter() {
   q.durability().kind = VOLATILE_DURABILITY_QOS;
   q.history().kind = KEEP_ALL_HISTORY_QOS;
   return q;
+}
+
+// What a hostile participant can do with the job keys on the progress topic: cancel every job it
+// sees there (once each), for `seconds`.
+int cancelAll(int domain, const std::string& profile, double seconds) {
+  DomainParticipant* p = participant(domain, profile);
+  TypeSupport cancel_type(new m::Cancel_PubSubType());
+  TypeSupport progress_type(new m::Progress_PubSubType());
+  cancel_type.register_type(p);
+  progress_type.register_type(p);
+  DataWriter* writer =
+      p->create_publisher(PUBLISHER_QOS_DEFAULT)
+          ->create_datawriter(p->create_topic("rt/momentum/cancel", cancel_type.get_type_name(), TOPIC_QOS_DEFAULT),
+                              reliableWriter());
+  DataReaderQos reliable = DATAREADER_QOS_DEFAULT;
+  reliable.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  DataReader* reader =
+      p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)
+          ->create_datareader(p->create_topic("rt/momentum/progress", progress_type.get_type_name(), TOPIC_QOS_DEFAULT),
+                              reliable);
+  std::set<std::pair<std::string, std::string>> cancelled;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1e3));
+  m::Progress_ progress;
+  SampleInfo info;
+  while (std::chrono::steady_clock::now() < deadline) {
+    while (reader->take_next_sample(&progress, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || !cancelled.insert({progress.client_id(), progress.request_id()}).second) continue;
+      m::Cancel_ c;
+      c.client_id(progress.client_id());
+      c.request_id(progress.request_id());
+      const bool sent = writer->write(&c) && writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0)) ==
+                                                 ReturnCode_t::RETCODE_OK;
+      std::cout << std::string(sent ? "cancel acknowledged: " : "cancel not acknowledged: ") + progress.client_id() +
+                       " " + progress.request_id() + "\n"
+                << std::flush;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return 0;
 }
 
 int garbage(int domain, const std::string& profile) {
@@ -392,6 +434,7 @@ int summaries(int domain, const std::string& profile, int count, double timeout)
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() >= 3 && args[0] == "garbage") return garbage(std::stoi(args[1]), args[2]);
+  if (args.size() >= 4 && args[0] == "cancel_all") return cancelAll(std::stoi(args[1]), args[2], std::stod(args[3]));
   if (args.size() >= 3 && args[0] == "oversized") return oversized(std::stoi(args[1]), args[2]);
   if (args.size() >= 5 && args[0] == "summaries") {
     return summaries(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]));
@@ -411,6 +454,6 @@ int main(int argc, char** argv) {
   }
   std::cerr << "usage: dds_probe garbage|oversized DOMAIN PROFILE | "
                "trajectory|ros_trajectories|ros_graph|ros_nodes|eavesdrop DOMAIN "
-               "PROFILE SECONDS\n";
+               "PROFILE SECONDS | cancel_all DOMAIN PROFILE SECONDS\n";
   return 2;
 }

@@ -83,13 +83,36 @@ TEST(JobBoard, CancelsAQueuedJobByRemovingIt) {
   ASSERT_EQ(board.admit(job("a"), &held), Admission::kQueued);
   ASSERT_EQ(board.admit(job("b"), &held), Admission::kQueued);
   std::optional<Board::JobT> removed;
-  EXPECT_EQ(board.cancel(jobKey("client", "a"), &removed), Cancellation::kRemovedFromQueue);
+  EXPECT_EQ(board.cancel(jobKey("client", "a"), "", &removed), Cancellation::kRemovedFromQueue);
   ASSERT_TRUE(removed);
   EXPECT_EQ(removed->request_id, "a");
   EXPECT_EQ(board.queued(), 1u);
-  EXPECT_EQ(board.cancel(jobKey("client", "a"), &removed), Cancellation::kNotHeld);
-  EXPECT_EQ(board.cancel(jobKey("other", "b"), &removed), Cancellation::kNotHeld)
+  EXPECT_EQ(board.cancel(jobKey("client", "a"), "", &removed), Cancellation::kNotHeld);
+  EXPECT_EQ(board.cancel(jobKey("other", "b"), "", &removed), Cancellation::kNotHeld)
       << "another client's id does not match";
+}
+
+TEST(JobBoard, OnlyTheOwnerCancels) {
+  Board board(1, 4, 8);
+  HeldJob held;
+  bool cancelled = false;
+  Board::JobT queued = job("a"), running = job("b");
+  queued.owner = running.owner = "participant-1";
+  ASSERT_EQ(board.admit(std::move(running), &held), Admission::kQueued);
+  EXPECT_EQ(held.owner, "participant-1");
+  ASSERT_TRUE(board.take(0, "", &cancelled));
+  ASSERT_EQ(board.admit(std::move(queued), &held), Admission::kQueued);
+  std::optional<Board::JobT> removed;
+  EXPECT_EQ(board.cancel(jobKey("client", "a"), "participant-2", &removed), Cancellation::kNotOwner);
+  EXPECT_FALSE(removed);
+  EXPECT_EQ(board.queued(), 1u) << "another participant's cancel leaves the queued job";
+  EXPECT_EQ(board.cancel(jobKey("client", "b"), "participant-2", &removed), Cancellation::kNotOwner);
+  EXPECT_FALSE(board.cancelFlag(0)->load()) << "another participant's cancel leaves the running job";
+  EXPECT_EQ(board.cancel(jobKey("client", "b"), "", &removed), Cancellation::kNotOwner)
+      << "no identity is not the owner's";
+  EXPECT_EQ(board.cancel(jobKey("client", "a"), "participant-1", &removed), Cancellation::kRemovedFromQueue);
+  EXPECT_EQ(board.cancel(jobKey("client", "b"), "participant-1", &removed), Cancellation::kRunning);
+  EXPECT_TRUE(board.cancelFlag(0)->load());
 }
 
 TEST(JobBoard, CancelsARunningJobThroughItsWorkersFlagOnly) {
@@ -99,7 +122,7 @@ TEST(JobBoard, CancelsARunningJobThroughItsWorkersFlagOnly) {
   ASSERT_EQ(board.admit(job("a"), &held), Admission::kQueued);
   ASSERT_TRUE(board.take(1, "", &cancelled));
   std::optional<Board::JobT> removed;
-  EXPECT_EQ(board.cancel(jobKey("client", "a"), &removed), Cancellation::kRunning);
+  EXPECT_EQ(board.cancel(jobKey("client", "a"), "", &removed), Cancellation::kRunning);
   EXPECT_TRUE(board.cancelFlag(1)->load());
   EXPECT_FALSE(board.cancelFlag(0)->load());
   // The flag does not carry over to the worker's next job.
