@@ -124,6 +124,10 @@ set_tests_properties(dds.client_interrupt PROPERTIES TIMEOUT 900 LABELS dds)
 add_test(NAME dds.foreign_cancel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/foreign_cancel.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> $<TARGET_FILE:dds_probe> ${MOMENTUM_CONFIG_DIR} 84)
 set_tests_properties(dds.foreign_cancel PROPERTIES TIMEOUT 900 LABELS dds)
+# kill -9 of a client: the daemon cancels its jobs when its lease expires.
+add_test(NAME dds.client_vanished COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/client_vanished.sh
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 85)
+set_tests_properties(dds.client_vanished PROPERTIES TIMEOUT 900 LABELS dds)
 add_test(NAME dds.load_small COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/load_small.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 76)
 set_tests_properties(dds.load_small PROPERTIES TIMEOUT 900 LABELS dds)

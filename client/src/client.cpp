@@ -15,7 +15,7 @@ using eprosima::fastdds::dds::SampleInfo;
 using Clock = std::chrono::steady_clock;
 
 Client::Client(int domain, const std::string& fastdds_profile, std::string client_id, ClientOptions options)
-    : node_(std::make_unique<transport::DdsNode>(domain, fastdds_profile, "momentum_client")),
+    : node_(std::make_unique<transport::DdsNode>(domain, fastdds_profile, "momentum_client", options.lease)),
       client_id_(std::move(client_id)),
       options_(options) {
   if (client_id_.empty()) client_id_ = "client-" + node_->guid();

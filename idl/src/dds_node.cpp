@@ -268,10 +268,20 @@ void DdsNode::refuseUnauthenticated(std::chrono::steady_clock::duration older_th
   watch_->refuseOlderThan(older_than);
 }
 
-DdsNode::DdsNode(int domain, const std::string& profile_file, const std::string& ros_node_name)
+DdsNode::DdsNode(int domain, const std::string& profile_file, const std::string& ros_node_name,
+                 std::chrono::milliseconds lease)
     : watch_(std::make_unique<ParticipantWatch>(this)) {
   auto* factory = DomainParticipantFactory::get_instance();
   DomainParticipantQos qos = participantQos(profile_file);
+  if (lease > std::chrono::milliseconds::zero()) {
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    const auto duration = [](std::chrono::milliseconds ms) {
+      return eprosima::fastrtps::Duration_t(static_cast<int32_t>(ms.count() / 1000),
+                                            static_cast<uint32_t>((ms.count() % 1000) * 1000000));
+    };
+    discovery.leaseDuration = duration(lease);
+    discovery.leaseDuration_announcementperiod = duration(lease / 4);
+  }
   qos.name(rosNodeName(ros_node_name));
   if (qos.user_data().empty()) {
     const std::string enclave = kRosParticipantUserData;

@@ -166,6 +166,23 @@ void Daemon::on_data_available(DataReader* reader) {
   }
 }
 
+void Daemon::on_subscription_matched(DataReader* reader,
+                                     const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) {
+  if (reader != request_reader_ || info.current_count_change >= 0) return;
+  eprosima::fastrtps::rtps::GUID_t writer;
+  eprosima::fastrtps::rtps::iHandle2GUID(writer, info.last_publication_handle);
+  eprosima::fastrtps::rtps::SampleIdentity of_writer;
+  of_writer.writer_guid(writer);
+  std::vector<DaemonJob> removed;
+  const int running = board_.cancelOwnedBy(participantOf(of_writer), &removed);
+  for (const auto& job : removed) {
+    spdlog::info("job id={} client={} status=CANCELLED while queued: its requester is gone", job.request_id,
+                 job.client_id);
+    answerFinally(job.key, job.fingerprint, requesterOf(job), plan::CANCELLED, "its requester is gone");
+  }
+  if (running > 0) spdlog::info("requester gone: cancelling its {} running job(s)", running);
+}
+
 void Daemon::onRequests(DataReader* reader) {
   wire::PlanRequest_ request;
   SampleInfo info;

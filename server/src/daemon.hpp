@@ -53,6 +53,10 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   void run(const std::atomic<bool>& stop);
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
+  // A request writer that is gone (its participant's lease expired, or it closed): its jobs are
+  // cancelled.
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
 
  private:
   // Who asked, and where the answer goes.

@@ -162,6 +162,34 @@ class JobBoard {
     return Cancellation::kBeforeStart;
   }
 
+  // Cancels every job `owner` holds (its requester is gone): the running ones through their
+  // workers' flags (returns how many), the queued ones removed into *removed (answer them).
+  int cancelOwnedBy(const std::string& owner, std::vector<JobT>* removed) {
+    std::lock_guard<std::mutex> lock(held_mutex_);
+    int running = 0;
+    for (auto it = held_.begin(); it != held_.end();) {
+      if (owner.empty() || it->second.owner != owner) {
+        ++it;
+        continue;
+      }
+      if (it->second.worker >= 0) {
+        cancel_[static_cast<size_t>(it->second.worker)]->store(true);
+        ++running;
+        ++it;
+        continue;
+      }
+      const std::string key = it->first;
+      if (auto job = queue_.remove([&](const JobT& j) { return j.key == key; })) {
+        removed->push_back(std::move(*job));
+        it = held_.erase(it);
+      } else {
+        it->second.cancelled = true;  // a worker has just taken it: take() reports it cancelled
+        ++it;
+      }
+    }
+    return running;
+  }
+
   // Stops accepting, cancels the running jobs and returns the queued ones (no longer held).
   std::deque<JobT> shutdown() {
     std::lock_guard<std::mutex> lock(held_mutex_);

@@ -62,6 +62,9 @@ struct ClientOptions {
   std::chrono::milliseconds failover_wait{10000};
   // After an interrupted wait cancels its job: how long the daemon's answer is awaited.
   std::chrono::milliseconds cancel_wait{5000};
+  // The client's DDS lease: a daemon takes a client it has not heard from for this long (killed,
+  // or its machine gone) as gone, and cancels its jobs. Announced four times a lease.
+  std::chrono::milliseconds lease{1000};
 };
 
 class Client : public eprosima::fastdds::dds::DataReaderListener {

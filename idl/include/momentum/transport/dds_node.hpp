@@ -63,8 +63,11 @@ class DdsNode {
  public:
   // profile_file: a Fast DDS XML profile whose default participant profile is used ("" = Fast DDS
   // defaults). ros_node_name: the ROS 2 node the participant appears as (ros2 node list), made a
-  // valid node name. Throws TransportError when the participant cannot be created.
-  DdsNode(int domain, const std::string& profile_file, const std::string& ros_node_name = "momentum");
+  // valid node name. lease: how long the others wait for this participant's announcements before
+  // they take it as gone (Fast DDS's default is 20 s; zero keeps the profile's), announced four
+  // times a lease. Throws TransportError when the participant cannot be created.
+  DdsNode(int domain, const std::string& profile_file, const std::string& ros_node_name = "momentum",
+          std::chrono::milliseconds lease = std::chrono::milliseconds::zero());
   ~DdsNode();
   DdsNode(const DdsNode&) = delete;
   DdsNode& operator=(const DdsNode&) = delete;
