@@ -7,10 +7,7 @@ daemon_bin=$1 cli=$2 config=$3 domain=$4
 profile=$config/fastdds/loopback.xml
 source "$(dirname "$0")/../support/checks.sh"
 
-daemon_config "$config" "$profile" "$work/momentumd.pbtxt"
-"$daemon_bin" --config "$work/momentumd.pbtxt" --domain "$domain" --workers 1 --daemon-id interrupt \
-  > "$work/daemon.log" 2>&1 &
-pids+=($!)
+start_daemon "$daemon_bin" "$config" "$profile" "$domain" interrupt 1
 # A solve that runs for many seconds (160 intervals), so that the signal comes while it runs.
 { grep -v "^intervals:\|^dt:" "$config/tasks/reach_single.pbtxt"; echo "intervals: 160"; echo "dt: 0.025"; } \
   > "$work/long.pbtxt"

@@ -8,10 +8,7 @@ daemon_bin=$1 cli=$2 config=$3 domain=$4
 profile=$config/fastdds/loopback.xml
 source "$(dirname "$0")/../support/checks.sh"
 
-daemon_config "$config" "$profile" "$work/momentumd.pbtxt"
-"$daemon_bin" --config "$work/momentumd.pbtxt" --domain "$domain" --workers 1 --daemon-id vanish \
-  > "$work/daemon.log" 2>&1 &
-pids+=($!)
+start_daemon "$daemon_bin" "$config" "$profile" "$domain" vanish 1
 transport_tasks "$config"
 # A solve of minutes (320 intervals, the daemon's budget of 600 s) on the one worker, and a job
 # queued behind it from another client.

@@ -8,10 +8,7 @@ daemon_bin=$1 cli=$2 probe=$3 config=$4 domain=$5
 profile=$config/fastdds/loopback.xml
 source "$(dirname "$0")/../support/checks.sh"
 
-daemon_config "$config" "$profile" "$work/momentumd.pbtxt"
-"$daemon_bin" --config "$work/momentumd.pbtxt" --domain "$domain" --workers 1 --daemon-id owner \
-  > "$work/daemon.log" 2>&1 &
-pids+=($!)
+start_daemon "$daemon_bin" "$config" "$profile" "$domain" owner 1
 transport_tasks "$config"
 "$probe" cancel_all "$domain" "$profile" 600 > "$work/probe.out" 2>&1 &
 probe_pid=$!

@@ -6,6 +6,8 @@
 #   check_count NAME FILE LINE_REGEX COUNT   COUNT lines of FILE match LINE_REGEX (else FILE is shown)
 #   daemon_config CONFIG_DIR PROFILE OUT   the shipped momentumd.pbtxt with absolute paths and a CPU
 #                                          budget that also holds under the sanitizers
+#   start_daemon BIN CONFIG_DIR PROFILE DOMAIN ID WORKERS   momentumd with daemon_config's config in
+#                                          the background, logging to $work/daemon.log
 #   transport_tasks CONFIG_DIR             $work/tasks/: the paper's task files with the actuator
 #                                          limits and self-collision off, for tests of the transport
 #                                          and the job logic (not of the plans' physics): 2-3x cheaper
@@ -32,6 +34,12 @@ check_not() {
 daemon_config() {
   sed -e "s#^model: .*#model: \"$1/ballbot/model.pbtxt\"#" -e "s#^fastdds_profile: .*#fastdds_profile: \"$2\"#" \
       -e "s#^default_time_budget: .*#default_time_budget: 600#" "$1/momentumd.pbtxt" > "$3"
+}
+
+start_daemon() {
+  daemon_config "$2" "$3" "$work/momentumd.pbtxt"
+  "$1" --config "$work/momentumd.pbtxt" --domain "$4" --workers "$6" --daemon-id "$5" > "$work/daemon.log" 2>&1 &
+  pids+=($!)
 }
 
 transport_tasks() {
