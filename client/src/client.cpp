@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
@@ -281,6 +283,10 @@ void Client::onProgress(DataReader* reader) {
 void Client::onResult(DataReader* reader) {
   wire::PlanResult_ r;
   SampleInfo info;
+  // The answers are given after the last take: a waiting thread may destroy this Client (and its
+  // reader) as soon as one is set, and a take on a destroyed reader wrote through freed memory
+  // (seen under ASan: a bad free in ~PlanResult_).
+  std::vector<std::pair<std::promise<plan::Plan>, plan::Plan>> answers;
   while (reader->take_next_sample(&r, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data || r.client_id() != client_id_) continue;
     std::promise<plan::Plan> promise;
@@ -323,9 +329,9 @@ void Client::onResult(DataReader* reader) {
     }
     plan::Plan plan = transport::fromWire(r);
     *plan.mutable_task() = transport::fromWire(task);
-    // Last: the waiting thread may destroy this Client as soon as the value is set.
-    promise.set_value(std::move(plan));
+    answers.emplace_back(std::move(promise), std::move(plan));
   }
+  for (auto& [promise, plan] : answers) promise.set_value(std::move(plan));
 }
 
 }  // namespace momentum::client
