@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A client killed with -9 (no cancel sent) leaves no orphaned job: when its DDS lease expires
-# (ClientOptions::lease, 1 s) the daemon cancels its running job and drops its queued one, and the
+# (ClientOptions::lease, 3 s) the daemon cancels its running job and drops its queued one, and the
 # worker is free for the next client. The delay from the kill to the cancel is printed.
 # usage: client_vanished.sh MOMENTUMD MOMENTUM CONFIG_DIR DOMAIN
 set -u
@@ -41,7 +41,7 @@ seen=$(date +%s.%N)
 check "the running job of the killed client is cancelled" "$work/daemon.log" "requester gone: cancelling its 1 running job"
 wait_for "status=CANCELLED iterations"
 check "its worker stops" "$work/daemon.log" "status=CANCELLED iterations"
-echo "kill -9 to cancel: $(awk -v a="$killed" -v b="$seen" 'BEGIN { printf "%.1f", b - a }') s (lease 1 s; polled every 0.1 s)"
+echo "kill -9 to cancel: $(awk -v a="$killed" -v b="$seen" 'BEGIN { printf "%.1f", b - a }') s (lease 3 s; polled every 0.1 s)"
 "$cli" submit "$work/tasks/base_goal.pbtxt" --domain "$domain" --profile "$profile" --timeout 600 > "$work/c.out" 2>&1
 check "the worker is free for the next client" "$work/c.out" "^base_goal: OK"
 finish
