@@ -63,10 +63,10 @@ struct ClientOptions {
   // After an interrupted wait cancels its job: how long the daemon's answer is awaited.
   std::chrono::milliseconds cancel_wait{5000};
   // The client's DDS lease: a daemon takes a client it has not heard from for this long (killed,
-  // or its machine gone) as gone, and cancels its jobs. Announced four times a lease. Not 1 s: a
-  // daemon that loses a live client for a moment stops sending it heartbeats and results until it
-  // is rediscovered, and under ASan on a loaded machine such a client once heard no daemon for 3 s.
-  std::chrono::milliseconds lease{3000};
+  // or its machine gone) as gone, and cancels its jobs. Announced four times a lease. Zero: the
+  // Fast DDS profile's (its default is 20 s; a profile can set a shorter leaseDuration). A 1 s
+  // lease here made a live client under ASan on the loaded CI machine hear no daemon for 3 s.
+  std::chrono::milliseconds lease{0};
 };
 
 class Client : public eprosima::fastdds::dds::DataReaderListener {
