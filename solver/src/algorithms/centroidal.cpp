@@ -1,5 +1,6 @@
 #include "momentum/algorithms/centroidal.hpp"
 
+#include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
 #include "momentum/common/check_argument.hpp"
 
@@ -90,16 +91,10 @@ void computeMomentumRate(const Model& model, const Data& at, const Eigen::Ref<co
   MOMENTUM_CHECK_ARGUMENT_SIZE(qd.size(), model.nq(), "qd");
   MOMENTUM_CHECK_ARGUMENT_SIZE(qdd.size(), model.nq(), "qdd");
   const int n = model.nq();
+  bodyAccelerationsAndForces(model, at, qd, qdd, Vector6::Zero(), out.acceleration, out.force);
   for (int b = 0; b < n; ++b) {
     const auto bu = static_cast<size_t>(b);
-    const int parent = model.joints[bu].parent;
-    const Vector6& s = at.joint_motion[bu];
-    const Vector6& v = at.body_velocity[bu];
-    const Vector6 a_parent = parent < 0 ? Vector6::Zero() : out.acceleration[static_cast<size_t>(parent)];
-    out.acceleration[bu] = a_parent + s * qdd[b] + crossMotion(v, s) * qd[b];
-    const Matrix6& inertia = at.body_inertia[bu];
-    out.force[bu] = inertia * out.acceleration[bu] + crossForce(v, inertia * v);
-    out.coupling[bu].noalias() = inertia * crossMotionMatrix(v);
+    out.coupling[bu].noalias() = at.body_inertia[bu] * crossMotionMatrix(at.body_velocity[bu]);
   }
   for (int b = n - 1; b > 0; --b) {
     const int parent = model.joints[static_cast<size_t>(b)].parent;

@@ -54,6 +54,21 @@ void rnea(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q, co
   data.tau[kBallY] += spin * qdd[kBallY];
 }
 
+void bodyAccelerationsAndForces(const Model& model, const Data& kinematics, const Eigen::Ref<const VectorX>& qd,
+                                const Eigen::Ref<const VectorX>& qdd, const Vector6& base_acceleration,
+                                std::vector<Vector6>& acceleration, std::vector<Vector6>& force) {
+  for (int b = 0; b < model.nq(); ++b) {
+    const auto bu = static_cast<size_t>(b);
+    const int parent = model.joints[bu].parent;
+    const Vector6& s = kinematics.joint_motion[bu];
+    const Vector6& v = kinematics.body_velocity[bu];
+    acceleration[bu] = (parent < 0 ? base_acceleration : acceleration[static_cast<size_t>(parent)]) + s * qdd[b] +
+                       crossMotion(v, s) * qd[b];
+    const Matrix6& inertia = kinematics.body_inertia[bu];
+    force[bu] = inertia * acceleration[bu] + crossForce(v, inertia * v);
+  }
+}
+
 void crba(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q) {
   MOMENTUM_CHECK_ARGUMENT_SIZE(q.size(), model.nq(), "q");
   forwardKinematics(model, data, q);

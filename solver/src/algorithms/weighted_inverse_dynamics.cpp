@@ -38,16 +38,7 @@ void computeWeightedInverseDynamicsGradient(const Model& model, const Data& d, c
   gravity[2] = model.gravity;
   out.w = w;
   // rnea's passes over the given kinematics: τ_j = S_j · F_j.
-  for (int b = 0; b < n; ++b) {
-    const auto bu = static_cast<size_t>(b);
-    const int parent = model.joints[bu].parent;
-    const Vector6& s = d.joint_motion[bu];
-    const Vector6& v = d.body_velocity[bu];
-    out.acceleration[bu] =
-        (parent < 0 ? gravity : out.acceleration[static_cast<size_t>(parent)]) + s * qdd[b] + crossMotion(v, s) * qd[b];
-    const Matrix6& inertia = d.body_inertia[bu];
-    out.force[bu] = inertia * out.acceleration[bu] + crossForce(v, inertia * v);
-  }
+  bodyAccelerationsAndForces(model, d, qd, qdd, gravity, out.acceleration, out.force);
   for (int b = n - 1; b >= 0; --b) {
     const auto bu = static_cast<size_t>(b);
     out.tau[b] = d.joint_motion[bu].dot(out.force[bu]);

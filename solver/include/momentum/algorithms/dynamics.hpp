@@ -17,6 +17,14 @@ void rnea(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q, co
 // I_b / r_b² on each of (p_x, p_y), added to M there.
 double ballSpinInertia(const Model& model);
 
+// rnea's forward pass over kinematics already evaluated (`kinematics`: joint motions, body
+// velocities and inertias, as computeCentroidal leaves them): each body's acceleration, with
+// `base_acceleration` as the root's parent's (gravity upward for the inverse dynamics, zero for
+// the momentum rate), and its force I a + v ×* I v, into acceleration and force (nq each).
+void bodyAccelerationsAndForces(const Model& model, const Data& kinematics, const Eigen::Ref<const VectorX>& qd,
+                                const Eigen::Ref<const VectorX>& qdd, const Vector6& base_acceleration,
+                                std::vector<Vector6>& acceleration, std::vector<Vector6>& force);
+
 // Joint-space mass matrix (composite rigid body algorithm) into data.mass_matrix.
 void crba(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q);
 
