@@ -4,8 +4,9 @@
 // one thread each. Prints per experiment the medians of factorization and back-solve
 // time, their ratios, the inertia agreement and the worst relative residual of each solver.
 //
-//   build/tests/kkt_solver_bench [--repeat R] [--only ours|mumps] [--verbose]   (--only: to profile one;
-//   --verbose: each matrix whose inertia the two count differently)
+//   build/tests/kkt_solver_bench [--repeat R] [--only ours|mumps] [--threads 1|2] [--verbose]   (--only: to
+//   profile one; --threads 2: ours factorizes on two threads; --verbose: each matrix whose inertia the two
+//   count differently)
 #include <dmumps_c.h>
 
 #include <algorithm>
@@ -23,6 +24,7 @@
 #include "momentum/linear_solver/kkt_layout_hint.hpp"
 #include "momentum/linear_solver/ma27.hpp"
 #include "momentum/model/model_loader.hpp"
+#include "momentum/nlp/knot_evaluator.hpp"
 #include "momentum/planner/planner.hpp"
 
 namespace {
@@ -65,7 +67,8 @@ struct Timings {
   double mflop = 0;  // ours: one factorization in the order of the last analysis
 };
 
-Timings timeOurs(const std::vector<CapturedKkt>& matrices, const std::vector<double>& rhs, int repeat) {
+Timings timeOurs(const std::vector<CapturedKkt>& matrices, const std::vector<double>& rhs, int repeat,
+                 momentum::linear_solver::ForkJoin fork_join) {
   Timings t;
   const CapturedKkt& first = matrices.front();
   int n = first.n, nz = static_cast<int>(first.values.size()), nsteps = 0, maxfrt = 0, iflag = 0;
@@ -74,7 +77,7 @@ Timings timeOurs(const std::vector<CapturedKkt>& matrices, const std::vector<dou
   ma27id_(icntl, cntl);
   std::vector<int> ikeep(3 * n), iw1(2 * n), scratch(1);
   int liw = 1;
-  const momentum::linear_solver::KktLayoutHint hint(first.constraint_rows);
+  const momentum::linear_solver::KktLayoutHint hint(first.constraint_rows, fork_join);
   ma27ad_(&n, &nz, first.irn.data(), first.icn.data(), scratch.data(), &liw, ikeep.data(), iw1.data(), &nsteps, &iflag,
           icntl, cntl, info, &ops);
   t.mflop = ops / 1e6;
@@ -158,14 +161,24 @@ Timings timeMumps(const std::vector<CapturedKkt>& matrices, const std::vector<do
 }  // namespace
 
 int main(int argc, char** argv) {
-  int repeat = 3;
+  int repeat = 3, threads = 1;
   std::string only;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::string(argv[i]) == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
     if (std::string(argv[i]) == "--only") only = argv[i + 1];
+    if (std::string(argv[i]) == "--threads") threads = std::clamp(std::atoi(argv[i + 1]), 1, 3);
   }
   const bool verbose = std::string(argv[argc - 1]) == "--verbose";
   const momentum::Model model = momentum::loadModel(momentum::configDir() + "/ballbot/model.pbtxt");
+  // Our solver's second thread, as the planner lends it: the knot evaluator's worker.
+  momentum::KnotEvaluator helper(model, 2, threads == 3 ? 1 : threads, false, false);
+  momentum::linear_solver::ForkJoin fork_join;
+  if (helper.hasWorker() || threads == 3) {
+    fork_join.owner = &helper;
+    fork_join.run = [](void* owner, momentum::linear_solver::ForkJoin::Task task, void* context) {
+      static_cast<momentum::KnotEvaluator*>(owner)->runTwo(task, context);
+    };
+  }
   std::printf("%-19s %8s %9s %9s %7s %9s %9s %7s %9s %12s %12s\n", "experiment", "matrices", "ours_ms", "mumps_ms",
               "ratio", "ours_bs", "mumps_bs", "ratio", "inertia=", "ours_resid", "mumps_resid");
   std::vector<double> all_ratios;
@@ -194,7 +207,7 @@ int main(int argc, char** argv) {
       std::uniform_real_distribution<double> u(-1.0, 1.0);
       std::vector<double> rhs(matrices.front().n);
       for (auto& v : rhs) v = u(rng);
-      const Timings ours = only == "mumps" ? Timings{} : timeOurs(matrices, rhs, repeat);
+      const Timings ours = only == "mumps" ? Timings{} : timeOurs(matrices, rhs, repeat, fork_join);
       const Timings mumps = only == "ours" ? Timings{} : timeMumps(matrices, rhs, repeat);
       int agree = 0;
       for (std::size_t i = 0; i < std::min(ours.negative.size(), mumps.negative.size()); ++i)

@@ -116,6 +116,23 @@ double relativeResidual(const Kkt& k, const Eigen::VectorXd& x, const Eigen::Vec
   return (k.dense * x - b).norm() / (k.dense.norm() * x.norm() + b.norm());
 }
 
+// Runs part 1 of a factorization on a thread of its own and part 0 on the caller, and counts the
+// factorizations that asked for it.
+struct TwoThreads {
+  int runs = 0;
+  momentum::linear_solver::ForkJoin forkJoin() {
+    momentum::linear_solver::ForkJoin f;
+    f.owner = this;
+    f.run = [](void* owner, momentum::linear_solver::ForkJoin::Task task, void* context) {
+      ++static_cast<TwoThreads*>(owner)->runs;
+      std::thread second([&] { task(context, 1); });
+      task(context, 0);
+      second.join();
+    };
+    return f;
+  }
+};
+
 TEST(KktSolver, SolvesAndCountsNegativeEigenvaluesLikeDenseAlgebra) {
   struct Case {
     int stages, nx, nc;
@@ -123,7 +140,7 @@ TEST(KktSolver, SolvesAndCountsNegativeEigenvaluesLikeDenseAlgebra) {
   };
   for (const Case c :
        {Case{12, 6, 4, 3.0, 1e-8}, Case{20, 9, 5, -0.5, 0.0}, Case{8, 14, 10, 0.0, 1e-6}, Case{30, 4, 3, 1.0, 0.0}}) {
-    for (unsigned seed = 1; seed <= 3; ++seed) {
+    for (unsigned seed = 1; seed <= 10; ++seed) {
       const Kkt k = stageKkt(c.stages, c.nx, c.nc, c.shift, c.delta, seed);
       const momentum::linear_solver::KktLayoutHint hint(k.constraints);
       Ma27 solver(k);
@@ -144,7 +161,7 @@ TEST(KktSolver, SolvesAndCountsNegativeEigenvaluesLikeDenseAlgebra) {
       }
       ASSERT_EQ(solver.factorInPlace(k2), 0);
       EXPECT_EQ(solver.info[14], negativeEigenvalues(k2.dense));
-      EXPECT_LT(relativeResidual(k2, solver.solve(b), b), 1e-10);
+      EXPECT_LT(relativeResidual(k2, solver.solve(b), b), 1e-10) << "stages " << c.stages << " seed " << seed;
     }
   }
 }
@@ -152,7 +169,7 @@ TEST(KktSolver, SolvesAndCountsNegativeEigenvaluesLikeDenseAlgebra) {
 TEST(KktSolver, WithoutTheLayoutHintSolvesQuasiDefiniteMatrices) {
   // Unknown layout, no pairing: fine as long as every pivot is safely away from zero, which a
   // positive definite Hessian block and a regularized constraint block guarantee.
-  for (unsigned seed = 1; seed <= 3; ++seed) {
+  for (unsigned seed = 1; seed <= 10; ++seed) {
     const Kkt k = stageKkt(20, 6, 4, 4.0, 1e-3, seed);
     Ma27 solver(k);
     ASSERT_EQ(solver.factor(k), 0);
@@ -231,6 +248,45 @@ TEST(KktSolverThreads, FactorizesAndSolvesOnSeveralThreadsAtOnce) {
   for (int t = 0; t < 4; ++t) {
     EXPECT_EQ(wrong_inertia[t], 0);
     EXPECT_LT(worst[t], 1e-10);
+  }
+}
+
+TEST(KktSolverThreads, FactorizesTheTwoHalvesOfTheHorizonOnTwoThreadsAsOneThreadDoes) {
+  // The order splits a long chain of stages into two halves that are independent subtrees of the
+  // elimination tree; with a second thread they are factorized at once.
+  for (const double delta : {1e-8, 0.0}) {
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const Kkt k = stageKkt(40, 6, 4, 1.0, delta, 20 + seed);
+      const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(k.n, 2.0, -1.0);
+      Eigen::VectorXd x1, x2;
+      int negative1 = -1;
+      {
+        const momentum::linear_solver::KktLayoutHint hint(k.constraints);
+        Ma27 one(k);
+        ASSERT_EQ(one.factor(k), 0);
+        negative1 = one.info[14];
+        x1 = one.solve(b);
+      }
+      TwoThreads two_threads;
+      const momentum::linear_solver::KktLayoutHint hint(k.constraints, two_threads.forkJoin());
+      Ma27 two(k);
+      ASSERT_EQ(two.factor(k), 0);
+      EXPECT_GT(two_threads.runs, 0) << "the factorization did not use the second thread";
+      EXPECT_EQ(two.info[14], negative1);
+      EXPECT_EQ(two.info[14], negativeEigenvalues(k.dense));
+      x2 = two.solve(b);
+      EXPECT_LT((x2 - x1).norm(), 1e-9 * x1.norm()) << "delta " << delta << " seed " << seed;
+      EXPECT_LT(relativeResidual(k, x2, b), 1e-10);
+      // Again on the structure kept in IW, with new values.
+      Kkt k2 = k;
+      for (double& v : k2.values) v *= 1.5;
+      k2.dense *= 1.5;
+      const int runs = two_threads.runs;
+      ASSERT_EQ(two.factorInPlace(k2), 0);
+      EXPECT_GT(two_threads.runs, runs);
+      EXPECT_EQ(two.info[14], negative1);
+      EXPECT_LT(relativeResidual(k2, two.solve(b), b), 1e-10);
+    }
   }
 }
 

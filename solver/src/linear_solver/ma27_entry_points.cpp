@@ -32,14 +32,13 @@ namespace momentum::linear_solver {
 namespace entry {
 
 thread_local int t_constraint_rows = 0;
+thread_local ForkJoin t_fork_join;
 thread_local std::vector<CapturedKkt>* t_capture = nullptr;
 
 // IW: the symbolic structure, then the pivots (N).
 std::int64_t intsNeeded(const Symbolic& s) { return serializedSize(s) + s.n; }
 
-std::int64_t doublesNeeded(const Symbolic& s) {
-  return doubleLayout(s.n, s.nz, s.panel_begin.back(), s.max_nb, s.max_nc, s.max_update).total;
-}
+std::int64_t doublesNeeded(const Symbolic& s) { return doubleLayout(sizesOf(s)).total; }
 
 // OpenBLAS's threads on blocks of at most a few hundred rows cost more than they give (reach_single's
 // cold solve: factorization 0.79 s wall and 0.52 s system time with them, 0.68 s and 0.01 s
@@ -55,13 +54,17 @@ void useOneBlasThread() {
 
 int clampToInt(std::int64_t v) { return static_cast<int>(std::min<std::int64_t>(v, 0x7fffffff)); }
 
-// IKEEP: the elimination order (new → original, 0-based), a 1 where each supernode starts, then
-// the stamp.
+// IKEEP: the elimination order (new → original, 0-based); where each supernode starts, a 1, or 2
+// for the first of part 1 and 3 for the first after the parts (Ordering::part_end); then the stamp.
 void writeKeep(const Analysis& a, int n, int* ikeep) {
-  std::copy(a.ordering.perm.begin(), a.ordering.perm.end(), ikeep);
+  const Ordering& o = a.ordering;
+  std::copy(o.perm.begin(), o.perm.end(), ikeep);
   std::fill(ikeep + n, ikeep + 3 * n, 0);
-  for (std::size_t t = 0; t + 1 < a.ordering.supernode_start.size(); ++t) {
-    ikeep[n + a.ordering.supernode_start[t]] = 1;
+  const int nsuper = static_cast<int>(o.supernode_start.size()) - 1;
+  for (int t = 0; t < nsuper; ++t) ikeep[n + o.supernode_start[t]] = 1;
+  if (o.part_end[0] > 0 && o.part_end[0] < o.part_end[1]) {
+    ikeep[n + o.supernode_start[o.part_end[0]]] = 2;
+    if (o.part_end[1] < nsuper) ikeep[n + o.supernode_start[o.part_end[1]]] = 3;
   }
   ikeep[2 * n] = a.stamp;
 }
@@ -69,20 +72,35 @@ void writeKeep(const Analysis& a, int n, int* ikeep) {
 Ordering orderingFromKeep(int n, const int* ikeep) {
   Ordering o;
   o.perm.assign(ikeep, ikeep + n);
+  int part1_begin = -1, rest_begin = -1;
   for (int c = 0; c < n; ++c) {
-    if (ikeep[n + c] != 0) o.supernode_start.push_back(c);
+    if (ikeep[n + c] == 0) continue;
+    if (ikeep[n + c] == 2) part1_begin = static_cast<int>(o.supernode_start.size());
+    if (ikeep[n + c] == 3) rest_begin = static_cast<int>(o.supernode_start.size());
+    o.supernode_start.push_back(c);
   }
+  const int nsuper = static_cast<int>(o.supernode_start.size());
   o.supernode_start.push_back(n);
+  if (part1_begin > 0) {
+    o.part_end[0] = part1_begin;
+    o.part_end[1] = rest_begin >= 0 ? rest_begin : nsuper;
+  }
   return o;
 }
 
 }  // namespace entry
 
-KktLayoutHint::KktLayoutHint(int constraint_rows) : previous_(entry::t_constraint_rows) {
+KktLayoutHint::KktLayoutHint(int constraint_rows, ForkJoin fork_join)
+    : previous_rows_(entry::t_constraint_rows), previous_fork_join_(entry::t_fork_join) {
   entry::t_constraint_rows = constraint_rows;
+  entry::t_fork_join = fork_join;
 }
-KktLayoutHint::~KktLayoutHint() { entry::t_constraint_rows = previous_; }
+KktLayoutHint::~KktLayoutHint() {
+  entry::t_constraint_rows = previous_rows_;
+  entry::t_fork_join = previous_fork_join_;
+}
 int hintedConstraintRows() { return entry::t_constraint_rows; }
+ForkJoin hintedForkJoin() { return entry::t_fork_join; }
 void captureKktMatrices(std::vector<CapturedKkt>* sink) { entry::t_capture = sink; }
 
 }  // namespace momentum::linear_solver
@@ -152,8 +170,7 @@ int viewSymbolic(int n, int nz, const int* irn, const int* icn, int stamp, const
   } catch (const std::exception&) {
     return -5;
   }
-  const ls::DoubleLayout layout =
-      ls::doubleLayout(view.n, view.nz, view.panel_total, view.max_nb, view.max_nc, view.max_update);
+  const ls::DoubleLayout layout = ls::doubleLayout(ls::sizesOf(view));
   if (layout.total > la) {
     info[1] = ls::entry::clampToInt(layout.total);
     return -4;
@@ -173,7 +190,7 @@ void ma27bd_(int* n, int* nz, const int* irn, const int* icn, double* a, int* la
     ls::entry::t_capture->push_back({*n, ls::hintedConstraintRows(), std::vector<int>(irn, irn + *nz),
                                      std::vector<int>(icn, icn + *nz), std::vector<double>(a, a + *nz)});
   }
-  const ls::FactorResult r = ls::factorize(view, irn, icn, a, iw + view.ints);
+  const ls::FactorResult r = ls::factorize(view, a, iw + view.ints, ls::hintedForkJoin());
   *nsteps = view.nsuper;
   *maxfrt = std::max(view.max_nb, 1);
   info[14] = r.negative_eigenvalues;

@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace momentum::linear_solver {
 
@@ -26,6 +27,9 @@ int localRow(const int* rows, int count, int row) {
   return static_cast<int>(it - rows);
 }
 
+// 0 or 1 for a supernode in that part, 2 for one after them.
+int partOf(const Symbolic& s, int t) { return t < s.part_end[0] ? 0 : t < s.part_end[1] ? 1 : 2; }
+
 }  // namespace
 
 Symbolic analyseSymbolic(int n, int nz, const int* irn, const int* icn, const Ordering& ordering) {
@@ -37,6 +41,11 @@ Symbolic analyseSymbolic(int n, int nz, const int* irn, const int* icn, const Or
   for (int k = 0; k < n; ++k) s.iperm[s.perm[k]] = k;
   s.super_begin = ordering.supernode_start;
   const int nsuper = static_cast<int>(s.super_begin.size()) - 1;
+  if (ordering.part_end[0] < 0 || ordering.part_end[0] > ordering.part_end[1] || ordering.part_end[1] > nsuper) {
+    throw std::invalid_argument("the ordering's parts are not ranges of its supernodes");
+  }
+  s.part_end[0] = ordering.part_end[0];
+  s.part_end[1] = ordering.part_end[1];
   std::vector<int> snode(n);
   for (int t = 0; t < nsuper; ++t) {
     for (int c = s.super_begin[t]; c < s.super_begin[t + 1]; ++c) snode[c] = t;
@@ -108,14 +117,31 @@ Symbolic analyseSymbolic(int n, int nz, const int* irn, const int* icn, const Or
     const double fnc = nc, fnb = nr - nc;
     s.flops += fnc * fnc * fnc / 3 + fnb * fnc * fnc + fnb * fnb * fnc;
   }
-  s.dest.resize(nz);
+  std::vector<std::pair<int, int>> by_dest(nz);  // (offset, input index)
   for (int k = 0; k < nz; ++k) {
     const int a = s.iperm[irn[k] - 1], b = s.iperm[icn[k] - 1];
     const int col = std::min(a, b), row = std::max(a, b);
     const int t = snode[col];
     const int nr = s.row_begin[t + 1] - s.row_begin[t];
     const int lrow = localRow(s.rows.data() + s.row_begin[t], nr, row);
-    s.dest[k] = s.panel_begin[t] + lrow + nr * (col - s.super_begin[t]);
+    by_dest[k] = {s.panel_begin[t] + lrow + nr * (col - s.super_begin[t]), k};
+  }
+  std::sort(by_dest.begin(), by_dest.end());
+  s.entry_dest.resize(nz);
+  s.entry_index.resize(nz);
+  s.entry_row.resize(nz);
+  s.entry_col.resize(nz);
+  for (int p = 0; p < nz; ++p) {
+    const int k = by_dest[p].second;
+    s.entry_dest[p] = by_dest[p].first;
+    s.entry_index[p] = k;
+    s.entry_row[p] = s.iperm[irn[k] - 1];
+    s.entry_col[p] = s.iperm[icn[k] - 1];
+  }
+  for (int part = 0; part < 2; ++part) {
+    const int panel_end = s.panel_begin[s.part_end[part]];
+    s.entry_part_end[part] =
+        static_cast<int>(std::lower_bound(s.entry_dest.begin(), s.entry_dest.end(), panel_end) - s.entry_dest.begin());
   }
 
   // The updates each supernode sends to its ancestors, with the target-local row of every row.
@@ -127,6 +153,10 @@ Symbolic analyseSymbolic(int n, int nz, const int* irn, const int* icn, const Or
     const int nb = s.row_begin[t + 1] - s.row_begin[t] - nc;
     for (int first = 0; first < nb;) {
       const int target = snode[rows[first]];
+      // A part's updates stay in it or go to the supernodes after both (what lets them run at once).
+      if (partOf(s, t) < 2 && partOf(s, target) != partOf(s, t) && partOf(s, target) != 2) {
+        throw std::invalid_argument("the ordering's parts are not whole subtrees");
+      }
       int last = first;
       while (last < nb && snode[rows[last]] == target) ++last;
       s.groups.push_back({first, last, target});
@@ -149,8 +179,9 @@ Symbolic analyseSymbolic(int n, int nz, const int* irn, const int* icn, const Or
 std::int64_t serializedSize(const Symbolic& s) {
   const std::int64_t nsuper = static_cast<std::int64_t>(s.super_begin.size()) - 1;
   return kHeaderInts + 2 * static_cast<std::int64_t>(s.n) + 4 * (nsuper + 1) +
-         static_cast<std::int64_t>(s.rows.size()) + s.nz + 3 * static_cast<std::int64_t>(s.groups.size()) +
-         static_cast<std::int64_t>(s.relind_begin.size()) + static_cast<std::int64_t>(s.relind.size());
+         static_cast<std::int64_t>(s.rows.size()) + 4 * static_cast<std::int64_t>(s.nz) +
+         3 * static_cast<std::int64_t>(s.groups.size()) + static_cast<std::int64_t>(s.relind_begin.size()) +
+         static_cast<std::int64_t>(s.relind.size());
 }
 
 namespace {
@@ -169,7 +200,11 @@ enum : int {
   kSlotMaxNc,
   kSlotMaxNb,
   kSlotMaxUpdate,
-  kSlotSize
+  kSlotSize,
+  kSlotPart0End,
+  kSlotPart1End,
+  kSlotEntryPart0End,
+  kSlotEntryPart1End
 };
 
 }  // namespace
@@ -185,7 +220,10 @@ void serialize(const Symbolic& s, int stamp, std::span<int> out) {
   put(s.panel_begin);
   put(s.group_begin);
   put(s.rows);
-  put(s.dest);
+  put(s.entry_dest);
+  put(s.entry_index);
+  put(s.entry_row);
+  put(s.entry_col);
   for (const auto& g : s.groups) {
     *p++ = g.first;
     *p++ = g.last;
@@ -208,6 +246,10 @@ void serialize(const Symbolic& s, int stamp, std::span<int> out) {
   h[kSlotMaxNb] = s.max_nb;
   h[kSlotMaxUpdate] = s.max_update;
   h[kSlotSize] = static_cast<int>(serializedSize(s));
+  h[kSlotPart0End] = s.part_end[0];
+  h[kSlotPart1End] = s.part_end[1];
+  h[kSlotEntryPart0End] = s.entry_part_end[0];
+  h[kSlotEntryPart1End] = s.entry_part_end[1];
 }
 
 bool deserialize(std::span<const int> in, int stamp, SymbolicView& v) {
@@ -225,6 +267,10 @@ bool deserialize(std::span<const int> in, int stamp, SymbolicView& v) {
   v.max_nc = h[kSlotMaxNc];
   v.max_nb = h[kSlotMaxNb];
   v.max_update = h[kSlotMaxUpdate];
+  v.part_end[0] = h[kSlotPart0End];
+  v.part_end[1] = h[kSlotPart1End];
+  v.entry_part_end[0] = h[kSlotEntryPart0End];
+  v.entry_part_end[1] = h[kSlotEntryPart1End];
   const int* p = h + kHeaderInts;
   v.perm = p;
   p += 2 * v.n;  // perm, iperm
@@ -238,7 +284,13 @@ bool deserialize(std::span<const int> in, int stamp, SymbolicView& v) {
   p += v.nsuper + 1;
   v.rows = p;
   p += h[kSlotRows];
-  v.dest = p;
+  v.entry_dest = p;
+  p += v.nz;
+  v.entry_index = p;
+  p += v.nz;
+  v.entry_row = p;
+  p += v.nz;
+  v.entry_col = p;
   p += v.nz;
   v.groups = p;
   p += 3 * v.ngroups;

@@ -16,6 +16,10 @@ namespace momentum::linear_solver {
 struct Ordering {
   std::vector<int> perm;             // new index → original index (0-based)
   std::vector<int> supernode_start;  // first new column of each supernode, then n
+  // Supernodes [0, part_end[0]) and [part_end[0], part_end[1]) are two unions of whole subtrees of
+  // the elimination tree, which can be factorized at once; the supernodes after them are their
+  // ancestors. {0, 0}: no such parts.
+  int part_end[2] = {0, 0};
 };
 
 // One update from a supernode to one of its ancestors: the rows [first, last) of the supernode's
@@ -35,13 +39,18 @@ struct Symbolic {
   std::vector<int> row_begin;    // nsuper + 1, into rows
   std::vector<int> rows;         // new indices, own columns first, then sorted rows below
   std::vector<int> panel_begin;  // nsuper + 1, offsets of the panels (doubles)
-  std::vector<int> dest;         // per input entry, its offset in the panels
-  std::vector<int> group_begin;  // nsuper + 1, into groups
+  // The input entries in the order of their offsets in the panels (so that assembling them writes
+  // the panels in order, and each part's entries are a range): per position, the offset, the
+  // entry's index in the input, its new row and column.
+  std::vector<int> entry_dest, entry_index, entry_row, entry_col;
+  int entry_part_end[2] = {0, 0};  // positions where part 1's entries and the rest's begin
+  std::vector<int> group_begin;    // nsuper + 1, into groups
   std::vector<UpdateGroup> groups;
   std::vector<int> relind_begin;  // per group + 1, into relind
   std::vector<int> relind;        // per group, rows [first, nb) as local rows of the target
   int max_nr = 0, max_nc = 0, max_nb = 0, max_update = 0;
-  double flops = 0;  // of one factorization
+  int part_end[2] = {0, 0};  // as in Ordering
+  double flops = 0;          // of one factorization
 };
 
 // Builds the symbolic factorization of the pattern (1-based triplets, either triangle, duplicates
@@ -53,13 +62,18 @@ struct SymbolicView {
   int ints;  // its size in the array
   int n, nz, nsuper, ngroups;
   int max_nr, max_nc, max_nb, max_update;
+  int part_end[2];
   std::int64_t panel_total;
   const int* perm;
   const int* super_begin;
   const int* row_begin;
   const int* rows;
   const int* panel_begin;
-  const int* dest;
+  const int* entry_dest;
+  const int* entry_index;
+  const int* entry_row;
+  const int* entry_col;
+  int entry_part_end[2];
   const int* group_begin;
   const int* groups;  // 3 ints each: first, last, target
   const int* relind_begin;

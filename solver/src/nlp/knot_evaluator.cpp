@@ -121,6 +121,20 @@ void KnotEvaluator::parallelFor(RangeTask task, void* context) {
   done_.wait(lock, [this] { return !worker_busy_; });
 }
 
+void KnotEvaluator::runTwo(void (*task)(void* context, int part), void* context) {
+  if (!worker_.joinable()) {
+    task(context, 0);
+    task(context, 1);
+    return;
+  }
+  struct Two {
+    void (*task)(void*, int);
+    void* context;
+  } two{task, context};
+  parallelFor([](void* c, int, int, int thread) { static_cast<Two*>(c)->task(static_cast<Two*>(c)->context, thread); },
+              &two);
+}
+
 void KnotEvaluator::workerLoop() {
   int seen = 0;
   for (;;) {

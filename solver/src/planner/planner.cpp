@@ -212,7 +212,16 @@ Ipopt::ApplicationReturnStatus Planner::solve(Solver& solver, const PlanningProb
     // From here: waiting for MUMPS's turn costs no budget. A cold solve after a failed re-plan
     // gets what is left of the re-plan's.
     if (start_budget) nlp_->setCpuBudget(problem.time_budget);
-    const linear_solver::KktLayoutHint layout(nlp_->constraintRows());
+    // Our KKT solver factorizes the two halves of the horizon at once on the knot evaluator's
+    // worker, which is idle while Ipopt factorizes.
+    linear_solver::ForkJoin fork_join;
+    if (nlp_->problem().hasWorkerThread()) {
+      fork_join.owner = &nlp_->problem();
+      fork_join.run = [](void* owner, linear_solver::ForkJoin::Task task, void* context) {
+        static_cast<TrajectoryProblem*>(owner)->runOnBothThreads(task, context);
+      };
+    }
+    const linear_solver::KktLayoutHint layout(nlp_->constraintRows(), fork_join);
     status = solver.solved_nlp ? solver.app->ReOptimizeTNLP(tnlp) : solver.app->OptimizeTNLP(tnlp);
     solver.solved_nlp = true;
   } catch (const std::exception& e) {

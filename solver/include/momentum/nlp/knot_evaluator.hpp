@@ -53,6 +53,11 @@ class KnotEvaluator {
   using RangeTask = void (*)(void* context, int begin, int end, int thread);
   void parallelFor(RangeTask task, void* context);
 
+  // Runs task(context, 0) on the caller and task(context, 1) on the worker at once; both on the
+  // caller, one after the other, without a worker.
+  void runTwo(void (*task)(void* context, int part), void* context);
+  bool hasWorker() const { return worker_.joinable(); }
+
   // CPU seconds the worker thread has used (0 without one): with the caller's, a solve's own.
   double workerCpuSeconds() { return threadCpuSeconds(worker_); }
 

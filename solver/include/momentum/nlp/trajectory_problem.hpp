@@ -28,6 +28,10 @@ class TrajectoryProblem {
   int variables() const { return layout_.size(); }
   // CPU seconds of the knot evaluator's worker thread (the solving thread's are its own).
   double evaluatorWorkerCpuSeconds() { return evaluator_.workerCpuSeconds(); }
+  // The knot evaluator's worker, idle between evaluations, lent to other work of the solve (our KKT
+  // solver's factorizations): task(context, 0) here, task(context, 1) on the worker, at once.
+  bool hasWorkerThread() const { return evaluator_.hasWorker(); }
+  void runOnBothThreads(void (*task)(void* context, int part), void* context) { evaluator_.runTwo(task, context); }
   int rows() const { return constraints_.size(); }
   int jacobianNonZeros() const { return constraints_.nonZeros(); }
   int hessianNonZeros() const { return hessian_.nonZeros(); }
