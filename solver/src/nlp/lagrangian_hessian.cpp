@@ -1,11 +1,25 @@
 #include "momentum/nlp/lagrangian_hessian.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "momentum/algorithms/weighted_inverse_dynamics.hpp"
 #include "momentum/nlp/cost_terms.hpp"
 
 namespace momentum {
+
+namespace {
+
+// A row swept row by row (the self-collision distances) whose multiplier is below this adds no
+// curvature: an inequality away from its bound has a multiplier of about μ / slack (1e-7 to 1e-10
+// in a warm re-plan, where active ones are 1e-4 to 1e-2), which tends to zero at the solution, so
+// leaving its curvature out changes the Hessian by less than the iterates' own error and saves
+// the row's distances along every direction (a third of the Hessian's time in base_goal).
+constexpr double kNegligibleMultiplier = 1e-6;
+
+bool negligible(double lambda) { return std::abs(lambda) < kNegligibleMultiplier; }
+
+}  // namespace
 
 LagrangianHessian::Workspace::Workspace(const Model& model)
     : kinematics(model),
@@ -150,6 +164,7 @@ void LagrangianHessian::rowGradientsAtX(int k, const KnotKinematics& kk, Workspa
     if (!term->kinematic() || !term->sweptRowByRow()) continue;
     const double* lambda = lambda_ + constraints_.rows().row(term->block(), k);
     for (int r = 0; r < term->rows(); ++r, ++column) {
+      if (negligible(lambda[r])) continue;
       std::fill(work.row_lambda.begin(), work.row_lambda.end(), 0.0);
       work.row_lambda[static_cast<size_t>(r)] = lambda[r];
       term->addKinematicGradient(kk, work.row_lambda.data(), work.row_gradients.col(column).data());
@@ -165,7 +180,7 @@ void LagrangianHessian::addMovingRowGradients(int k, int direction, const KnotKi
     const double* lambda = lambda_ + constraints_.rows().row(term->block(), k);
     bool any = false;
     for (int r = 0; r < term->rows(); ++r, ++column) {
-      const bool moves = term->rowMovesWith(r, direction);
+      const bool moves = !negligible(lambda[r]) && term->rowMovesWith(r, direction);
       work.row_lambda[static_cast<size_t>(r)] = moves ? lambda[r] : 0.0;
       if (!moves) continue;
       any = true;
