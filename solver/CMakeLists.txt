@@ -32,6 +32,7 @@ add_library(momentum_kkt_solver SHARED
   src/linear_solver/kkt_ordering.cpp
   src/linear_solver/supernodal_symbolic.cpp
   src/linear_solver/supernodal_ldlt.cpp
+  src/linear_solver/bunch_kaufman.cpp
   src/linear_solver/ma27_entry_points.cpp
 )
 set_target_properties(momentum_kkt_solver PROPERTIES OUTPUT_NAME hsl)

@@ -1,5 +1,7 @@
 #include "supernodal_ldlt.hpp"
 
+#include "bunch_kaufman.hpp"
+
 #include <cblas.h>
 
 #include <algorithm>
@@ -18,6 +20,10 @@ namespace {
 constexpr int kLapackBlock = 64;         // dsytrf_rk's work per column of the block
 constexpr double kStaticPivot = 1e-8;    // in the scaled matrix, whose columns peak at about 1
 constexpr int kInlineUpdateColumns = 8;  // supernodes this narrow update their ancestors without BLAS
+// Diagonal blocks this narrow are factorized by bunchKaufman (2.8 -> 2.7 ms a factorization on two
+// threads; at 64 columns the separator's block still went to LAPACK), wider ones by LAPACK's
+// blocked dsytrf_rk, whose unblocked part is the same algorithm through a BLAS call per column.
+constexpr int kOwnPivotingColumns = 128;
 
 int columns(const SymbolicView& s, int t) { return s.super_begin[t + 1] - s.super_begin[t]; }
 int rowCount(const SymbolicView& s, int t) { return s.row_begin[t + 1] - s.row_begin[t]; }
@@ -44,38 +50,6 @@ void applyTwoByTwoInverse(double d, double c, double e, double inv, double& u, d
   const double u0 = u, v0 = v;
   u = (c * u0 - e * v0) * inv;
   v = (d * v0 - e * u0) * inv;
-}
-
-// Bounded Bunch–Kaufman on a 2 × 2 diagonal block [a b; b c] (column-major, leading dimension ld),
-// in dsytrf_rk's convention: a 1 × 1 pivot on a (or on c, rows interchanged) when it is at least α
-// times the coupling, the 2 × 2 block as one pivot otherwise (its off-diagonal in e, zero in the
-// factor). Half the remaining supernodes are two columns; this spares them a LAPACK call.
-void factorTwoByTwo(double* p, int ld, int* piv, double* e) {
-  constexpr double kAlpha = 0.6403882032022076;  // (1 + √17) / 8
-  double& a = p[0];
-  double& b = p[1];
-  double& c = p[1 + static_cast<std::ptrdiff_t>(ld)];
-  e[0] = e[1] = 0.0;
-  if (std::abs(a) >= kAlpha * std::abs(b) && a != 0.0) {
-    piv[0] = 1;
-    piv[1] = 2;
-    b /= a;
-    c -= b * b * a;
-  } else if (std::abs(c) >= kAlpha * std::abs(b) && c != 0.0) {
-    piv[0] = 2;  // rows and columns 1 and 2 interchanged
-    piv[1] = 2;
-    std::swap(a, c);
-    b /= a;
-    c -= b * b * a;
-  } else if (b != 0.0) {
-    piv[0] = -1;
-    piv[1] = -2;
-    e[0] = b;
-    b = 0.0;
-  } else {  // a zero block: two zero pivots
-    piv[0] = 1;
-    piv[1] = 2;
-  }
 }
 
 }  // namespace
@@ -141,11 +115,11 @@ void factorSupernode(const SymbolicView& s, int t, double* panels, double* offdi
   int* piv = ipiv + c0;
   double* e = offdiag + c0;
   if (nc == 1) {
-    // A third of the supernodes are one column: its pivot is its diagonal, no LAPACK call.
+    // A third of the supernodes are one column: its pivot is its diagonal.
     piv[0] = 1;
     e[0] = 0.0;
-  } else if (nc == 2) {
-    factorTwoByTwo(p, nr, piv, e);
+  } else if (nc <= kOwnPivotingColumns) {
+    bunchKaufman(p, nc, nr, piv, e);
   } else {
     const int lwork = kLapackBlock * nc;
     int info = 0;
