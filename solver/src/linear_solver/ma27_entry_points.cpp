@@ -211,7 +211,7 @@ void ma27cd_(int* n, double* a, int* /*la*/, int* iw, int* liw, double* w, int* 
     std::fill(rhs, rhs + std::max(*n, 0), std::numeric_limits<double>::quiet_NaN());
     return;
   }
-  ls::solve(view, a, iw + view.ints, rhs, w);
+  ls::solve(view, a, iw + view.ints, rhs, w, ls::hintedForkJoin());
 }
 
 }  // extern "C"

@@ -350,17 +350,20 @@ FactorResult factorize(const SymbolicView& s, double* a, int* ipiv, ForkJoin for
   return main.result;
 }
 
-void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, double* gather) {
-  const DoubleLayout l = doubleLayout(sizesOf(s));
-  const double* panels = a + l.panels;
-  const double* offdiag = a + l.offdiag;
-  double* y = a + l.solve;
-  const double* scaling = a + l.scaling;
-  // A = D⁻¹ (D A D) D⁻¹: x = D (D A D)⁻¹ D b.
-  for (int k = 0; k < s.n; ++k) y[k] = rhs[s.perm[k]] * scaling[k];
+namespace {
 
-  // L y = Pᵀ b, supernode by supernode.
-  for (int t = 0; t < s.nsuper; ++t) {
+// One thread's share of a solve: its gather space, and where its updates of rows from
+// `redirect_from` on go (rest_y, by row − redirect_from; null: in place).
+struct SolveWorker {
+  double* gather;
+  int redirect_from;
+  double* rest_y;
+};
+
+// L z = y and then D w = z over supernodes [begin, end), in place in y.
+void forwardRange(const SymbolicView& s, const double* panels, const double* offdiag, const int* ipiv, double* y,
+                  int begin, int end, const SolveWorker& w) {
+  for (int t = begin; t < end; ++t) {
     const int c0 = s.super_begin[t];
     const int nc = columns(s, t), nr = rowCount(s, t), nb = nr - nc;
     const double* p = panels + s.panel_begin[t];
@@ -370,19 +373,29 @@ void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, doubl
       const int kp = std::abs(piv[k]) - 1;
       if (kp != k) std::swap(ys[k], ys[kp]);
     }
-    cblas_dtrsv(CblasColMajor, CblasLower, CblasNoTrans, CblasUnit, nc, p, nr, ys, 1);
-    if (nb == 0) continue;
-    cblas_dgemv(CblasColMajor, CblasNoTrans, nb, nc, 1.0, p + nc, nr, ys, 1, 0.0, gather, 1);
-    const int* below = s.rows + s.row_begin[t] + nc;
-    for (int i = 0; i < nb; ++i) y[below[i]] -= gather[i];
-  }
-  // D z = y.
-  for (int t = 0; t < s.nsuper; ++t) {
-    const int c0 = s.super_begin[t];
-    const int nc = columns(s, t), nr = rowCount(s, t);
-    const double* p = panels + s.panel_begin[t];
-    const int* piv = ipiv + c0;
-    double* ys = y + c0;
+    // The triangular solve and the product below inline: BLAS's per-call overhead (and OpenBLAS's
+    // lock, contended by two threads) outweighs the few hundred flops of most supernodes.
+    for (int j = 0; j < nc; ++j) {
+      const double* col = p + static_cast<std::ptrdiff_t>(nr) * j;
+      const double yj = ys[j];
+      if (yj == 0.0) continue;
+      for (int i = j + 1; i < nc; ++i) ys[i] -= col[i] * yj;
+    }
+    if (nb > 0) {
+      std::fill(w.gather, w.gather + nb, 0.0);
+      for (int k = 0; k < nc; ++k) {
+        const double* col = p + nc + static_cast<std::ptrdiff_t>(nr) * k;
+        const double yk = ys[k];
+        if (yk == 0.0) continue;
+        for (int i = 0; i < nb; ++i) w.gather[i] += col[i] * yk;
+      }
+      const int* below = s.rows + s.row_begin[t] + nc;
+      for (int i = 0; i < nb; ++i) {
+        const int r = below[i];
+        (r >= w.redirect_from ? w.rest_y[r - w.redirect_from] : y[r]) -= w.gather[i];
+      }
+    }
+    // This supernode's rows are final: D's block on them.
     for (int k = 0; k < nc; ++k) {
       const double d = p[k + static_cast<std::ptrdiff_t>(nr) * k];
       if (piv[k] > 0) {
@@ -395,8 +408,12 @@ void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, doubl
       }
     }
   }
-  // Lᵀ x = z, then x ← P x.
-  for (int t = s.nsuper - 1; t >= 0; --t) {
+}
+
+// Lᵀ x = w over supernodes [begin, end), last first, in place in y.
+void backwardRange(const SymbolicView& s, const double* panels, const int* ipiv, double* y, int begin, int end,
+                   double* gather) {
+  for (int t = end - 1; t >= begin; --t) {
     const int c0 = s.super_begin[t];
     const int nc = columns(s, t), nr = rowCount(s, t), nb = nr - nc;
     const double* p = panels + s.panel_begin[t];
@@ -405,13 +422,71 @@ void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, doubl
     if (nb > 0) {
       const int* below = s.rows + s.row_begin[t] + nc;
       for (int i = 0; i < nb; ++i) gather[i] = y[below[i]];
-      cblas_dgemv(CblasColMajor, CblasTrans, nb, nc, -1.0, p + nc, nr, gather, 1, 1.0, ys, 1);
+      for (int k = 0; k < nc; ++k) {
+        const double* col = p + nc + static_cast<std::ptrdiff_t>(nr) * k;
+        double dot = 0.0;
+        for (int i = 0; i < nb; ++i) dot += col[i] * gather[i];
+        ys[k] -= dot;
+      }
     }
-    cblas_dtrsv(CblasColMajor, CblasLower, CblasTrans, CblasUnit, nc, p, nr, ys, 1);
+    for (int j = nc - 1; j >= 0; --j) {
+      const double* col = p + static_cast<std::ptrdiff_t>(nr) * j;
+      double dot = 0.0;
+      for (int i = j + 1; i < nc; ++i) dot += col[i] * ys[i];
+      ys[j] -= dot;
+    }
     for (int k = nc - 1; k >= 0; --k) {
       const int kp = std::abs(piv[k]) - 1;
       if (kp != k) std::swap(ys[k], ys[kp]);
     }
+  }
+}
+
+}  // namespace
+
+void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, double* gather, ForkJoin fork_join) {
+  const DoubleLayout l = doubleLayout(sizesOf(s));
+  const double* panels = a + l.panels;
+  const double* offdiag = a + l.offdiag;
+  double* y = a + l.solve;
+  const double* scaling = a + l.scaling;
+  // A = D⁻¹ (D A D) D⁻¹: x = D (D A D)⁻¹ D b.
+  for (int k = 0; k < s.n; ++k) y[k] = rhs[s.perm[k]] * scaling[k];
+
+  const int p0 = s.part_end[0], p1 = s.part_end[1];
+  const SolveWorker main{gather, s.n, nullptr};
+  if (fork_join.run == nullptr || p0 <= 0 || p0 >= p1) {
+    forwardRange(s, panels, offdiag, ipiv, y, 0, s.nsuper, main);
+    backwardRange(s, panels, ipiv, y, 0, s.nsuper, gather);
+  } else {
+    // The parts at once, forward (part 1's updates of the rows after the parts summed apart, then
+    // added) and, after the rest both ways, backward (each part reads only its rows and the rest's).
+    const int rest_row = s.super_begin[p1];
+    const SolveWorker second{a + l.wide1, rest_row, a + l.rest_copy};
+    std::fill(second.rest_y, second.rest_y + (s.n - rest_row), 0.0);
+    struct Context {
+      const SymbolicView& s;
+      const double *panels, *offdiag;
+      const int* ipiv;
+      double* y;
+      const SolveWorker* workers[2];
+      bool forward;
+    } c{s, panels, offdiag, ipiv, y, {&main, &second}, true};
+    const ForkJoin::Task task = [](void* context, int part) {
+      const auto& x = *static_cast<const Context*>(context);
+      const int begin = part == 0 ? 0 : x.s.part_end[0], end = x.s.part_end[part];
+      if (x.forward) {
+        forwardRange(x.s, x.panels, x.offdiag, x.ipiv, x.y, begin, end, *x.workers[part]);
+      } else {
+        backwardRange(x.s, x.panels, x.ipiv, x.y, begin, end, x.workers[part]->gather);
+      }
+    };
+    fork_join.run(fork_join.owner, task, &c);
+    for (int r = rest_row; r < s.n; ++r) y[r] += second.rest_y[r - rest_row];
+    forwardRange(s, panels, offdiag, ipiv, y, p1, s.nsuper, main);
+    backwardRange(s, panels, ipiv, y, p1, s.nsuper, gather);
+    c.forward = false;
+    fork_join.run(fork_join.owner, task, &c);
   }
   for (int k = 0; k < s.n; ++k) rhs[s.perm[k]] = y[k] * scaling[k];
 }

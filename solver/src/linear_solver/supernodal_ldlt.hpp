@@ -47,7 +47,7 @@ struct FactorResult {
 FactorResult factorize(const SymbolicView& s, double* a, int* ipiv, ForkJoin fork_join = {});
 
 // Solves with the factorization in place of `rhs` (n values, original order); `gather` holds at
-// least max_nb values.
-void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, double* gather);
+// least max_nb values. With a fork_join that runs, the two parts are solved at once.
+void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, double* gather, ForkJoin fork_join = {});
 
 }  // namespace momentum::linear_solver
