@@ -49,7 +49,14 @@ constexpr double kDissectedShare = 0.6;
 // Two parts are worth a second thread when the estimated time with it is at most this share of
 // the time without (the part after them, the separator, runs on one).
 constexpr double kWorthSplitting = 0.8;
-constexpr double kBalanced = 1.05;  // the larger part at most 5 % more work than the smaller
+constexpr double kBalanced = 1.05;
+// Supernodes are cut into pieces of at most this many columns (at node boundaries): the dense
+// diagonal block of a wide supernode is factorized column by column (bunch_kaufman.hpp), a piece's
+// update of the next by BLAS-3, and the pieces' rows are exact where CHOLMOD's relaxed supernode
+// kept zeros. A factorization on one thread 4.30 -> 3.91 ms (reach_single's solves; 24 columns:
+// slower again). Pivots are then chosen within each piece; the matching below keeps every
+// constraint row with a primal variable it can pivot with.
+constexpr int kMaxSupernodeColumns = 48;  // the larger part at most 5 % more work than the smaller
 
 // Assigns each node of a forest (`parent`, −1 for roots; children numbered before parents) to part
 // 0, part 1 or 2, the rest: parts 0 and 1 are unions of whole subtrees, the rest their ancestors.
@@ -187,9 +194,14 @@ Ordering orderNodes(int n, const std::vector<std::vector<int>>& adj, const std::
   for (int which = 0; which < 3; ++which) {
     for (int t = 0; t < nsuper; ++t) {
       if (part[t] != which) continue;
-      out.supernode_start.push_back(static_cast<int>(out.perm.size()));
+      int chunk = 0;
       for (int k = super[t]; k < super[t + 1]; ++k) {
         const int id = perm[k];
+        if (k == super[t] || chunk + weight(k) > kMaxSupernodeColumns) {
+          out.supernode_start.push_back(static_cast<int>(out.perm.size()));
+          chunk = 0;
+        }
+        chunk += weight(k);
         for (int m = member_begin[id]; m < member_begin[id + 1]; ++m) out.perm.push_back(members[m]);
       }
     }

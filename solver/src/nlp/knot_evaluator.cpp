@@ -1,9 +1,29 @@
 #include "momentum/nlp/knot_evaluator.hpp"
 
+#include <chrono>
+
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/kinematics.hpp"
 
 namespace momentum {
+
+namespace {
+
+// Polls `ready` for up to kSpin; true when it held. The hand-over between the caller and the
+// worker is a few microseconds this way, against 20-50 us through a condition variable's sleep.
+constexpr auto kSpin = std::chrono::microseconds(100);
+template <class Ready>
+bool spinUntil(Ready ready) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  do {
+    for (int i = 0; i < 64; ++i) {
+      if (ready()) return true;
+    }
+  } while (std::chrono::steady_clock::now() < until);
+  return ready();
+}
+
+}  // namespace
 
 KnotKinematics::KnotKinematics(const Model& model)
     : data(model),
@@ -46,7 +66,7 @@ KnotEvaluator::~KnotEvaluator() {
   if (worker_.joinable()) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
+      stop_.store(true);
     }
     wake_.notify_one();
     worker_.join();
@@ -112,13 +132,14 @@ void KnotEvaluator::parallelFor(RangeTask task, void* context) {
     std::lock_guard<std::mutex> lock(mutex_);
     task_ = task;
     context_ = context;
-    worker_busy_ = true;
-    ++generation_;
+    worker_busy_.store(true);
+    generation_.fetch_add(1);
   }
   wake_.notify_one();
   task(context, split_, n, 0);
+  if (spinUntil([this] { return !worker_busy_.load(std::memory_order_acquire); })) return;
   std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [this] { return !worker_busy_; });
+  done_.wait(lock, [this] { return !worker_busy_.load(); });
 }
 
 void KnotEvaluator::runTwo(void (*task)(void* context, int part), void* context) {
@@ -138,15 +159,20 @@ void KnotEvaluator::runTwo(void (*task)(void* context, int part), void* context)
 void KnotEvaluator::workerLoop() {
   int seen = 0;
   for (;;) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-    if (stop_) return;
-    seen = generation_;
-    lock.unlock();
+    // A solve hands the worker work every few hundred microseconds (evaluations, each
+    // factorization twice): waiting awake a little first spares it the wake-up from sleep, which
+    // cost 20-50 us a hand-over on this machine.
+    if (!spinUntil([&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; })) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [&] { return stop_.load() || generation_.load() != seen; });
+    }
+    if (stop_.load()) return;
+    seen = generation_.load(std::memory_order_acquire);
     task_(context_, 0, split_, 1);
-    lock.lock();
-    worker_busy_ = false;
-    lock.unlock();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      worker_busy_.store(false, std::memory_order_release);
+    }
     done_.notify_one();
   }
 }

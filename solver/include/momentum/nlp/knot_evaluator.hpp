@@ -2,6 +2,7 @@
 // The model quantities of every knot for one iterate x, computed once per new x and shared by
 // the cost, constraint and derivative callbacks. Knots are independent, so they are split across
 // a persistent worker thread when there is more than one core.
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -76,9 +77,9 @@ class KnotEvaluator {
   std::thread worker_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  int generation_ = 0;
-  bool worker_busy_ = false;
-  bool stop_ = false;
+  std::atomic<int> generation_{0};
+  std::atomic<bool> worker_busy_{false};
+  std::atomic<bool> stop_{false};
   int split_ = 0;
   RangeTask task_ = nullptr;
   void* context_ = nullptr;
