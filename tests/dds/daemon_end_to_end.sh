@@ -72,8 +72,12 @@ check "still serving after bad requests and garbage" "$work/after_bad.out" "^bas
 check "garbage dropped with a log line" "$work/daemon.log" "dropped [0-9]+ malformed sample\(s\) on rt/momentum/plan_request"
 check "oversized request rejected" "$work/daemon.log" "id=oversized-1 client=dds_probe status=INVALID_REQUEST reason=\"name is 1048576 characters long"
 
-# Cancel: a running job stops with CANCELLED.
-submit "$work/tasks/reach_double.pbtxt" "$work/cancel.out" --cancel-after 0.4
+# Cancel: a running job stops with CANCELLED. The job is one that cannot end on its own before the
+# cancel: 1,000 intervals do not converge within their 8 s budget (a 40-knot reach_double solved in
+# under 0.4 s, before the cancel came).
+{ grep -v "^intervals:\|^dt:" "$work/tasks/reach_double.pbtxt"; echo "intervals: 1000"; echo "dt: 0.004";
+  echo "solver { time_budget: 8 }"; } > "$work/long.pbtxt"
+submit "$work/long.pbtxt" "$work/cancel.out" --cancel-after 0.4
 check "cancelled job answered CANCELLED" "$work/cancel.out" "^reach_double: CANCELLED"
 check "cancel logged" "$work/daemon.log" "cancel requested while running"
 
@@ -149,13 +153,15 @@ fi
 for p in $pid_b $pid_c; do kill -TERM "$p" 2>/dev/null; done
 wait
 
-# 7. A rolling restart: a daemon stopped (SIGTERM) with one worker and five jobs (one running, the
-# rest queued: about 6 s of work) hands back what it has not finished, and the clients move those
-# jobs to the daemon that took over.
+# 7. A rolling restart: a daemon stopped (SIGTERM) with one worker and five jobs (the long one
+# running, the rest queued behind it) hands back what it has not finished, and the clients move those
+# jobs to the daemon that took over (which gives the long one its 8 s budget).
 start_daemon "$work/momentumd.pbtxt" "$work/d.log" --workers 1 --daemon-id e2e-d; pid_d=$daemon_pid
 for _ in $(seq 100); do "$cli" status --domain "$domain" 2>/dev/null | grep -q e2e-d && break; done
 clients=()
-for i in 1 2 3 4 5; do submit "$work/tasks/reach_double.pbtxt" "$work/roll_$i.out" & clients+=($!); done
+submit "$work/long.pbtxt" "$work/roll_1.out" & clients+=($!)
+for _ in $(seq 600); do grep -q "^running on e2e-d" "$work/roll_1.out" 2>/dev/null && break; sleep 0.05; done
+for i in 2 3 4 5; do submit "$work/tasks/reach_double.pbtxt" "$work/roll_$i.out" & clients+=($!); done
 for _ in $(seq 600); do  # until e2e-d has acknowledged all five (each client prints "queued/running on e2e-d")
   [ "$(cat "$work"/roll_*.out 2>/dev/null | grep -cE "^(queued|running) on e2e-d")" -ge 5 ] && break
   sleep 0.05
@@ -165,7 +171,7 @@ for _ in $(seq 100); do "$cli" status --domain "$domain" 2>/dev/null | grep -q e
 kill -TERM "$pid_d"; wait "$pid_d"
 wait "${clients[@]}"
 cat "$work"/roll_*.out > "$work/roll_all"
-check_count "rolling restart: every job planned" "$work/roll_all" "^reach_double: OK" 5
+check_count "rolling restart: every job planned" "$work/roll_all" "^reach_double: (OK|TIMEOUT)" 5
 check "rolling restart: the stopped daemon handed jobs back" "$work/d.log" "status=SHUTTING_DOWN"
 grep -c "status=OK" "$work/e.log" > "$work/e_ok"
 check "rolling restart: the new daemon planned them" "$work/e_ok" "^[1-5]$"
