@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <functional>
 #include <memory>
 #include <numeric>
 #include <stdexcept>
@@ -216,26 +215,40 @@ Ordering orderNodes(int n, const std::vector<std::vector<int>>& adj, const std::
 // to the primal variables they couple in which each row's variable is in its own supernode or an
 // earlier one: the rows whose pivots are structurally zero however each supernode pivots. Rows are
 // matched in elimination order, each by an augmenting path (Kuhn's algorithm, restricted so that
-// no row is moved to a later variable).
+// no row is moved to a later variable). `seen` is stamped with the row a search starts from.
 std::vector<int> unmatchedRows(const Ordering& ordering, const std::vector<std::vector<int>>& adj,
                                const std::vector<int>& supernode, int primal_count) {
   const int n = static_cast<int>(adj.size());
   std::vector<int> row_of(primal_count, -1), seen(primal_count, -1), unmatched;
-  // Depth-first search for an augmenting path from row v (its recursion depth is a path's length).
-  std::function<bool(int, int)> augment = [&](int v, int stamp) {
-    for (int w : adj[v]) {
-      if (w >= primal_count || supernode[w] > supernode[v] || seen[w] == stamp) continue;
-      seen[w] = stamp;
-      if (row_of[w] < 0 || augment(row_of[w], stamp)) {
-        row_of[w] = v;
-        return true;
+  // The augmenting path's search, depth first with a stack of its own (a path may run along the
+  // whole horizon): per row on the path, the next neighbour to try and the variable taken.
+  struct Step {
+    int row, next, via;
+  };
+  std::vector<Step> path;
+  for (int k = 0; k < n; ++k) {
+    const int root = ordering.perm[k];
+    if (root < primal_count) continue;
+    bool found = false;
+    path.assign(1, {root, 0, -1});
+    while (!path.empty() && !found) {
+      Step& top = path.back();
+      if (top.next == static_cast<int>(adj[top.row].size())) {
+        path.pop_back();
+        continue;
+      }
+      const int w = adj[top.row][static_cast<size_t>(top.next++)];
+      if (w >= primal_count || supernode[w] > supernode[top.row] || seen[w] == root) continue;
+      seen[w] = root;
+      top.via = w;
+      if (row_of[w] < 0) {
+        for (const Step& step : path) row_of[step.via] = step.row;
+        found = true;
+      } else {
+        path.push_back({row_of[w], 0, -1});
       }
     }
-    return false;
-  };
-  for (int k = 0; k < n; ++k) {
-    const int v = ordering.perm[k];
-    if (v >= primal_count && !augment(v, v)) unmatched.push_back(v);
+    if (!found) unmatched.push_back(root);
   }
   return unmatched;
 }
