@@ -25,7 +25,9 @@ pids+=($!)
 for _ in $(seq 300); do grep -q ready "$work/daemon.log" && grep -q ready "$work/controller.log" && break; sleep 0.1; done
 sleep 2  # both have written their descriptions before the listener exists
 
-node "$node_dir/ros2_listener.cjs" "$domain" 600 > "$work/listener.out" 2>&1 &
+# 180 s: every topic arrives within 20 s under ASan; a topic that never comes (tf_static once, in a CI
+# run of 2026-12-18) should not hold the suite for 10 minutes.
+node "$node_dir/ros2_listener.cjs" "$domain" 180 > "$work/listener.out" 2>&1 &
 listener=$!; pids+=($listener)
 for _ in $(seq 300); do grep -q listening "$work/listener.out" && break; sleep 0.1; done
 sleep 2
