@@ -284,6 +284,11 @@ TEST_F(Experiments, CancelStopsTheSolve) {
   std::atomic<bool> cancel{true};
   const plan::Plan plan = planner.plan(loadTask("base_goal"), &cancel);
   EXPECT_EQ(plan.statistics().status(), plan::CANCELLED);
+  // Cancelled with the budget used up as well: the requester's cancel is the answer.
+  task::Task task = loadTask("base_goal");
+  task.mutable_solver()->set_time_budget(1e-9);
+  const plan::Plan both = planner.plan(task, &cancel);
+  EXPECT_EQ(both.statistics().status(), plan::CANCELLED) << both.statistics().message();
 }
 
 TEST_F(Experiments, UnreachableGoalIsAValidPlanWithLargeError) {

@@ -157,11 +157,14 @@ bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter
     progress_->infeasibility.store(inf_pr, std::memory_order_relaxed);
     progress_->iteration.store(iter, std::memory_order_release);
   }
+  // A cancel first: a requester that cancelled is answered CANCELLED even when the budget ran out
+  // meanwhile (a 1,000-knot job under ASan used its 8 s in setting up, and answered TIMEOUT).
+  if (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) return false;
   if (jobCpuSeconds() - cpu_start_ > cpu_budget_) {
     out_of_time_ = true;
     return false;
   }
-  return cancel_ == nullptr || !cancel_->load(std::memory_order_relaxed);
+  return true;
 }
 
 void IpoptAdapter::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
