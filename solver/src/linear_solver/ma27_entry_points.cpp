@@ -62,7 +62,7 @@ void writeKeep(const Analysis& a, int n, int* ikeep) {
   std::fill(ikeep + n, ikeep + 3 * n, 0);
   const int nsuper = static_cast<int>(o.supernode_start.size()) - 1;
   for (int t = 0; t < nsuper; ++t) ikeep[n + o.supernode_start[t]] = 1;
-  if (o.part_end[0] > 0 && o.part_end[0] < o.part_end[1]) {
+  if (hasTwoParts(o.part_end)) {
     ikeep[n + o.supernode_start[o.part_end[0]]] = 2;
     if (o.part_end[1] < nsuper) ikeep[n + o.supernode_start[o.part_end[1]]] = 3;
   }

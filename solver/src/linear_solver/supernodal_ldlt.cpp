@@ -57,12 +57,12 @@ void applyTwoByTwoInverse(double d, double c, double e, double inv, double& u, d
 FactorSizes sizesOf(const Symbolic& s) {
   const int nsuper = static_cast<int>(s.super_begin.size()) - 1;
   const std::int64_t total = s.panel_begin[nsuper];
-  const bool parts = s.part_end[0] > 0 && s.part_end[0] < s.part_end[1];
+  const bool parts = hasTwoParts(s.part_end);
   return {s.n, s.nz, s.max_nb, s.max_nc, s.max_update, total, parts, parts ? total - s.panel_begin[s.part_end[1]] : 0};
 }
 
 FactorSizes sizesOf(const SymbolicView& s) {
-  const bool parts = s.part_end[0] > 0 && s.part_end[0] < s.part_end[1];
+  const bool parts = hasTwoParts(s.part_end);
   return {s.n,          s.nz,          s.max_nb, s.max_nc,
           s.max_update, s.panel_total, parts,    parts ? s.panel_total - s.panel_begin[s.part_end[1]] : 0};
 }
@@ -299,8 +299,8 @@ FactorResult factorize(const SymbolicView& s, double* a, int* ipiv, ForkJoin for
   double* colmax = a + l.colmax;
   double* scaling = a + l.scaling;  // by new index
   Worker main{a + l.wide, a + l.update, a + l.lapack, s.nsuper, nullptr};
-  const int p0 = s.part_end[0], p1 = s.part_end[1];
-  if (fork_join.run == nullptr || p0 <= 0 || p0 >= p1) {
+  const int p1 = s.part_end[1];
+  if (fork_join.run == nullptr || !hasTwoParts(s.part_end)) {
     columnMaxima(s, a, 0, s.nz, colmax);
     scalingFrom(s.n, colmax, scaling);
     assemble(s, a, scaling, 0, s.nsuper, 0, s.nz, panels);
@@ -453,9 +453,9 @@ void solve(const SymbolicView& s, double* a, const int* ipiv, double* rhs, doubl
   // A = D⁻¹ (D A D) D⁻¹: x = D (D A D)⁻¹ D b.
   for (int k = 0; k < s.n; ++k) y[k] = rhs[s.perm[k]] * scaling[k];
 
-  const int p0 = s.part_end[0], p1 = s.part_end[1];
+  const int p1 = s.part_end[1];
   const SolveWorker main{gather, s.n, nullptr};
-  if (fork_join.run == nullptr || p0 <= 0 || p0 >= p1) {
+  if (fork_join.run == nullptr || !hasTwoParts(s.part_end)) {
     forwardRange(s, panels, offdiag, ipiv, y, 0, s.nsuper, main);
     backwardRange(s, panels, ipiv, y, 0, s.nsuper, gather);
   } else {

@@ -22,6 +22,9 @@ struct Ordering {
   int part_end[2] = {0, 0};
 };
 
+// Whether part_end (of an Ordering, Symbolic or SymbolicView) holds two non-empty parts.
+inline bool hasTwoParts(const int* part_end) { return part_end[0] > 0 && part_end[0] < part_end[1]; }
+
 // One update from a supernode to one of its ancestors: the rows [first, last) of the supernode's
 // below-diagonal part are columns of `target`; the update touches rows [first, nb) of the source.
 struct UpdateGroup {
