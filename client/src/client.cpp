@@ -37,7 +37,13 @@ Client::~Client() {
   }
   stop_.notify_all();
   resender_.join();
-  // Tear DDS down (its threads call on_data_available) before the members those calls touch.
+  // No listener call starts from here on, and those running finish before DDS and the members
+  // they touch go (one may be the call that answered the thread now destroying this Client).
+  {
+    std::unique_lock<std::mutex> lock(callbacks_mutex_);
+    callbacks_closed_ = true;
+    callbacks_left_.wait(lock, [&] { return callbacks_running_ == 0; });
+  }
   result_reader_->set_listener(nullptr);
   progress_reader_->set_listener(nullptr);
   status_reader_->set_listener(nullptr);
@@ -223,6 +229,11 @@ unsigned long long Client::resends() const {
 }
 
 void Client::on_data_available(DataReader* reader) {
+  {
+    std::lock_guard<std::mutex> lock(callbacks_mutex_);
+    if (callbacks_closed_) return;
+    ++callbacks_running_;
+  }
   if (reader == status_reader_) {
     onStatus(reader);
   } else if (reader == progress_reader_) {
@@ -230,6 +241,10 @@ void Client::on_data_available(DataReader* reader) {
   } else {
     onResult(reader);
   }
+  // Notified under the lock: the destructor cannot wake, and destroy the mutex, before it is released.
+  std::lock_guard<std::mutex> lock(callbacks_mutex_);
+  --callbacks_running_;
+  callbacks_left_.notify_all();
 }
 
 void Client::onStatus(DataReader* reader) {

@@ -139,6 +139,14 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
   bool stopping_ = false;
   std::condition_variable stop_;
   std::thread resender_;
+
+  // Listener calls still running. Fast DDS does not wait for a running on_data_available when its
+  // listener is unset or its reader deleted, and a waiter may destroy this Client the moment its
+  // answer is set from inside one: the destructor closes the door and waits for them to leave.
+  std::mutex callbacks_mutex_;
+  std::condition_variable callbacks_left_;
+  int callbacks_running_ = 0;
+  bool callbacks_closed_ = false;
 };
 
 }  // namespace momentum::client
