@@ -16,6 +16,7 @@ momentum_target_defaults(momentum_sim)
 
 find_package(spdlog REQUIRED)
 add_executable(momentum-controller app/main.cpp app/options.cpp app/run.cpp app/serve.cpp app/design_gains.cpp
-  app/bench.cpp)
-target_link_libraries(momentum-controller PRIVATE momentum_sim momentum_command_line momentum_planner momentum_transport spdlog::spdlog)
+  app/bench.cpp app/replan.cpp app/replan_loop.cpp app/replan_planner.cpp)
+target_link_libraries(momentum-controller PRIVATE momentum_sim momentum_command_line momentum_planner momentum_client
+  momentum_transport spdlog::spdlog)
 momentum_target_defaults(momentum-controller)

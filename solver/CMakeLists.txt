@@ -55,6 +55,7 @@ add_library(momentum_planner ${MOMENTUM_TERM_SOURCES}
   src/nlp/lagrangian_hessian.cpp
   src/nlp/trajectory_problem.cpp
   src/nlp/ipopt_adapter.cpp
+  src/nlp/solution_shift.cpp
   src/planner/task_validation.cpp
   src/planner/plan_report.cpp
   src/planner/planner.cpp

@@ -34,6 +34,7 @@ momentum_test(task_validation_test planner/task_validation_test.cpp)
 momentum_test(nlp_derivatives_test planner/nlp_derivatives_test.cpp)
 momentum_test(nlp_terms_test planner/nlp_terms_test.cpp)
 momentum_test(nlp_scaling_test planner/nlp_scaling_test.cpp)
+momentum_test(solution_shift_test planner/solution_shift_test.cpp)
 add_executable(experiments_test planner/experiments_test.cpp)
 target_link_libraries(experiments_test PRIVATE momentum_test_support)
 momentum_target_defaults(experiments_test)
@@ -96,6 +97,14 @@ add_test(NAME dds.controller_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cont
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> $<TARGET_FILE:momentum-controller> $<TARGET_FILE:dds_probe>
   ${MOMENTUM_CONFIG_DIR} 74)
 set_tests_properties(dds.controller_end_to_end PROPERTIES TIMEOUT 900 LABELS dds)
+# Re-planning from the measured state on the simulated robot, in lock-step with the planner.
+add_test(NAME controller.replan COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/controller/replan_test.sh
+  $<TARGET_FILE:momentum-controller> ${MOMENTUM_CONFIG_DIR})
+set_tests_properties(controller.replan PROPERTIES TIMEOUT 900)
+# The same loop through the real processes: momentumd solves, momentum-controller executes.
+add_test(NAME dds.replan_daemon COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/controller/replan_daemon.sh
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum-controller> ${MOMENTUM_CONFIG_DIR} 87)
+set_tests_properties(dds.replan_daemon PROPERTIES TIMEOUT 900 LABELS dds)
 
 # The plan report in headless Chromium.
 find_program(CHROMIUM chromium)

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "momentum/common/install_paths.hpp"
+#include "momentum/common/quantile.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/task.pb.h"
 
@@ -35,12 +36,6 @@ inline void shiftGoals(task::Task& task, double dx, double dy, double dz) {
   }
 }
 
-// The q-quantile (0..1) of v, nearest rank; 0 for none.
-inline double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
-  return v[std::min(rank, v.size() - 1)];
-}
+using momentum::quantile;
 
 }  // namespace momentum::cli

@@ -11,6 +11,7 @@
 #include "dart_plant.hpp"
 #include "momentum/common/command_line.hpp"
 #include "momentum/common/install_paths.hpp"
+#include "momentum/common/quantile.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/controller/closed_loop.hpp"
 #include "momentum/model/model_loader.hpp"
@@ -19,10 +20,6 @@
 namespace momentum::controller::app {
 
 namespace {
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
-}
 struct BenchOptions {
   CommonFlags flags;
   int runs = 3;

@@ -14,12 +14,13 @@ namespace momentum::controller::app {
 struct CommonFlags {
   std::string config_path;  // default: configDir()/controller.pbtxt
   std::string plant = "sim";
-  double realtime_factor = -1.0;    // < 0: the command's default
-  int torque_limits = 0;            // +1 --torque-limits, -1 --no-torque-limits, 0 the config's
-  std::vector<double> noise;        // POS_STD,VEL_STD
-  std::vector<std::string> pushes;  // START,DURATION,FX,FY,FZ[,LINK] each
-  int domain = -1;                  // < 0: the config's
-  std::string profile;              // used when profile_given ("": Fast DDS's defaults, no profile)
+  double realtime_factor = -1.0;         // < 0: the command's default
+  int torque_limits = 0;                 // +1 --torque-limits, -1 --no-torque-limits, 0 the config's
+  std::vector<double> noise;             // POS_STD,VEL_STD
+  std::vector<std::string> pushes;       // START,DURATION,FX,FY,FZ[,LINK] each
+  std::vector<std::string> mass_errors;  // LINK,ADDED_MASS[,X,Y,Z] each
+  int domain = -1;                       // < 0: the config's
+  std::string profile;                   // used when profile_given ("": Fast DDS's defaults, no profile)
   bool profile_given = false;
 };
 
@@ -30,6 +31,10 @@ struct CommonOptions {
 };
 
 void addCommonOptions(CLI::App& command, CommonFlags& flags);
+// A comma-separated flag value's items, and one of them as a finite number (else a UsageError
+// naming `flag`, the item and the whole value).
+std::vector<std::string> splitList(const std::string& text);
+double listNumber(const std::string& text, const std::string& whole, const char* flag);
 // Reads the config and applies the flags; default_realtime_factor when --realtime-factor is not given.
 CommonOptions commonOptions(const CommonFlags& flags, double default_realtime_factor);
 // The closed loop's rates, settle time, fall threshold and pacing from the options.
@@ -39,5 +44,6 @@ void addRunCommand(CLI::App& app, int& exit_code);
 void addServeCommand(CLI::App& app, int& exit_code);
 void addDesignGainsCommand(CLI::App& app, int& exit_code);
 void addBenchCommand(CLI::App& app, int& exit_code);
+void addReplanCommand(CLI::App& app, int& exit_code);
 
 }  // namespace momentum::controller::app

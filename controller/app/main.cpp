@@ -14,5 +14,6 @@ int main(int argc, char** argv) {
   momentum::controller::app::addServeCommand(app, exit_code);
   momentum::controller::app::addDesignGainsCommand(app, exit_code);
   momentum::controller::app::addBenchCommand(app, exit_code);
+  momentum::controller::app::addReplanCommand(app, exit_code);
   return momentum::cli::run(app, argc, argv, exit_code);
 }

@@ -8,25 +8,21 @@
 
 namespace momentum::controller::app {
 
-namespace {
-
-std::vector<std::string> split(const std::string& text) {
+std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream s(text);
   for (std::string item; std::getline(s, item, ',');) out.push_back(item);
   return out;
 }
 
-double pushNumber(const std::string& text, const std::string& push) {
+double listNumber(const std::string& text, const std::string& whole, const char* flag) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
-    throw cli::UsageError("--push: '" + text + "' in '" + push + "' is not a finite number");
+    throw cli::UsageError(std::string(flag) + ": '" + text + "' in '" + whole + "' is not a finite number");
   }
   return v;
 }
-
-}  // namespace
 
 void addCommonOptions(CLI::App& command, CommonFlags& flags) {
   flags.config_path = configDir() + "/controller.pbtxt";
@@ -47,6 +43,9 @@ void addCommonOptions(CLI::App& command, CommonFlags& flags) {
   command.add_option("--push", flags.pushes,
                      "a push on the plant: START,DURATION,FX,FY,FZ[,LINK] (s, s, N; default "
                      "link Link_Body); repeatable");
+  command.add_option("--mass-error", flags.mass_errors,
+                     "model error on the plant only: LINK,ADDED_MASS[,X,Y,Z] (kg; the link's COM moved by X,Y,Z m "
+                     "in its frame), e.g. toolR,3 or Link_Body,0,0.02,0,0; repeatable");
   command.add_option("--domain", flags.domain, "DDS domain, overrides the config's")->check(cli::wholeNumber(0, 232));
   command.add_option("--profile", flags.profile, "Fast DDS profile (XML), overrides the config's (\"\": none)")
       ->each([&flags](const std::string&) { flags.profile_given = true; });
@@ -63,17 +62,31 @@ CommonOptions commonOptions(const CommonFlags& flags, double default_realtime_fa
     sim->set_velocity_noise(flags.noise[1]);
   }
   for (const auto& push : flags.pushes) {
-    const auto v = split(push);
+    const auto v = splitList(push);
     if (v.size() != 5 && v.size() != 6) {
       throw cli::UsageError("--push needs START,DURATION,FX,FY,FZ[,LINK], got '" + push + "'");
     }
     auto* p = sim->add_pushes();
-    p->set_start(pushNumber(v[0], push));
-    p->set_duration(pushNumber(v[1], push));
-    p->set_x(pushNumber(v[2], push));
-    p->set_y(pushNumber(v[3], push));
-    p->set_z(pushNumber(v[4], push));
+    p->set_start(listNumber(v[0], push, "--push"));
+    p->set_duration(listNumber(v[1], push, "--push"));
+    p->set_x(listNumber(v[2], push, "--push"));
+    p->set_y(listNumber(v[3], push, "--push"));
+    p->set_z(listNumber(v[4], push, "--push"));
     p->set_link(v.size() == 6 ? v[5] : "Link_Body");
+  }
+  for (const auto& error : flags.mass_errors) {
+    const auto v = splitList(error);
+    if (v.size() != 2 && v.size() != 5) {
+      throw cli::UsageError("--mass-error needs LINK,ADDED_MASS[,X,Y,Z], got '" + error + "'");
+    }
+    auto* e = sim->add_mass_errors();
+    e->set_link(v[0]);
+    e->set_added_mass(listNumber(v[1], error, "--mass-error"));
+    if (v.size() == 5) {
+      e->set_x(listNumber(v[2], error, "--mass-error"));
+      e->set_y(listNumber(v[3], error, "--mass-error"));
+      e->set_z(listNumber(v[4], error, "--mass-error"));
+    }
   }
   if (flags.domain >= 0) o.config.set_domain(flags.domain);
   if (flags.profile_given) o.config.set_fastdds_profile(flags.profile);

@@ -1,6 +1,7 @@
 #include "dart_plant.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/DegreeOfFreedom.hpp>
 #include <stdexcept>
@@ -28,11 +29,28 @@ DartPlant::DartPlant(const Model& model, const std::string& urdf_path, const Sim
     if (node == nullptr) throw std::invalid_argument("simulation.pushes: unknown link '" + push.link() + "'");
     push_links_.push_back(node);
   }
+  for (const auto& error : config_.mass_errors()) addMassError(error);
   forces_ = Eigen::VectorXd::Zero(model.nq());
   // effort_max is per coordinate; the inputs skip the two unactuated lean angles.
   input_limit_.resize(model.nu());
   for (int i = 0; i < model.nu(); ++i) input_limit_[i] = model.limits.effort_max[Model::coordinateOf(i)];
   reset(model.neutral_pose, VectorX::Zero(model.nq()));
+}
+
+void DartPlant::addMassError(const MassError& error) {
+  auto* node = skel_->getBodyNode(error.link());
+  if (node == nullptr) throw std::invalid_argument("simulation.mass_errors: unknown link '" + error.link() + "'");
+  const Vector3 offset(error.x(), error.y(), error.z());
+  if (!(std::isfinite(error.added_mass()) && error.added_mass() >= 0.0 && error.added_mass() <= 1000.0) ||
+      !offset.allFinite() || offset.norm() > 1.0) {
+    throw std::invalid_argument("simulation.mass_errors of '" + error.link() +
+                                "': added_mass must be in [0, 1000] kg and the COM offset within 1 m");
+  }
+  constexpr double kPayloadRadius = 0.05;  // m: the added mass's own inertia, as a solid sphere
+  const dart::dynamics::Inertia& own = node->getInertia();
+  const Eigen::Matrix3d moment =
+      own.getMoment() + 0.4 * error.added_mass() * kPayloadRadius * kPayloadRadius * Eigen::Matrix3d::Identity();
+  node->setInertia(dart::dynamics::Inertia(own.getMass() + error.added_mass(), own.getLocalCOM() + offset, moment));
 }
 
 void DartPlant::reset(const VectorX& q, const VectorX& qd) {

@@ -34,19 +34,30 @@ void ClosedLoop::anchorPacing() {
 void ClosedLoop::schedule(std::shared_ptr<const PlanReference> plan, double start) {
   pending_ = std::move(plan);
   pending_start_ = start;
+  pending_replan_ = false;
+}
+
+void ClosedLoop::scheduleReplan(std::shared_ptr<const PlanReference> plan, double stamp) {
+  // A pending plan whose stamp has come takes over first: the newer one follows it, not replaces it.
+  if (pending_ && plant_.time() >= pending_start_ - kTimeEpsilon) start(plant_.time());
+  pending_ = std::move(plan);
+  pending_start_ = stamp;
+  pending_replan_ = true;
 }
 
 void ClosedLoop::start(double t) {
   if (active_) endPlan(true, false);
   active_ = std::move(pending_);
-  if (options_.on_plan_start) {
+  if (!pending_replan_ && options_.on_plan_start) {
     options_.on_plan_start(*active_);
     t = plant_.time();
     next_sample_ = t;
     anchorPacing();
   }
-  plan_start_ = t;
-  controller_.follow(active_.get(), plan_start_);
+  // A re-plan's clock is its stamp's, whatever tick it begins on.
+  plan_start_ = pending_replan_ ? pending_start_ : t;
+  controller_.follow(active_.get(), plan_start_,
+                     pending_replan_ ? TrackingController::Switch::kJump : TrackingController::Switch::kBlend);
   monitor_.startPlan();
   ++plans_;
 }

@@ -57,8 +57,9 @@ TrackingController::TrackingController(const Model& model, const ControllerConfi
       identity_(MatrixX::Identity(model.nq(), model.nq())),
       mass_inverse_(model.nq(), model.nq()) {}
 
-void TrackingController::follow(const PlanReference* plan, double start) {
+void TrackingController::follow(const PlanReference* plan, double start, Switch how) {
   beginSwitch(start);
+  if (how == Switch::kJump) offset_pending_ = false;
   plan_ = plan;
   start_ = start;
 }

@@ -129,5 +129,34 @@ TEST(TrackingController, AfterAResetAPlanIsFollowedAsByAFreshController) {
   }
 }
 
+// A re-plan from the robot's own state takes over without the blend: its reference at once, at
+// its own clock. A blended switch (a plan from elsewhere) still starts at the last set-points.
+TEST(TrackingController, AJumpSwitchFollowsTheNewPlanAtOnceABlendedOneStartsFromTheLastSetPoints) {
+  const Model& model = test::ballbot();
+  const ControllerConfig config = readControllerConfig(momentum::configDir() + "/controller.pbtxt");
+  std::mt19937 rng(9);
+  const PlanReference first(randomPlan(6, rng), model.nq(), model.nu());
+  const PlanReference second(randomPlan(6, rng), model.nq(), model.nu());
+  const auto s = test::randomState(model, rng);
+  VectorX u(model.nu()), q(model.nq()), qd(model.nq()), uq(model.nu());
+  for (const auto how : {TrackingController::Switch::kJump, TrackingController::Switch::kBlend}) {
+    TrackingController c(model, config);
+    c.follow(&first, 0.0);
+    for (int k = 0; k < 100; ++k) c.compute(0.002 * k, s.q, s.qd, u);
+    const VectorX before = c.referencePosition();
+    c.follow(&second, 0.15, how);  // its t = 0 is 0.15 s: 0.05 s into it at the next tick
+    c.compute(0.2, s.q, s.qd, u);
+    second.sample(0.05, q, qd, uq);
+    const double from_new = (c.referencePosition() - q).cwiseAbs().maxCoeff();
+    const double from_old = (c.referencePosition() - before).cwiseAbs().maxCoeff();
+    if (how == TrackingController::Switch::kJump) {
+      EXPECT_LE(from_new, 1e-12) << "a jump switch samples the new plan at its own clock";
+    } else {
+      EXPECT_GT(from_new, 1e-3) << "the blend starts from the last set-points";
+      EXPECT_LT(from_old, 0.2 * from_new) << "0.05 s into a 0.3 s blend, still near the last set-points";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace momentum::controller

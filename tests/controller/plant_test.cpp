@@ -1,6 +1,6 @@
 // The simulated plant is DART's dynamics, independent of ours: its accelerations under any input
 // must match M(q)⁻¹ (S(q) u − C q̇ − G) from our model; unactuated, the robot must fall; the torque
-// limits must hold.
+// limits must hold; a model error on the plant acts where it is.
 #include <gtest/gtest.h>
 
 #include "dart_plant.hpp"
@@ -73,6 +73,39 @@ TEST(DartPlant, NoiseIsOnTheMeasurementOnly) {
   DartPlant plant(model, urdf(), sim);
   EXPECT_GT((plant.q() - plant.trueQ()).cwiseAbs().maxCoeff(), 1e-4);
   EXPECT_EQ(plant.trueQ(), model.neutral_pose);
+}
+
+// Model error on the plant only (simulation.mass_errors), from rest at the neutral pose with no
+// input: the body's COM 2 cm toward +x tips the body toward +x faster (a positive lean about y);
+// 3 kg in the right hand changes the right arm's accelerations, and the left arm's far less.
+TEST(DartPlant, MassErrorsChangeThePlantWhereTheyAre) {
+  const Model& model = test::ballbot();
+  const auto accelerations = [&](const SimulationConfig& sim) {
+    DartPlant plant(model, urdf(), sim);
+    plant.reset(model.neutral_pose, VectorX::Zero(model.nq()));
+    plant.apply(VectorX::Zero(model.nu()), 1e-4);
+    return VectorX(plant.trueQd() / 1e-4);
+  };
+  SimulationConfig sim;
+  sim.set_step(1e-4);
+  const VectorX nominal = accelerations(sim);
+  SimulationConfig com = sim;
+  auto* offset = com.add_mass_errors();
+  offset->set_link("Link_Body");
+  offset->set_x(0.02);
+  const VectorX shifted = accelerations(com);
+  EXPECT_GT(shifted[kLeanY] - nominal[kLeanY], 0.05) << "the body tips toward its COM";
+  EXPECT_LT(std::abs(shifted[kLeanX] - nominal[kLeanX]), 0.1 * std::abs(shifted[kLeanY] - nominal[kLeanY]));
+  SimulationConfig payload = sim;
+  auto* hand = payload.add_mass_errors();
+  hand->set_link("toolR");
+  hand->set_added_mass(3.0);
+  const VectorX loaded = accelerations(payload);
+  const int left = kBaseDofs, right = kBaseDofs + 7;  // the left arm's 7 joints, then the right arm's
+  const double right_change = (loaded - nominal).segment(right, 7).cwiseAbs().maxCoeff();
+  const double left_change = (loaded - nominal).segment(left, 7).cwiseAbs().maxCoeff();
+  EXPECT_GT(right_change, 0.5) << "rad/s^2";
+  EXPECT_LT(left_change, 0.1 * right_change);
 }
 
 }  // namespace

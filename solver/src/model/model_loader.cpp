@@ -417,6 +417,11 @@ Model buildModel(const config::ModelConfig& config, const std::string& urdf_xml)
   balanceLean(model, model.neutral_pose);
   model.collision_margin = config.collision_margin() == 0.0 ? 0.02 : config.collision_margin();
   positive(model.collision_margin, "collision_margin");
+  model.planning_effort_share = config.planning_effort_share() == 0.0 ? 1.0 : config.planning_effort_share();
+  if (!(model.planning_effort_share > 0.0 && model.planning_effort_share <= 1.0)) {
+    throw ModelError("model config: planning_effort_share must be in (0, 1], got " +
+                     std::to_string(config.planning_effort_share()));
+  }
   selectCollisionPairs(model);
   return model;
 }

@@ -12,6 +12,7 @@
 
 #include "momentum/common/cpu_time.hpp"
 #include "momentum/linear_solver/kkt_layout_hint.hpp"
+#include "momentum/nlp/solution_shift.hpp"
 #include "momentum/planner/plan_report.hpp"
 #include "momentum/planner/task_validation.hpp"
 
@@ -246,7 +247,12 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   const WarmStart* previous = problem.warm_start ? warmStartFor(problem) : nullptr;
   bool warm = previous != nullptr;
   nlp_->setProblem(problem);
-  if (warm) {
+  if (warm && problem.warm_start_shift > 0.0) {
+    NlpSolution advanced = previous->solution;
+    shiftSolution(nlp_->layout(), nlp_->problem().constraints().rows(), problem.warm_start_shift / problem.dt,
+                  advanced);
+    nlp_->setWarmStart(advanced, previous->problem);
+  } else if (warm) {
     nlp_->setWarmStart(previous->solution, previous->problem);
   } else {
     nlp_->setColdStart();

@@ -187,6 +187,10 @@ PlanningProblem build(const Model& model, const task::Task& given) {
   check(s.tolerance() >= 0.0 && s.tolerance() < 1.0, "solver.tolerance must be in [0, 1)");
   p.tolerance = s.tolerance();
   p.warm_start = s.warm_start();
+  checkFinite(s.warm_start_shift(), "solver.warm_start_shift");
+  check(s.warm_start_shift() >= 0.0 && s.warm_start_shift() <= 3600.0,
+        "solver.warm_start_shift must be in [0, 3600] s");
+  p.warm_start_shift = s.warm_start_shift();
   p.linear_solver = s.linear_solver() == task::SolverOptions::LINEAR_SOLVER_DEFAULT ? TaskDefaults::linear_solver
                     : s.linear_solver() == task::SolverOptions::MUMPS               ? LinearSolver::kMumps
                                                                                     : LinearSolver::kSupernodal;

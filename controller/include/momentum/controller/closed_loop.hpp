@@ -36,6 +36,11 @@ class ClosedLoop {
   // `plan` starts at plant time `start` (at once if it has passed). A plan scheduled before the
   // previous one started replaces it.
   void schedule(std::shared_ptr<const PlanReference> plan, double start);
+  // A re-plan from the robot's own (predicted) state: its t = 0 is plant time `stamp`, and it takes
+  // over at the first tick at or after the stamp without blending from the last reference (it
+  // already starts where the robot is). A stamp already past is the caller's to drop. A pending
+  // re-plan whose stamp has come starts before this one is scheduled.
+  void scheduleReplan(std::shared_ptr<const PlanReference> plan, double stamp);
   // One control period: switch plans if one is due, compute the inputs, step the plant, sample and
   // end the plan when due. False once the robot has fallen.
   bool tick();
@@ -58,6 +63,7 @@ class ClosedLoop {
   ClosedLoopOptions options_;
   std::shared_ptr<const PlanReference> active_, pending_;
   double pending_start_ = 0.0, plan_start_ = 0.0, next_sample_ = 0.0;
+  bool pending_replan_ = false;
   std::chrono::steady_clock::time_point pace_wall_;
   double pace_plant_ = 0.0;
   VectorX u_;

@@ -20,8 +20,13 @@ class TrackingController {
  public:
   TrackingController(const Model& model, const ControllerConfig& config);
 
+  // How a new plan takes over. kBlend: its reference shifted to start from the last set-points, the
+  // shift decaying over kBlendTime (a plan from elsewhere than where the robot stands). kJump: its
+  // own reference at once (a re-plan from the robot's measured state already starts there, and a
+  // blend would keep the set-points on the plan it replaces).
+  enum class Switch { kBlend, kJump };
   // Follow `plan` from plant time `start` (the plan's t = 0). The reference must outlive its use.
-  void follow(const PlanReference* plan, double start);
+  void follow(const PlanReference* plan, double start, Switch how = Switch::kBlend);
   // Balance in place at q (ball position, yaw and arms of q; the lean that balances is found by the loop).
   void hold(const VectorX& q);
   // Forgets plans, integrals and the clock (after the plant's clock restarts).

@@ -7,11 +7,17 @@
 // readers whose RTPS stack never receives history: @foxglove/rtps 1.6 (the stack of Foxglove's ROS 2
 // connection and of @foxglove/ros2) sends its ACKNACKs for user topics to the participant's
 // metatraffic port, where Fast DDS does not look for them, so nothing written before it matched
-// reaches it (tests/ros2/foxglove_node.sh fails without this). A repeated description is harmless;
+// reaches it (tests/ros2/foxglove_node.sh fails without this). The rewrite at the match can race
+// the reader's own discovery of the writer: a sample that arrives before the reader knows its
+// writer is dropped, and for the same reason never repaired (rt/tf_static, written this way, twice
+// never reached the listener in 180 s under load, in CI on 2026-12-18 and 2026-12-19). So the
+// sample is written again 0.5 s and 2 s after each match. A repeated description is harmless;
 // plans are never repeated this way, since a controller must not execute one twice.
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 
+#include <array>
+#include <chrono>
 #include <utility>
 
 namespace momentum::transport {
@@ -38,13 +44,25 @@ class LatchedWriter {
 
   // From a periodic loop (not a DDS listener, which must not write): rewrites after new matches.
   void poll() {
-    if (readerMatchedSince(writer_, &matched_total_)) writer_->write(&sample_);
+    const auto now = std::chrono::steady_clock::now();
+    if (readerMatchedSince(writer_, &matched_total_)) {
+      writer_->write(&sample_);
+      matched_at_ = now;
+      later_ = 0;
+    } else if (later_ < kLaterRewrites.size() && now - matched_at_ >= kLaterRewrites[later_]) {
+      writer_->write(&sample_);
+      ++later_;
+    }
   }
 
  private:
+  static constexpr std::array<std::chrono::milliseconds, 2> kLaterRewrites{std::chrono::milliseconds(500),
+                                                                           std::chrono::milliseconds(2000)};
   eprosima::fastdds::dds::DataWriter* writer_;
   Message sample_;
   int32_t matched_total_ = 0;
+  std::chrono::steady_clock::time_point matched_at_;
+  size_t later_ = kLaterRewrites.size();  // the next later rewrite due (none before a match)
 };
 
 }  // namespace momentum::transport

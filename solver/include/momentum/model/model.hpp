@@ -97,7 +97,8 @@ struct Model {
   // arms) form a group, in order.
   std::vector<CollisionShape> collision_shapes;
   std::vector<CollisionPair> collision_pairs;
-  double collision_margin = 0.0;  // m, between the surfaces of each pair
+  double collision_margin = 0.0;       // m, between the surfaces of each pair
+  double planning_effort_share = 1.0;  // of each actuator limit, for plans (the rest is the feedback's)
 
   int nq() const { return static_cast<int>(joints.size()); }
   int nu() const { return nq() - 2; }  // the two lean angles are unactuated

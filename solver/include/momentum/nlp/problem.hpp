@@ -79,6 +79,7 @@ struct PlanningProblem {
   double tolerance = TaskDefaults::tolerance;
   LinearSolver linear_solver = TaskDefaults::linear_solver;
   bool warm_start = false;
+  double warm_start_shift = 0.0;  // s: how far along time the previous solution is advanced
   // Said about the task but not wrong with it (a deprecated field), for the plan's message.
   std::vector<std::string> warnings;
 

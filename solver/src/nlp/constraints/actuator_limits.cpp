@@ -10,7 +10,9 @@ constexpr int kYawInput = 2;
 }  // namespace
 
 ActuatorLimitConstraint::ActuatorLimitConstraint(const Model& model) : model_(model), limit_(model.nu()) {
-  for (int i = 0; i < model.nu(); ++i) limit_[i] = model.limits.effort_max[Model::coordinateOf(i)];
+  for (int i = 0; i < model.nu(); ++i) {
+    limit_[i] = model.planning_effort_share * model.limits.effort_max[Model::coordinateOf(i)];
+  }
 }
 
 void ActuatorLimitConstraint::bounds(double* lower, double* upper) const {

@@ -1,0 +1,263 @@
+#include "replan_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <memory>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include "dart_plant.hpp"
+#include "momentum/common/quantile.hpp"
+
+namespace momentum::controller::app {
+
+namespace {
+
+constexpr double kSettledDistance = 0.01;  // m: a goal reached (the tasks' 1 cm)
+
+// A position goal of the task: the link whose origin the plant reports, and where it should be.
+struct Goal {
+  std::string name, link;
+  size_t index = 0;  // the end effector's, in the model (and in TrackingSample's errors)
+  Vector3 position;
+};
+
+std::vector<Goal> goalsOf(const Model& model, const task::Task& task) {
+  std::vector<Goal> goals;
+  const std::vector<std::string> links = endEffectorLinks(model);
+  for (const auto& ee : task.end_effectors()) {
+    if (!ee.has_position()) continue;
+    for (size_t j = 0; j < model.end_effectors.size(); ++j) {
+      if (model.end_effectors[j].name == ee.name()) {
+        goals.push_back({ee.name(), links[j], j, Vector3(ee.position().x(), ee.position().y(), ee.position().z())});
+      }
+    }
+  }
+  return goals;
+}
+
+// How far the goal of `end_effector` ("" for the base) has moved by plant time t.
+Vector3 goalDisplacement(const std::vector<GoalChange>& changes, const std::string& end_effector, double t) {
+  Vector3 d = Vector3::Zero();
+  for (const auto& change : changes) {
+    if (t < change.start || change.end_effector != end_effector) continue;
+    const double length = change.displacement.norm();
+    const double share =
+        change.speed > 0.0 && length > 0.0 ? std::min(1.0, change.speed * (t - change.start) / length) : 1.0;
+    d += share * change.displacement;
+  }
+  return d;
+}
+
+// The task's goals as they are at plant time t.
+task::Task goalsAt(const task::Task& task, const std::vector<GoalChange>& changes, double t) {
+  task::Task now = task;
+  const Vector3 base = goalDisplacement(changes, "", t);
+  now.mutable_base()->set_x(now.base().x() + base.x());
+  now.mutable_base()->set_y(now.base().y() + base.y());
+  for (auto& ee : *now.mutable_end_effectors()) {
+    if (!ee.has_position()) continue;
+    const Vector3 d = goalDisplacement(changes, ee.name(), t);
+    ee.mutable_position()->set_x(ee.position().x() + d.x());
+    ee.mutable_position()->set_y(ee.position().y() + d.y());
+    ee.mutable_position()->set_z(ee.position().z() + d.z());
+  }
+  return now;
+}
+
+// The task started from a state (q̈[0] is the plan's to choose: 0 is only its starting value).
+void setInitialState(task::Task& task, const VectorX& q, const VectorX& qd) {
+  auto* initial = task.mutable_initial_state();
+  initial->clear_q();
+  initial->clear_qd();
+  initial->clear_qdd();
+  for (int i = 0; i < q.size(); ++i) {
+    initial->add_q(q[i]);
+    initial->add_qd(qd[i]);
+    initial->add_qdd(0.0);
+  }
+}
+
+// A predicted state may overshoot a limit the task validation enforces: kept within them.
+void clampToLimits(const Model& model, VectorX& q, VectorX& qd) {
+  for (int i = 0; i < q.size(); ++i) {
+    q[i] = std::clamp(q[i], model.limits.q_lower[i], model.limits.q_upper[i]);
+    qd[i] = std::clamp(qd[i], -model.limits.qd_max[i], model.limits.qd_max[i]);
+  }
+}
+
+}  // namespace
+
+ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, const ControllerConfig& config,
+                           const ClosedLoopOptions& loop_options, task::Task task, const ReplanSettings& settings,
+                           ReplanPlanner& planner) {
+  const double horizon = task.dt() * task.intervals();
+  if (settings.intervals > 0) {
+    task.set_intervals(settings.intervals);
+    task.set_dt(horizon / settings.intervals);
+  }
+  ReplanResult result;
+  result.task_name = task.name();
+  result.planner = planner.name();
+  const plan::Plan first = solveNow(planner, task);
+  if (first.statistics().status() != plan::OK || first.knots_size() == 0) {
+    throw std::runtime_error("the first plan of " + task.name() + " ended " +
+                             plan::Status_Name(first.statistics().status()) + ": " + first.statistics().message());
+  }
+  auto reference = std::make_shared<const PlanReference>(first, model.nq(), model.nu());
+  DartPlant plant(model, urdf_path, config.simulation());
+  VectorX q_now(model.nq()), qd_now(model.nq()), q_then(model.nq()), qd_then(model.nq()), u(model.nu());
+  reference->sample(0.0, q_now, qd_now, u);
+  plant.reset(q_now, qd_now);
+  TrackingController controller(model, config);
+  controller.hold(q_now);
+  TrackingMonitor monitor(model, endEffectorLinks(model));
+
+  const std::vector<Goal> goals = goalsOf(model, task);
+  for (const auto& g : goals) result.end_effectors.push_back(g.name);
+  result.final_goal_error.assign(goals.size(), 0.0);
+  std::vector<double> tracking_sq(goals.size(), 0.0);
+  int samples = 0;
+  double last_off_goal = 0.0;
+  const bool has_base_goal = task.base().weight_x() > 0.0 || task.base().weight_y() > 0.0;
+  ClosedLoopOptions options = loop_options;
+  options.settle_time = 1e9;  // the run ends at its duration, not at a plan's end
+  if (settings.wall_clock) options.realtime_factor = 1.0;
+  options.on_sample = [&](const TrackingSample& sample, const Plant& p, const VectorX&, bool) {
+    result.max_lean = std::max(result.max_lean, sample.lean);
+    bool off_goal = false;
+    for (size_t g = 0; g < goals.size(); ++g) {
+      const Vector3 goal = goals[g].position + goalDisplacement(settings.goal_changes, goals[g].name, p.time());
+      result.final_goal_error[g] = (p.linkPosition(goals[g].link) - goal).norm();
+      off_goal = off_goal || result.final_goal_error[g] > kSettledDistance;
+      const double tracking = sample.end_effector_errors[goals[g].index];
+      tracking_sq[g] += tracking * tracking;
+    }
+    if (has_base_goal) {
+      const Vector3 goal =
+          Vector3(task.base().x(), task.base().y(), 0.0) + goalDisplacement(settings.goal_changes, "", p.time());
+      result.final_base_error = Eigen::Vector2d(p.q()[kBallX] - goal.x(), p.q()[kBallY] - goal.y()).norm();
+      off_goal = off_goal || result.final_base_error > kSettledDistance;
+    }
+    if (off_goal) last_off_goal = p.time();
+    ++samples;
+  };
+  ClosedLoop loop(plant, controller, monitor, options);
+  loop.schedule(reference, 0.0);
+
+  const double duration = settings.duration > 0.0 ? settings.duration : horizon + config.settle_time();
+  const double period = 1.0 / settings.rate;
+  double plan_origin = 0.0;    // plant time of the executing plan's t = 0
+  double solved_origin = 0.0;  // plant time of the t = 0 of the planner's last solution (its next warm start)
+  double next_replan = period;
+  // The re-plan in flight: when it was asked for (plant and wall time) and the stamp it is for.
+  struct Request {
+    bool active = false;
+    double asked_at = 0.0, stamp = 0.0;
+    std::chrono::steady_clock::time_point wall;
+  } request;
+
+  auto ask = [&](double t) {
+    // The state predicted at the plan's stamp, one period on: the executing plan's there, with the
+    // measured deviation from it (of the base, or of every coordinate) carried over.
+    const double stamp = t + period;
+    reference->sample(t - plan_origin, q_now, qd_now, u);
+    reference->sample(stamp - plan_origin, q_then, qd_then, u);
+    VectorX q = q_then, qd = qd_then;
+    const int from_robot = settings.start == ReplanStart::kMeasured       ? model.nq()
+                           : settings.start == ReplanStart::kMeasuredBase ? kBaseDofs
+                                                                          : 0;
+    q.head(from_robot) += plant.q().head(from_robot) - q_now.head(from_robot);
+    qd.head(from_robot) += plant.qd().head(from_robot) - qd_now.head(from_robot);
+    clampToLimits(model, q, qd);
+    task::Task next = goalsAt(task, settings.goal_changes, stamp);
+    setInitialState(next, q, qd);
+    next.mutable_solver()->set_warm_start(true);
+    if (settings.shift) next.mutable_solver()->set_warm_start_shift(stamp - solved_origin);
+    if (settings.budget) next.mutable_solver()->set_time_budget(period);
+    request = {true, t, stamp, std::chrono::steady_clock::now()};
+    planner.start(next);
+  };
+
+  auto answered = [&](const plan::Plan& plan, double t) {
+    request.active = false;
+    const double measured = std::chrono::duration<double>(std::chrono::steady_clock::now() - request.wall).count();
+    const double solve = settings.solve_time >= 0.0 ? settings.solve_time : measured;
+    ++result.replans;
+    result.latency_ms.push_back(measured * 1e3);
+    result.solve_ms.push_back(plan.statistics().wall_time() * 1e3);
+    result.iterations.push_back(plan.statistics().iterations());
+    if (plan.knots_size() > 0) solved_origin = request.stamp;  // the planner keeps it as its next warm start
+    // Late: it would arrive (lock-step) or arrived (wall clock) after its stamp; never executed late.
+    const bool late = settings.wall_clock ? t > request.stamp + 1e-9 : solve > period;
+    if (plan.statistics().status() != plan::OK) {
+      ++result.not_ok;
+    } else if (late) {
+      ++result.late;
+    } else {
+      reference = std::make_shared<const PlanReference>(plan, model.nq(), model.nu());
+      loop.scheduleReplan(reference, request.stamp);
+      plan_origin = request.stamp;
+      ++result.used;
+    }
+    // The planner was busy for the solve time; the next re-plan starts after it.
+    next_replan =
+        settings.wall_clock ? std::max(request.asked_at + period, t) : request.asked_at + std::max(period, solve);
+  };
+
+  while (plant.time() < duration) {
+    const double t = plant.time();
+    if (request.active) {
+      if (auto plan = planner.poll(std::chrono::milliseconds(0))) answered(*plan, t);
+    }
+    if (settings.replan && !request.active && t >= next_replan - 1e-9) {
+      ask(t);
+      if (!settings.wall_clock) answered(awaitAnswer(planner), t);  // simulated time waits for it
+    }
+    if (!loop.tick()) {
+      result.fallen = true;
+      break;
+    }
+  }
+  if (request.active) planner.abandon();
+  result.end_time = plant.time();
+  result.rms_tracking_error.resize(goals.size());
+  for (size_t g = 0; g < goals.size(); ++g) {
+    result.rms_tracking_error[g] = std::sqrt(tracking_sq[g] / std::max(samples, 1));
+  }
+  const bool reached = std::all_of(result.final_goal_error.begin(), result.final_goal_error.end(),
+                                   [](double e) { return e <= kSettledDistance; }) &&
+                       result.final_base_error <= kSettledDistance;
+  result.settled_at = !result.fallen && reached ? last_off_goal : -1.0;
+  return result;
+}
+
+std::string replanSummary(const ReplanResult& r, const ReplanSettings& settings) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << r.task_name << (settings.replan ? " re-planned" : " offline") << ": "
+      << (r.fallen ? "FALLEN" : "balanced") << " at " << r.end_time << " s, max lean " << r.max_lean * 180.0 / M_PI
+      << " deg";
+  for (size_t g = 0; g < r.end_effectors.size(); ++g) {
+    out << ", " << r.end_effectors[g] << " " << r.final_goal_error[g] * 100 << " cm from its goal (rms "
+        << r.rms_tracking_error[g] * 100 << " cm from its plan)";
+  }
+  if (r.final_base_error >= 0.0) out << ", ball " << r.final_base_error * 100 << " cm from its goal";
+  out << ", settled "
+      << (r.settled_at < 0.0 ? std::string("never") : "at " + std::to_string(r.settled_at).substr(0, 4) + " s");
+  if (settings.replan) {
+    std::vector<double> iterations(r.iterations.begin(), r.iterations.end());
+    out << "; re-plans " << r.replans << ": " << r.used << " used, " << r.late << " late, " << r.not_ok << " not OK; "
+        << static_cast<double>(r.used) / std::max(r.end_time, 1e-9) << " plans/s; solve p50 "
+        << quantile(r.solve_ms, 0.5) << " p95 " << quantile(r.solve_ms, 0.95) << " max " << quantile(r.solve_ms, 1.0)
+        << " ms; answered after p50 " << quantile(r.latency_ms, 0.5) << " p95 " << quantile(r.latency_ms, 0.95)
+        << " ms (" << r.planner << (settings.wall_clock ? ", wall clock" : ", lock-step") << "); iterations p50 "
+        << std::setprecision(0) << quantile(iterations, 0.5) << " max " << quantile(iterations, 1.0) << " total "
+        << std::accumulate(iterations.begin(), iterations.end(), 0.0);
+  }
+  return out.str();
+}
+
+}  // namespace momentum::controller::app

@@ -1,0 +1,82 @@
+#pragma once
+// Receding-horizon re-planning on the simulated robot. Every period the task is re-planned from the
+// robot's measured state, advanced to the plan's stamp (one period on) as the executing plan moves;
+// the plan takes over at its stamp, or is dropped as stale if it comes later. The horizon keeps its
+// length (the task's N intervals from each stamp), and each solve starts warm from the previous
+// solution advanced along time. Two clocks:
+// - lock-step: simulated time waits while the planner solves, and a plan counts as late when its
+//   solve time (measured, or a fixed one for deterministic runs) exceeds the period;
+// - wall clock: the plant runs at real time while the planner solves (in another thread or in
+//   momentumd), so the solve and its transport are real delay.
+#include <string>
+#include <vector>
+
+#include "momentum/controller/closed_loop.hpp"
+#include "momentum/controller_config.pb.h"
+#include "momentum/model/model.hpp"
+#include "momentum/task.pb.h"
+#include "replan_planner.hpp"
+
+namespace momentum::controller::app {
+
+// A goal that moves while the robot runs: an end effector's position goal moves by `displacement`
+// (m, {I}) at `speed` (m/s) from plant time `start`; or, with an empty name, the base goal jumps
+// by `displacement` (x, y) at `start`.
+struct GoalChange {
+  std::string end_effector;
+  double start = 0.0;
+  Vector3 displacement = Vector3::Zero();
+  double speed = 0.0;
+};
+
+// Where a re-plan starts: the executing plan's state at the stamp, plus the measured deviation from
+// it of
+// - kMeasuredBase: the base (ball, lean, yaw), which a push moves and only a plan can bring back
+//   (underactuated); the arms' deviation stays the tracking controller's to correct. The default:
+//   re-planning from the arms' measured state folds a sag at a torque limit into the next plan,
+//   with no feedback left to correct it, and it drifted (reach_single pushed with 150 N ended 37 cm
+//   from its goal, against 0.56 cm from the base's state and 0.68 cm offline).
+// - kMeasured: every coordinate; kPlan: none (the plan re-optimized along itself, for goal changes).
+enum class ReplanStart { kMeasuredBase, kMeasured, kPlan };
+
+struct ReplanSettings {
+  bool replan = true;       // false: the first plan alone, tracked (today's offline execution)
+  bool wall_clock = false;  // the plant at real time while solves run (false: lock-step)
+  double rate = 10.0;       // Hz of plant time
+  bool shift = true;        // warm starts advanced along time (false: as solved)
+  ReplanStart start = ReplanStart::kMeasuredBase;
+  int intervals = 0;         // the grid of every plan over the task's horizon (0: the task's)
+  double solve_time = -1.0;  // s a solve is taken to last (< 0: as measured, lock-step in real solve time)
+  bool budget = false;       // each re-plan's CPU budget is the period
+  double duration = 0.0;     // s of plant time (0: the horizon plus the settle time)
+  std::vector<GoalChange> goal_changes;
+};
+
+struct ReplanResult {
+  std::string task_name;
+  bool fallen = false;
+  double end_time = 0.0;                   // s of plant time
+  double max_lean = 0.0;                   // rad
+  std::vector<std::string> end_effectors;  // those with a position goal
+  std::vector<double> final_goal_error;    // m, at the end, against the goal as it was then
+  std::vector<double> rms_tracking_error;  // m, against the executing plan, over the run
+  double final_base_error = -1.0;          // m, the ball against the base goal (< 0: the task has none)
+  double settled_at = -1.0;                // s: every goal within 1 cm from then on (< 0: never)
+  int replans = 0, used = 0, late = 0, not_ok = 0;
+  std::vector<double> solve_ms;    // every re-plan's solve (the planner's wall time)
+  std::vector<double> latency_ms;  // from its request to its answer in the loop (transport and queue too)
+  std::vector<int> iterations;     // and Ipopt iterations
+  std::string planner;             // where the plans were solved
+};
+
+// The task's first plan is solved cold before the run (the robot waits for it at its start).
+// Throws std::runtime_error when that plan is not OK.
+// The loop's pacing is loop_options.realtime_factor's in lock-step; the wall clock paces at 1.
+ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, const ControllerConfig& config,
+                           const ClosedLoopOptions& loop_options, task::Task task, const ReplanSettings& settings,
+                           ReplanPlanner& planner);
+
+// One line of the result, as `momentum-controller replan` prints it.
+std::string replanSummary(const ReplanResult& r, const ReplanSettings& settings);
+
+}  // namespace momentum::controller::app

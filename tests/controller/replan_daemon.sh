@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Re-planning through the real processes: every plan solved by momentumd (its own process, over
+# DDS, through the client library), executed by momentum-controller's closed loop on the simulated
+# robot with the plant's torque and drive limits on:
+# 1. lock-step, every solve taken to last no time (nothing depends on the machine's speed): a push
+#    of 150 N for 0.2 s mid-reach is recovered (balanced, within 2 cm of the goal), every re-plan
+#    used; and the right hand's goal moving 30 cm is followed to within 2 cm;
+# 2. the wall clock (the plant at real time while momentumd solves): the robot stays balanced and
+#    reaches its goal whether or not the re-plans come in time (a late one is dropped, never
+#    executed late), and the summary counts what came and when;
+# 3. no daemon: a one-line error, no hang.
+# usage: replan_daemon.sh MOMENTUMD CONTROLLER CONFIG_DIR DOMAIN
+set -u
+daemon_bin=$1 controller_bin=$2 config=$3 domain=$4
+profile=$config/fastdds/loopback.xml
+source "$(dirname "$0")/../support/checks.sh"
+
+start_daemon "$daemon_bin" "$config" "$profile" "$domain" planner 1
+task=$work/reach_single.pbtxt
+{ cat "$config/tasks/reach_single.pbtxt"; echo "solver { time_budget: 600 }"; } > "$task"
+# replan RATE ARGS...
+replan() {
+  local rate=$1; shift
+  "$controller_bin" replan "$task" --daemon --domain "$domain" --profile "$profile" --wait-for-daemon 120 \
+    --intervals 20 --rate "$rate" "$@" 2>&1 | grep -v Warning
+}
+
+replan 10 --solve-time 0 --push 1.0,0.2,150,0,0 > "$work/push.out"
+check "pushed 150 N, re-planned by momentumd at 10 Hz: balanced, within 2 cm of the goal" "$work/push.out" \
+  "re-planned: balanced at 6\.00 s.* right [01]\.[0-9]+ cm from its goal"
+check "every re-plan came from momentumd and was used" "$work/push.out" \
+  "re-plans ([0-9]+): \1 used, 0 late, 0 not OK.*momentumd planner, lock-step"
+replan 5 --solve-time 0 --move-goal right,0.5,-0.3,0,0,0.5 > "$work/move.out"
+check "the moving goal followed to within 2 cm" "$work/move.out" "re-planned: balanced .* right [01]\.[0-9]+ cm from its goal"
+
+replan 10 --wall-clock --duration 5 > "$work/wall.out"
+check "wall clock: balanced, within 2 cm of the goal" "$work/wall.out" "re-planned: balanced at 5\.00 s.* right [01]\.[0-9]+ cm from its goal"
+check "wall clock: every answer counted as used or late" "$work/wall.out" \
+  "re-plans [1-9][0-9]*: [0-9]+ used, [0-9]+ late, 0 not OK.*answered after p50 [0-9.]+ p95 [0-9.]+ ms \(momentumd planner, wall clock\)"
+
+kill -TERM "${pids[0]}"; wait "${pids[0]}" 2>/dev/null
+"$controller_bin" replan "$task" --daemon --domain "$domain" --profile "$profile" --wait-for-daemon 2 \
+  > "$work/none.out" 2>&1
+check "no daemon: named" "$work/none.out" "no momentumd answered on domain $domain within 2000 ms"
+finish

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Re-planning on the simulated robot (momentum-controller replan), in lock-step with every solve
+# taken to last a fixed time, so that nothing depends on the machine's speed; the plant's torque
+# and drive limits on (the shipped config):
+# 1. the right hand's goal moves 30 cm at 0.5 m/s mid-reach: executed offline, the robot ends near
+#    the old goal (> 20 cm from the new one); re-planned at 5 Hz it ends within 2 cm of the new one,
+#    every plan used;
+# 2. plans that take longer than the period are stale: all dropped, none executed, so the robot
+#    moves as offline;
+# 3. a push of 150 N for 0.2 s on the body mid-reach: offline the robot is off its plan by 1 cm rms;
+#    re-planned at 10 Hz from the base's measured state, within 0.3 cm of the plans it executes;
+# 4. bad flags get one-line errors naming what is wrong.
+# usage: replan_test.sh CONTROLLER CONFIG_DIR
+set -u
+controller_bin=$1 config=$2
+source "$(dirname "$0")/../support/checks.sh"
+# A CPU budget that also holds under the sanitizers (the default is 10 s).
+task=$work/reach_single.pbtxt
+{ cat "$config/tasks/reach_single.pbtxt"; echo "solver { time_budget: 600 }"; } > "$task"
+# replan RATE ARGS...
+replan() { local rate=$1; shift; "$controller_bin" replan "$task" --intervals 20 --rate "$rate" "$@" 2>&1 | grep -v Warning; }
+move=(--move-goal right,0.5,-0.3,0,0,0.5)
+
+replan 5 --offline "${move[@]}" > "$work/offline.out"
+check "offline: balanced, the plan does not follow the goal" "$work/offline.out" \
+  "offline: balanced .* right (2[0-9]|3[0-9])\.[0-9]+ cm from its goal"
+replan 5 --solve-time 0 "${move[@]}" > "$work/replanned.out"
+check "re-planned: balanced, within 2 cm of the moved goal" "$work/replanned.out" \
+  "re-planned: balanced .* right [01]\.[0-9]+ cm from its goal"
+check "re-planned: every re-plan used, at 5 Hz over 6 s" "$work/replanned.out" "re-plans 29: 29 used, 0 late, 0 not OK"
+
+replan 5 --solve-time 0.3 "${move[@]}" > "$work/stale.out"
+check "stale plans: every one dropped" "$work/stale.out" "re-plans [0-9]+: 0 used, [1-9][0-9]* late"
+check "stale plans: none executed (as offline)" "$work/stale.out" "right (2[0-9]|3[0-9])\.[0-9]+ cm from its goal"
+
+push=(--push 1.0,0.2,150,0,0)
+replan 10 --offline "${push[@]}" > "$work/push_offline.out"
+check "pushed 150 N mid-reach, offline: the robot is off its plan by >= 0.5 cm rms" "$work/push_offline.out" \
+  "offline: balanced .*rms (0\.[5-9]|[1-9])[0-9.]* cm from its plan"
+replan 10 --solve-time 0 "${push[@]}" > "$work/push.out"
+check "pushed, re-planned at 10 Hz from the base's state: balanced, within 0.3 cm rms of its plans" "$work/push.out" \
+  "re-planned: balanced at 6\.00 s.*rms 0\.[0-2][0-9] cm from its plan"
+
+"$controller_bin" replan "$task" --move-goal right,0.5,x,0,0,0.5 > "$work/bad_number.out" 2>&1
+check "a bad number is named" "$work/bad_number.out" "--move-goal: 'x' in 'right,0.5,x,0,0,0.5' is not a finite number"
+"$controller_bin" replan "$task" --move-goal right,0.5,0,0,0,0 > "$work/bad_speed.out" 2>&1
+check "a zero speed is refused" "$work/bad_speed.out" "--move-goal needs NAME,START,DX,DY,DZ,SPEED \(SPEED > 0\)"
+"$controller_bin" replan "$task" --mass-error Link_Nowhere,3 > "$work/bad_link.out" 2>&1
+check "an unknown link is named" "$work/bad_link.out" "simulation.mass_errors: unknown link 'Link_Nowhere'"
+"$controller_bin" replan "$task" --mass-error toolR,-3 > "$work/bad_mass.out" 2>&1
+check "a negative mass is refused" "$work/bad_mass.out" "added_mass must be in \[0, 1000\] kg"
+finish
