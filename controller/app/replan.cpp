@@ -24,6 +24,7 @@ struct ReplanOptions {
   ReplanSettings settings;
   bool offline = false;
   bool daemon = false;
+  bool live = false;
   double wait_for_daemon = 30.0;  // s
   std::vector<std::string> move_goals, base_goal_changes;
 };
@@ -61,6 +62,7 @@ int replan(ReplanOptions& o) {
   const Model model = loadModel(common.config.model());
   o.settings.replan = !o.offline;
   o.settings.goal_changes = goalChanges(o);
+  if (o.live) o.settings.live = &std::cerr;
   const std::unique_ptr<ReplanPlanner> planner =
       o.daemon ? daemonPlanner(common.config.domain(), common.config.fastdds_profile(),
                                std::chrono::milliseconds(static_cast<long>(o.wait_for_daemon * 1e3)))
@@ -93,6 +95,7 @@ void addReplanCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--wall-clock", s.wall_clock,
                 "run the plant at real time while each re-plan is solved, its solve and transport real delay "
                 "(default: lock-step, simulated time waiting for the planner)");
+  cmd->add_flag("--live", o->live, "print a status line to stderr every second of plant time");
   cmd->add_flag("--shift,!--no-shift", s.shift, "warm starts advanced along time (default) or as solved");
   cmd->add_option("--start", s.start,
                   "where each re-plan starts: the executing plan's state at its stamp plus the measured deviation "
@@ -105,6 +108,10 @@ void addReplanCommand(CLI::App& app, int& exit_code) {
                   "take every solve to last this long (s) instead of its measured time: a run that does not "
                   "depend on the machine's speed")
       ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--hold-after", s.hold_after,
+                  "s without a new plan taking over after which the robot balances in place (0: never)")
+      ->check(CLI::Range(0.0, 600.0))
+      ->capture_default_str();
   cmd->add_flag("--budget", s.budget, "give each re-plan the period as its CPU budget");
   cmd->add_option("--duration", s.duration, "s of plant time (default: the task's horizon plus the settle time)")
       ->check(CLI::Range(0.0, 600.0));

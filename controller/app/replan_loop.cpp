@@ -122,11 +122,13 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
   std::vector<double> tracking_sq(goals.size(), 0.0);
   int samples = 0;
   double last_off_goal = 0.0;
+  double lean = 0.0;  // rad, now
   const bool has_base_goal = task.base().weight_x() > 0.0 || task.base().weight_y() > 0.0;
   ClosedLoopOptions options = loop_options;
   options.settle_time = 1e9;  // the run ends at its duration, not at a plan's end
   if (settings.wall_clock) options.realtime_factor = 1.0;
   options.on_sample = [&](const TrackingSample& sample, const Plant& p, const VectorX&, bool) {
+    lean = sample.lean;
     result.max_lean = std::max(result.max_lean, sample.lean);
     bool off_goal = false;
     for (size_t g = 0; g < goals.size(); ++g) {
@@ -153,6 +155,8 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
   double plan_origin = 0.0;    // plant time of the executing plan's t = 0
   double solved_origin = 0.0;  // plant time of the t = 0 of the planner's last solution (its next warm start)
   double next_replan = period;
+  double last_taken_over = 0.0;  // plant time the last plan was scheduled to take over
+  bool holding = false;          // balancing in place: no plan took over for hold_after
   // The re-plan in flight: when it was asked for (plant and wall time) and the stamp it is for.
   struct Request {
     bool active = false;
@@ -172,6 +176,11 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
                                                                           : 0;
     q.head(from_robot) += plant.q().head(from_robot) - q_now.head(from_robot);
     qd.head(from_robot) += plant.qd().head(from_robot) - qd_now.head(from_robot);
+    if (holding) {
+      // Balancing in place the robot follows no plan: it starts from where it stands.
+      q = plant.q();
+      qd = plant.qd();
+    }
     clampToLimits(model, q, qd);
     task::Task next = goalsAt(task, settings.goal_changes, stamp);
     setInitialState(next, q, qd);
@@ -201,6 +210,8 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
       reference = std::make_shared<const PlanReference>(plan, model.nq(), model.nu());
       loop.scheduleReplan(reference, request.stamp);
       plan_origin = request.stamp;
+      last_taken_over = request.stamp;
+      holding = false;
       ++result.used;
     }
     // The planner was busy for the solve time; the next re-plan starts after it.
@@ -208,10 +219,20 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
         settings.wall_clock ? std::max(request.asked_at + period, t) : request.asked_at + std::max(period, solve);
   };
 
+  double next_status = 1.0;
   while (plant.time() < duration) {
     const double t = plant.time();
+    if (settings.live != nullptr && t >= next_status - 1e-9) {
+      *settings.live << replanStatusLine(result, t, lean) << std::endl;
+      next_status += 1.0;
+    }
     if (request.active) {
       if (auto plan = planner.poll(std::chrono::milliseconds(0))) answered(*plan, t);
+    }
+    if (settings.replan && settings.hold_after > 0.0 && !holding && t > last_taken_over + settings.hold_after) {
+      loop.holdInPlace();
+      holding = true;
+      if (result.held_at < 0.0) result.held_at = t;
     }
     if (settings.replan && !request.active && t >= next_replan - 1e-9) {
       ask(t);
@@ -235,6 +256,22 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
   return result;
 }
 
+std::string replanStatusLine(const ReplanResult& r, double t, double lean) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1) << "t " << t << " s: " << r.used << " plans used, " << r.late << " late, "
+      << r.not_ok << " not OK";
+  if (!r.solve_ms.empty()) {
+    out << "; last solved in " << std::setprecision(0) << r.solve_ms.back() << " ms, answered after "
+        << r.latency_ms.back() << " ms";
+  }
+  out << std::setprecision(1) << "; lean " << lean * 180.0 / M_PI << " deg";
+  for (size_t g = 0; g < r.end_effectors.size(); ++g) {
+    out << ", " << r.end_effectors[g] << " " << r.final_goal_error[g] * 100 << " cm";
+  }
+  if (r.final_base_error >= 0.0) out << ", ball " << r.final_base_error * 100 << " cm";
+  return out.str();
+}
+
 std::string replanSummary(const ReplanResult& r, const ReplanSettings& settings) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(2) << r.task_name << (settings.replan ? " re-planned" : " offline") << ": "
@@ -256,6 +293,7 @@ std::string replanSummary(const ReplanResult& r, const ReplanSettings& settings)
         << " ms (" << r.planner << (settings.wall_clock ? ", wall clock" : ", lock-step") << "); iterations p50 "
         << std::setprecision(0) << quantile(iterations, 0.5) << " max " << quantile(iterations, 1.0) << " total "
         << std::accumulate(iterations.begin(), iterations.end(), 0.0);
+    if (r.held_at >= 0.0) out << "; held in place without a plan from " << std::setprecision(2) << r.held_at << " s";
   }
   return out.str();
 }

@@ -8,6 +8,7 @@
 //   solve time (measured, or a fixed one for deterministic runs) exceeds the period;
 // - wall clock: the plant runs at real time while the planner solves (in another thread or in
 //   momentumd), so the solve and its transport are real delay.
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,11 @@ struct ReplanSettings {
   double solve_time = -1.0;  // s a solve is taken to last (< 0: as measured, lock-step in real solve time)
   bool budget = false;       // each re-plan's CPU budget is the period
   double duration = 0.0;     // s of plant time (0: the horizon plus the settle time)
+  // s without a plan taking over (all late or failed) after which the robot balances in place, and
+  // re-plans start from its whole measured state; 0: never (the last plan runs to its end).
+  double hold_after = 2.0;
   std::vector<GoalChange> goal_changes;
+  std::ostream* live = nullptr;  // a status line every second of plant time (replanStatusLine)
 };
 
 struct ReplanResult {
@@ -63,6 +68,7 @@ struct ReplanResult {
   double final_base_error = -1.0;          // m, the ball against the base goal (< 0: the task has none)
   double settled_at = -1.0;                // s: every goal within 1 cm from then on (< 0: never)
   int replans = 0, used = 0, late = 0, not_ok = 0;
+  double held_at = -1.0;           // s of plant time the robot began to balance in place without a plan (< 0: never)
   std::vector<double> solve_ms;    // every re-plan's solve (the planner's wall time)
   std::vector<double> latency_ms;  // from its request to its answer in the loop (transport and queue too)
   std::vector<int> iterations;     // and Ipopt iterations
@@ -75,6 +81,10 @@ struct ReplanResult {
 ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, const ControllerConfig& config,
                            const ClosedLoopOptions& loop_options, task::Task task, const ReplanSettings& settings,
                            ReplanPlanner& planner);
+
+// The run so far at plant time t, in one line: plans used and late, the last answer's solve time
+// and delay, the lean, each goal's distance.
+std::string replanStatusLine(const ReplanResult& so_far, double t, double lean);
 
 // One line of the result, as `momentum-controller replan` prints it.
 std::string replanSummary(const ReplanResult& r, const ReplanSettings& settings);

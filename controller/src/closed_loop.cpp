@@ -75,6 +75,15 @@ void ClosedLoop::endPlan(bool preempted, bool final_sample) {
   }
 }
 
+void ClosedLoop::holdInPlace() {
+  pending_.reset();
+  if (active_) {
+    endPlan(/*preempted=*/true, /*final_sample=*/true);
+    active_.reset();
+  }
+  controller_.hold(plant_.q());
+}
+
 bool ClosedLoop::tick() {
   if (fallen_) return false;
   const double period = 1.0 / options_.rate;

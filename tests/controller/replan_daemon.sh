@@ -33,7 +33,7 @@ check "every re-plan came from momentumd and was used" "$work/push.out" \
 replan 5 --solve-time 0 --move-goal right,0.5,-0.3,0,0,0.5 > "$work/move.out"
 check "the moving goal followed to within 2 cm" "$work/move.out" "re-planned: balanced .* right [01]\.[0-9]+ cm from its goal"
 
-replan 10 --wall-clock --duration 5 > "$work/wall.out"
+replan 10 --wall-clock --duration 5 --hold-after 0 > "$work/wall.out"
 check "wall clock: balanced, within 2 cm of the goal" "$work/wall.out" "re-planned: balanced at 5\.00 s.* right [01]\.[0-9]+ cm from its goal"
 check "wall clock: every answer counted as used or late" "$work/wall.out" \
   "re-plans [1-9][0-9]*: [0-9]+ used, [0-9]+ late, 0 not OK.*answered after p50 [0-9.]+ p95 [0-9.]+ ms \(momentumd planner, wall clock\)"

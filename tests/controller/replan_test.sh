@@ -6,7 +6,7 @@
 #    the old goal (> 20 cm from the new one); re-planned at 5 Hz it ends within 2 cm of the new one,
 #    every plan used;
 # 2. plans that take longer than the period are stale: all dropped, none executed, so the robot
-#    moves as offline;
+#    moves as offline; or, with no plan taking over for 1 s, it balances in place from then on;
 # 3. a push of 150 N for 0.2 s on the body mid-reach: offline the robot is off its plan by 1 cm rms;
 #    re-planned at 10 Hz from the base's measured state, within 0.3 cm of the plans it executes;
 # 4. bad flags get one-line errors naming what is wrong.
@@ -29,9 +29,12 @@ check "re-planned: balanced, within 2 cm of the moved goal" "$work/replanned.out
   "re-planned: balanced .* right [01]\.[0-9]+ cm from its goal"
 check "re-planned: every re-plan used, at 5 Hz over 6 s" "$work/replanned.out" "re-plans 29: 29 used, 0 late, 0 not OK"
 
-replan 5 --solve-time 0.3 "${move[@]}" > "$work/stale.out"
+replan 5 --solve-time 0.3 --hold-after 0 "${move[@]}" > "$work/stale.out"
 check "stale plans: every one dropped" "$work/stale.out" "re-plans [0-9]+: 0 used, [1-9][0-9]* late"
 check "stale plans: none executed (as offline)" "$work/stale.out" "right (2[0-9]|3[0-9])\.[0-9]+ cm from its goal"
+replan 5 --solve-time 0.3 --hold-after 1 "${move[@]}" > "$work/held.out"
+check "no plan on time for 1 s: the robot balances in place" "$work/held.out" \
+  "re-planned: balanced at 6\.00 s.*0 used.*held in place without a plan from 1\.0[0-9] s"
 
 push=(--push 1.0,0.2,150,0,0)
 replan 10 --offline "${push[@]}" > "$work/push_offline.out"

@@ -41,6 +41,9 @@ class ClosedLoop {
   // already starts where the robot is). A stamp already past is the caller's to drop. A pending
   // re-plan whose stamp has come starts before this one is scheduled.
   void scheduleReplan(std::shared_ptr<const PlanReference> plan, double stamp);
+  // Stops following plans (the running one ends as preempted, a pending one is dropped) and balances
+  // in place where the robot stands: a re-planning loop left without a valid plan for too long.
+  void holdInPlace();
   // One control period: switch plans if one is due, compute the inputs, step the plant, sample and
   // end the plan when due. False once the robot has fallen.
   bool tick();
