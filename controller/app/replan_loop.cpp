@@ -204,6 +204,12 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     const bool late = settings.wall_clock ? t > request.stamp + 1e-9 : solve > period;
     if (plan.statistics().status() != plan::OK) {
       ++result.not_ok;
+      if (result.first_not_ok.empty()) {
+        std::ostringstream what;
+        what << std::fixed << std::setprecision(2) << "asked at " << request.asked_at
+             << " s: " << plan::Status_Name(plan.statistics().status()) << " (" << plan.statistics().message() << ")";
+        result.first_not_ok = what.str();
+      }
     } else if (late) {
       ++result.late;
     } else {
@@ -293,6 +299,7 @@ std::string replanSummary(const ReplanResult& r, const ReplanSettings& settings)
         << " ms (" << r.planner << (settings.wall_clock ? ", wall clock" : ", lock-step") << "); iterations p50 "
         << std::setprecision(0) << quantile(iterations, 0.5) << " max " << quantile(iterations, 1.0) << " total "
         << std::accumulate(iterations.begin(), iterations.end(), 0.0);
+    if (!r.first_not_ok.empty()) out << "; first not OK " << r.first_not_ok;
     if (r.held_at >= 0.0) out << "; held in place without a plan from " << std::setprecision(2) << r.held_at << " s";
   }
   return out.str();

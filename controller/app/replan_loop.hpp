@@ -68,6 +68,7 @@ struct ReplanResult {
   double final_base_error = -1.0;          // m, the ball against the base goal (< 0: the task has none)
   double settled_at = -1.0;                // s: every goal within 1 cm from then on (< 0: never)
   int replans = 0, used = 0, late = 0, not_ok = 0;
+  std::string first_not_ok;  // the first not-OK re-plan's plant time, status and message
   double held_at = -1.0;           // s of plant time the robot began to balance in place without a plan (< 0: never)
   std::vector<double> solve_ms;    // every re-plan's solve (the planner's wall time)
   std::vector<double> latency_ms;  // from its request to its answer in the loop (transport and queue too)

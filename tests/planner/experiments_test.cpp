@@ -34,10 +34,11 @@ void expectBalancedAndFeasible(const plan::Plan& plan) {
   EXPECT_LE(h, 1e-6);
   EXPECT_LE(hd, 1e-6);
   EXPECT_LE(plan.goal_errors().final_com_offset(), 0.01);
-  // Cold, with the NLP's own scaling (nlp/scaling.hpp): 16–40 iterations (base_goal 40, its left
-  // hand held off the body by the self-collision rows; 34 without them); Ipopt's gradient-based
-  // scaling took 41–46 without the limits.
-  EXPECT_LE(plan.statistics().iterations(), 40);
+  // Cold, with the NLP's own scaling (nlp/scaling.hpp): 16–41 iterations (base_goal 40, its left
+  // hand held off the body by the self-collision rows; 34 without them; reach_behind 40, 41 since
+  // knot 0's self-collision rows are unbounded); Ipopt's gradient-based scaling took 41–46 without
+  // the limits.
+  EXPECT_LE(plan.statistics().iterations(), 41);
   // At rest at the end for the robot, not only for the h variables: every joint stopped.
   EXPECT_LE(plan.goal_errors().final_max_velocity(), 1e-6);
   // One momentum: at every knot the plan's h and ṙ are the full model's A(q) q̇ and J_com(q) q̇
@@ -148,6 +149,35 @@ TEST_F(Experiments, ReachBehindGoesAroundTheBody) {
   std::cout << "reach_behind: min distance " << plan.collision_check().min_distance() << " m ("
             << plan.collision_check().closest_pair() << "), without the constraints "
             << through.collision_check().min_distance() << " m (" << through.collision_check().closest_pair() << ")\n";
+}
+
+TEST_F(Experiments, AStartInsideTheCollisionMarginIsPlanned) {
+  // The state a re-plan of base_goal (20 intervals of 0.2 s) started from at 4.0 s, predicted on the
+  // executing plan between its knots: the left arm's smoothed distance to the body is 0.1 mm inside
+  // the margin there. Knot 0 is given, so its self-collision rows are not the plan's to meet; bounded,
+  // every such plan was INFEASIBLE ("self_collision row 0 at knot 0"), warm and cold.
+  task::Task task = loadTask("base_goal");
+  task.set_intervals(20);
+  task.set_dt(0.2);
+  const double q[] = {0.9933, 0.9887,  0.0292, -0.0482, -0.0834, 0.1216, 0.0222,  0.0890,  -0.7810, -0.0080,
+                      0.2099, -0.0340, 0.3089, 0.7840,  0.6152,  1.4708, -0.0357, -0.1040, -0.1350};
+  const double qd[] = {0.0361, 0.0342,  -0.0027, 0.0047, 0.0120, -0.1593, 0.0304, 0.0201,  -0.0004, 0.0023,
+                       0.0069, -0.0189, 0.1516,  0.1997, 0.0899, 0.1847,  0.0001, -0.0841, -0.0212};
+  auto* initial = task.mutable_initial_state();
+  initial->clear_q();
+  initial->clear_qd();
+  initial->clear_qdd();
+  for (int i = 0; i < 19; ++i) {
+    initial->add_q(q[i]);
+    initial->add_qd(qd[i]);
+    initial->add_qdd(0.0);
+  }
+  const plan::Plan plan = planner.plan(task);
+  ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();
+  // The rows still hold from knot 1 on: the arms stay out of the body (the tracked curve's dip
+  // between knots, as in expectBalancedAndFeasible).
+  EXPECT_GE(plan.collision_check().min_distance(), test::ballbot().collision_margin - 0.005)
+      << plan.collision_check().closest_pair() << " at t = " << plan.collision_check().closest_time();
 }
 
 TEST_F(Experiments, ARefinedGridPlansTheSameMotion) {

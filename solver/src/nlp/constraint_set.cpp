@@ -93,7 +93,13 @@ void ConstraintSet::setProblem(const PlanningProblem& problem) {
 }
 
 void ConstraintSet::bounds(double* lower, double* upper) const {
-  forEachBlock([&](const ConstraintTerm& term, int, int row) { term.bounds(lower + row, upper + row); });
+  forEachBlock([&](const ConstraintTerm& term, int k, int row) {
+    term.bounds(lower + row, upper + row);
+    if (k == 0 && !term.perInterval() && term.waivedAtStart()) {
+      std::fill_n(lower + row, term.rows(), -kIpoptInfinity);
+      std::fill_n(upper + row, term.rows(), kIpoptInfinity);
+    }
+  });
 }
 
 void ConstraintSet::rowScaling(const TypicalMagnitudes& typical, double* scaling) const {

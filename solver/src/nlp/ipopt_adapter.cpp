@@ -182,12 +182,32 @@ void IpoptAdapter::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n,
       x_u(static_cast<size_t>(n));
   problem_.bounds(x_l.data(), x_u.data(), g_l.data(), g_u.data());
   violation_ = 0.0;
+  worst_row_ = -1;
   for (int i = 0; i < m; ++i) {
-    violation_ = std::max({violation_, g_l[static_cast<size_t>(i)] - g[i], g[i] - g_u[static_cast<size_t>(i)]});
+    const double v = std::max(g_l[static_cast<size_t>(i)] - g[i], g[i] - g_u[static_cast<size_t>(i)]);
+    if (v > violation_) {
+      violation_ = v;
+      worst_row_ = i;
+    }
   }
   for (int i = 0; i < n; ++i) {
-    violation_ = std::max({violation_, x_l[static_cast<size_t>(i)] - x[i], x[i] - x_u[static_cast<size_t>(i)]});
+    const double v = std::max(x_l[static_cast<size_t>(i)] - x[i], x[i] - x_u[static_cast<size_t>(i)]);
+    if (v > violation_) {
+      violation_ = v;
+      worst_row_ = -1;
+    }
   }
+}
+
+std::string IpoptAdapter::worstViolation() const {
+  if (!(violation_ > 0.0)) return "";
+  std::string where = "a variable bound";
+  problem_.constraints().forEachBlock([&](const ConstraintTerm& term, int k, int first) {
+    if (worst_row_ < first || worst_row_ >= first + term.rows()) return;
+    where = std::string(term.name()) + " row " + std::to_string(worst_row_ - first) +
+            (term.perInterval() ? " on interval " : " at knot ") + std::to_string(k);
+  });
+  return where;
 }
 
 }  // namespace momentum

@@ -9,8 +9,6 @@
 namespace momentum {
 namespace {
 
-constexpr double kIpoptInfinity = 2e19;
-
 double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallback; }
 
 }  // namespace

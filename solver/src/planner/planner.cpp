@@ -6,7 +6,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
+#include <iomanip>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -303,6 +305,13 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   stats->set_status(final_status);
   stats->set_ipopt_status(ipoptStatusName(status));
   std::string warnings;
+  if (final_status == plan::INFEASIBLE && solution.valid) {
+    // What could not be met, for the one who reads the status: the row of the largest violation.
+    std::ostringstream worst;
+    worst << "; largest violation " << std::setprecision(3) << nlp_->constraintViolation() << " in "
+          << nlp_->worstViolation();
+    warnings += worst.str();
+  }
   for (const auto& w : problem.warnings) warnings += "; warning: " + w;
   stats->set_message(fallback +
                      (!error.empty() ? error

@@ -10,6 +10,9 @@
 
 namespace momentum {
 
+// Ipopt's infinity (its nlp_upper_bound_inf default is 1e19): a bound beyond it is none.
+constexpr double kIpoptInfinity = 2e19;
+
 class ConstraintTerm {
  public:
   virtual ~ConstraintTerm() = default;
@@ -25,6 +28,10 @@ class ConstraintTerm {
 
   // Bounds of the term's rows; equalities (0, 0) unless overridden.
   virtual void bounds(double* lower, double* upper) const;
+  // An inequality on the state alone: the initial state is given (knot 0's q, q̇ are fixed), so its
+  // rows at knot 0 are not the planner's to meet and are left unbounded. Bounded, a start a
+  // millimetre inside them (a measured or predicted state of a re-plan) made every plan infeasible.
+  virtual bool waivedAtStart() const { return false; }
   // Ipopt's g_scaling of the term's rows: 1 / the typical size of their terms; 1 unless overridden.
   virtual void rowScaling(const TypicalMagnitudes& typical, double* scaling) const;
 

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <ctime>
+#include <string>
 #include <vector>
 
 #include "momentum/common/cpu_time.hpp"
@@ -63,6 +64,9 @@ class IpoptAdapter : public Ipopt::TNLP {
   // Rows of g: the multiplier rows that end Ipopt's KKT matrix (the hint our KKT solver orders by).
   int constraintRows() const { return problem_.rows(); }
   double constraintViolation() const { return violation_; }
+  // Where the last solution's largest violation is: "<constraint> row r at knot k" (or "on interval
+  // k"), or "a variable bound"; "" when nothing is violated.
+  std::string worstViolation() const;
   void resetCounters() {
     evaluation_seconds_ = 0.0;
     hessian_seconds_ = 0.0;
@@ -113,6 +117,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   double hessian_seconds_ = 0.0;
   int iterations_ = 0;
   double violation_ = 0.0;
+  int worst_row_ = -1;  // of g, at the largest violation (-1: a variable bound, or none)
 };
 
 }  // namespace momentum

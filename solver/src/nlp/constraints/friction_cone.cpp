@@ -4,7 +4,7 @@ namespace momentum {
 
 void FrictionConeConstraint::bounds(double* lower, double* upper) const {
   lower[0] = 0.0;
-  upper[0] = 2e19;  // Ipopt's infinity
+  upper[0] = kIpoptInfinity;
 }
 
 void FrictionConeConstraint::rowScaling(const TypicalMagnitudes& typical, double* scaling) const {

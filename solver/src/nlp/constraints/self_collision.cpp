@@ -76,7 +76,7 @@ double SelfCollisionConstraint::smoothMinimum(const Data& data, const Group& gro
 void SelfCollisionConstraint::bounds(double* lower, double* upper) const {
   for (int i = 0; i < rows(); ++i) {
     lower[i] = model_.collision_margin;
-    upper[i] = 2e19;  // Ipopt's infinity
+    upper[i] = kIpoptInfinity;
   }
 }
 

@@ -23,6 +23,7 @@ class SelfCollisionConstraint final : public ConstraintTerm {
   void calc(const TermContext& c, int k, double* g) const override;
   void calcDiff(const TermContext& c, int k, EntrySink emit) const override;
   bool kinematic() const override { return true; }
+  bool waivedAtStart() const override { return true; }
   void addKinematicGradient(const KnotKinematics& kk, const double* lambda, double* grad) const override;
   // A group's distances change only with the coordinates that move one shape of a pair and not
   // the other: not with the base's, which carry both.
