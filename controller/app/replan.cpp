@@ -104,6 +104,10 @@ void addReplanCommand(CLI::App& app, int& exit_code) {
           {"base", ReplanStart::kMeasuredBase}, {"robot", ReplanStart::kMeasured}, {"plan", ReplanStart::kPlan}}));
   cmd->add_option("--intervals", s.intervals, "every plan's intervals over the task's horizon (default: the task's)")
       ->check(CLI::Range(4, 400));
+  cmd->add_option("--shrink-to", s.shrink_to,
+                  "a shrinking horizon: every re-plan ends at the task's end, but at least this many s after its "
+                  "start (default 0: receding, the task's horizon from every re-plan)")
+      ->check(CLI::Range(0.0, 600.0));
   cmd->add_option("--solve-time", s.solve_time,
                   "take every solve to last this long (s) instead of its measured time: a run that does not "
                   "depend on the machine's speed")

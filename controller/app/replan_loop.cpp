@@ -183,6 +183,7 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     }
     clampToLimits(model, q, qd);
     task::Task next = goalsAt(task, settings.goal_changes, stamp);
+    if (settings.shrink_to > 0.0) next.set_dt(std::max(settings.shrink_to, horizon - stamp) / next.intervals());
     setInitialState(next, q, qd);
     next.mutable_solver()->set_warm_start(true);
     if (settings.shift) next.mutable_solver()->set_warm_start_shift(stamp - solved_origin);

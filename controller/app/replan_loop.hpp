@@ -46,7 +46,12 @@ struct ReplanSettings {
   double rate = 10.0;       // Hz of plant time
   bool shift = true;        // warm starts advanced along time (false: as solved)
   ReplanStart start = ReplanStart::kMeasuredBase;
-  int intervals = 0;         // the grid of every plan over the task's horizon (0: the task's)
+  int intervals = 0;  // the grid of every plan over the task's horizon (0: the task's)
+  // > 0: a shrinking horizon: every re-plan ends where the task's does (its horizon after the start),
+  // but no sooner than this many seconds after its stamp, on the same intervals (a finer step).
+  // 0: receding, the task's horizon from every stamp (a goal the cost approaches lazily, e.g. a
+  // reach after a push, is approached as lazily by every re-plan, and never reached).
+  double shrink_to = 0.0;
   double solve_time = -1.0;  // s a solve is taken to last (< 0: as measured, lock-step in real solve time)
   bool budget = false;       // each re-plan's CPU budget is the period
   double duration = 0.0;     // s of plant time (0: the horizon plus the settle time)
@@ -68,7 +73,7 @@ struct ReplanResult {
   double final_base_error = -1.0;          // m, the ball against the base goal (< 0: the task has none)
   double settled_at = -1.0;                // s: every goal within 1 cm from then on (< 0: never)
   int replans = 0, used = 0, late = 0, not_ok = 0;
-  std::string first_not_ok;  // the first not-OK re-plan's plant time, status and message
+  std::string first_not_ok;        // the first not-OK re-plan's plant time, status and message
   double held_at = -1.0;           // s of plant time the robot began to balance in place without a plan (< 0: never)
   std::vector<double> solve_ms;    // every re-plan's solve (the planner's wall time)
   std::vector<double> latency_ms;  // from its request to its answer in the loop (transport and queue too)

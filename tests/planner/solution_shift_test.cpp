@@ -94,6 +94,30 @@ TEST(SolutionShift, AFractionalShiftIsLinearBetweenTheKnotsAround) {
   EXPECT_DOUBLE_EQ(s.lambda[static_cast<size_t>(5 * r.knotRows())], 0.75 * -2000.0 + 0.25 * -3000.0);
 }
 
+TEST(SolutionShift, AFinerGridTakesEachKnotAtItsTimeOnTheOld) {
+  // A shrinking horizon: 5 knots over 0.75 of the old span, 0.5 knot later. New knot k is at old
+  // knot 0.5 + 0.75 k: 0.5, 1.25, 2, 2.75, 3.5; also before its own index (scale < 1).
+  const VariableLayout v(2, 5);
+  RowLayout r(5);
+  r.addKnotBlock(2);
+  r.addIntervalBlock(1);
+  NlpSolution s = labelled(v, r);
+  resampleSolution(v, r, 0.5, 0.75, s);
+  const double at[] = {0.5, 1.25, 2.0, 2.75, 3.5};
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_DOUBLE_EQ(s.x[static_cast<size_t>(v.knot(k) + 1)], 1000.0 * at[k] + 1.0) << "knot " << k;
+    EXPECT_DOUBLE_EQ(s.lambda[static_cast<size_t>(k * r.knotRows())], 1000.0 * at[k]) << "knot rows " << k;
+  }
+  // intervals 1..4 are blocks 0..3, block b at old block 0.5 + 0.75 b (clamped to the last, 3)
+  const double interval_at[] = {0.5, 1.25, 2.0, 2.75};
+  for (int b = 0; b < 4; ++b) {
+    EXPECT_DOUBLE_EQ(s.lambda[static_cast<size_t>(5 * r.knotRows() + b)], -1000.0 * (1.0 + interval_at[b]))
+        << "interval " << b + 1;
+  }
+  NlpSolution bad = labelled(v, r);
+  EXPECT_THROW(resampleSolution(v, r, 0.0, 0.0, bad), std::invalid_argument);
+}
+
 TEST(SolutionShift, RefusesANegativeShiftAndWrongSizes) {
   const VariableLayout v(2, 4);
   RowLayout r(4);

@@ -166,7 +166,8 @@ Planner::Planner(const Model& model, int threads) : model_(model), threads_(thre
 
 const Planner::WarmStart* Planner::warmStartFor(const PlanningProblem& problem) const {
   for (const auto& w : warm_) {
-    if (w.family == problem.name && w.dt == problem.dt && w.solution.valid) return &w;
+    // Any step: the same knots over another horizon (a shrinking one) start from it resampled.
+    if (w.family == problem.name && w.solution.valid) return &w;
   }
   return nullptr;
 }
@@ -249,10 +250,11 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   const WarmStart* previous = problem.warm_start ? warmStartFor(problem) : nullptr;
   bool warm = previous != nullptr;
   nlp_->setProblem(problem);
-  if (warm && problem.warm_start_shift > 0.0) {
+  if (warm && (problem.warm_start_shift > 0.0 || previous->dt != problem.dt)) {
+    // Knot k of this problem is at time shift + k dt of the previous one's.
     NlpSolution advanced = previous->solution;
-    shiftSolution(nlp_->layout(), nlp_->problem().constraints().rows(), problem.warm_start_shift / problem.dt,
-                  advanced);
+    resampleSolution(nlp_->layout(), nlp_->problem().constraints().rows(), problem.warm_start_shift / previous->dt,
+                     problem.dt / previous->dt, advanced);
     nlp_->setWarmStart(advanced, previous->problem);
   } else if (warm) {
     nlp_->setWarmStart(previous->solution, previous->problem);

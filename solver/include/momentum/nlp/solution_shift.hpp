@@ -13,4 +13,10 @@ namespace momentum {
 // knots >= 0; a shift beyond the horizon leaves every knot at the last one.
 void shiftSolution(const VariableLayout& variables, const RowLayout& rows, double knots, NlpSolution& solution);
 
+// The general form, for a grid of another step as well (a shrinking horizon, the same knots over a
+// shorter time): knot k takes knot `offset + scale k` of the solution (offset >= 0, scale > 0;
+// scale = new dt / old dt), interval k likewise, clamped to the last.
+void resampleSolution(const VariableLayout& variables, const RowLayout& rows, double offset, double scale,
+                      NlpSolution& solution);
+
 }  // namespace momentum
