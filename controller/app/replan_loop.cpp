@@ -149,6 +149,10 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
   };
   ClosedLoop loop(plant, controller, monitor, options);
   loop.schedule(reference, 0.0);
+  // At the wall clock, plant time is paced from here: the epoch time of plant time 0, for the plans'
+  // start_time (their trajectories' header.stamp).
+  const double epoch_at_zero =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() - plant.time();
 
   const double duration = settings.duration > 0.0 ? settings.duration : horizon + config.settle_time();
   const double period = 1.0 / settings.rate;
@@ -185,6 +189,7 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     task::Task next = goalsAt(task, settings.goal_changes, stamp);
     if (settings.shrink_to > 0.0) next.set_dt(std::max(settings.shrink_to, horizon - stamp) / next.intervals());
     setInitialState(next, q, qd);
+    if (settings.wall_clock) next.set_start_time(epoch_at_zero + stamp);
     next.mutable_solver()->set_warm_start(true);
     if (settings.shift) next.mutable_solver()->set_warm_start_shift(stamp - solved_origin);
     if (settings.budget) next.mutable_solver()->set_time_budget(period);

@@ -87,6 +87,7 @@ wire::TaskSpec_ toWire(const task::Task& task) {
   s.discretization(static_cast<uint8_t>(task.solver().discretization()));
   s.linear_solver(static_cast<uint8_t>(task.solver().linear_solver()));
   s.warm_start_shift(task.solver().warm_start_shift());
+  s.start_time(task.start_time());
   s.actuator_limits(static_cast<uint8_t>(task.actuator_limits()));
   s.self_collision(static_cast<uint8_t>(task.self_collision()));
   return s;
@@ -133,6 +134,7 @@ task::Task fromWire(const wire::TaskSpec_& s) {
   t.mutable_solver()->set_discretization(static_cast<task::SolverOptions::Discretization>(s.discretization()));
   t.mutable_solver()->set_linear_solver(static_cast<task::SolverOptions::LinearSolver>(s.linear_solver()));
   t.mutable_solver()->set_warm_start_shift(s.warm_start_shift());
+  t.set_start_time(s.start_time());
   return t;
 }
 

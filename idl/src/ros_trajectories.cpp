@@ -40,6 +40,22 @@ builtin_interfaces::msg::dds_::Duration_ durationOf(double seconds) {
   return d;
 }
 
+// The plan's start (the task's start_time; 0: none, executed on receipt) as a header stamp.
+builtin_interfaces::msg::dds_::Time_ stampOf(const plan::Plan& p) {
+  // Seconds and their fraction apart: in nanoseconds since the epoch a double keeps only ~256 ns.
+  const double t = p.task().start_time();
+  double sec = std::floor(t);
+  long long ns = std::llround((t - sec) * 1e9);
+  if (ns >= 1000000000LL) {
+    sec += 1.0;
+    ns -= 1000000000LL;
+  }
+  builtin_interfaces::msg::dds_::Time_ stamp;
+  stamp.sec(static_cast<int32_t>(sec));
+  stamp.nanosec(static_cast<uint32_t>(ns));
+  return stamp;
+}
+
 template <class Repeated>
 std::vector<double> slice(const Repeated& r, int begin, int end) {
   return {r.begin() + begin, r.begin() + end};
@@ -65,6 +81,7 @@ gm::Twist_ twist(const Vector3& linear, const Vector3& angular) {
 tm::JointTrajectory_ toJointTrajectory(const plan::Plan& p, const Model& model) {
   tm::JointTrajectory_ t;
   t.header().frame_id("world");
+  t.header().stamp(stampOf(p));
   t.joint_names({p.joint_names().begin(), p.joint_names().end()});
   const size_t n = static_cast<size_t>(p.joint_names_size());
   for (const auto& k : p.knots()) {
@@ -89,6 +106,7 @@ tm::JointTrajectory_ toArmTrajectory(const plan::Plan& p, const Model& model, bo
   const int nq = model.nq();
   tm::JointTrajectory_ t;
   t.header().frame_id("world");
+  t.header().stamp(stampOf(p));
   t.joint_names({p.joint_names().begin() + kBaseDofs, p.joint_names().end()});
   for (const auto& k : p.knots()) {
     tm::JointTrajectoryPoint_ point;
@@ -110,6 +128,7 @@ tm::MultiDOFJointTrajectory_ toBaseTrajectory(const plan::Plan& p, const Model& 
   requireModelsPlan(p, model);
   tm::MultiDOFJointTrajectory_ t;
   t.header().frame_id("world");
+  t.header().stamp(stampOf(p));
   t.joint_names({model.bodies[static_cast<size_t>(model.body_index)].name});
   for (const auto& k : p.knots()) {
     const double a = k.q(kLeanX), b = k.q(kLeanY), c = k.q(kYaw);

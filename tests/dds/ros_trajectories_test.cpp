@@ -202,6 +202,24 @@ TEST(BaseTrajectory, IsTheBodysPoseAndItsDerivatives) {
   }
 }
 
+TEST(RosTrajectories, TheStampIsThePlansStartTime) {
+  // A re-plan along time starts at its stamp: every trajectory of it says when (header.stamp), and a
+  // plan without a start time is stamped zero, executed on receipt.
+  const Model& model = test::ballbot();
+  std::mt19937 rng(3);
+  plan::Plan plan = randomPlan(model, rng, 5);
+  plan.mutable_task()->set_start_time(1766500000.25);
+  const auto expectStamp = [](const auto& header, int32_t sec, uint32_t nanosec, const char* which) {
+    EXPECT_EQ(header.stamp().sec(), sec) << which;
+    EXPECT_EQ(header.stamp().nanosec(), nanosec) << which;
+  };
+  expectStamp(transport::toJointTrajectory(plan, model).header(), 1766500000, 250000000u, "joint");
+  expectStamp(transport::toArmTrajectory(plan, model, false).header(), 1766500000, 250000000u, "arm");
+  expectStamp(transport::toBaseTrajectory(plan, model).header(), 1766500000, 250000000u, "base");
+  plan.mutable_task()->clear_start_time();
+  expectStamp(transport::toArmTrajectory(plan, model, false).header(), 0, 0u, "arm, no start time");
+}
+
 TEST(RosTrajectories, APlanOfAnotherModelIsRefusedByName) {
   const Model& model = test::ballbot();
   std::mt19937 rng(3);

@@ -45,6 +45,18 @@ TEST(TaskValidation, NonFiniteGoals) {
   expectInvalid(task, "base.x is not finite");
 }
 
+TEST(TaskValidation, TheStartTimeIsAStampRosCarries) {
+  auto task = reachSingle();
+  task.set_start_time(std::nan(""));
+  expectInvalid(task, "start_time is not finite");
+  task.set_start_time(-1.0);
+  expectInvalid(task, "start_time must be in [0, 2^31) s since the epoch");
+  task.set_start_time(4e9);
+  expectInvalid(task, "start_time must be in [0, 2^31) s since the epoch");
+  task.set_start_time(1766500000.25);
+  EXPECT_TRUE(std::holds_alternative<PlanningProblem>(validateTask(test::ballbot(), task)));
+}
+
 TEST(TaskValidation, WrongSizesAndUnknownNames) {
   auto task = reachSingle();
   task.mutable_initial_state()->add_q(0.0);

@@ -167,6 +167,10 @@ PlanningProblem build(const Model& model, const task::Task& given) {
         "actuator_limits has no value " + std::to_string(task.actuator_limits()));
   check(task::Task::SelfCollision_IsValid(task.self_collision()),
         "self_collision has no value " + std::to_string(task.self_collision()));
+  // Stamps as ROS's builtin_interfaces/Time carries them (int32 seconds).
+  checkFinite(task.start_time(), "start_time");
+  check(task.start_time() >= 0.0 && task.start_time() < 2147483647.0,
+        "start_time must be in [0, 2^31) s since the epoch");
   switch (s.hessian()) {
     case task::SolverOptions::LIMITED_MEMORY:
       p.hessian = HessianMode::kLimitedMemory;
