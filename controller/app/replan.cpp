@@ -106,8 +106,9 @@ void addReplanCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(4, 400));
   cmd->add_option("--shrink-to", s.shrink_to,
                   "a shrinking horizon: every re-plan ends at the task's end, but at least this many s after its "
-                  "start (default 0: receding, the task's horizon from every re-plan)")
-      ->check(CLI::Range(0.0, 600.0));
+                  "start (0: receding, the task's horizon from every re-plan)")
+      ->check(CLI::Range(0.0, 600.0))
+      ->capture_default_str();
   cmd->add_option("--solve-time", s.solve_time,
                   "take every solve to last this long (s) instead of its measured time: a run that does not "
                   "depend on the machine's speed")

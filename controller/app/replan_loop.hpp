@@ -50,8 +50,9 @@ struct ReplanSettings {
   // > 0: a shrinking horizon: every re-plan ends where the task's does (its horizon after the start),
   // but no sooner than this many seconds after its stamp, on the same intervals (a finer step).
   // 0: receding, the task's horizon from every stamp (a goal the cost approaches lazily, e.g. a
-  // reach after a push, is approached as lazily by every re-plan, and never reached).
-  double shrink_to = 0.0;
+  // reach after a push, is approached as lazily by every re-plan, and never reached). The default,
+  // 1 s, won 10 of the 11 scenarios through momentumd at the wall clock (README).
+  double shrink_to = 1.0;
   double solve_time = -1.0;  // s a solve is taken to last (< 0: as measured, lock-step in real solve time)
   bool budget = false;       // each re-plan's CPU budget is the period
   double duration = 0.0;     // s of plant time (0: the horizon plus the settle time)
