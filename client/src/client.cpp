@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -15,6 +16,28 @@ namespace wire = transport::wire;
 using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::SampleInfo;
 using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// Takes every sample on `reader` and hands each valid one to `use`, on loan from the reader (its
+// memory, returned after each batch). Not deserialized into a sample of ours reused from take to
+// take: the DDS spec leaves the data of a sample without valid_data undefined (a writer gone, as in
+// a daemon's restart), and destroying such a reused sample freed a pointer that was not the heap's
+// (an ASan bad free in ~PlanResult_, and munmap_chunk(): invalid pointer in Release, both during
+// daemons' restarts in dds.daemon_end_to_end).
+template <class T, class Use>
+void takeEach(DataReader* reader, Use&& use) {
+  eprosima::fastdds::dds::LoanableSequence<T> data;
+  eprosima::fastdds::dds::SampleInfoSeq infos;
+  while (reader->take(data, infos) == ReturnCode_t::RETCODE_OK) {
+    for (eprosima::fastdds::dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+      if (infos[i].valid_data) use(static_cast<const T&>(data[i]));
+    }
+    reader->return_loan(data, infos);
+  }
+}
+
+}  // namespace
 
 Client::Client(int domain, const std::string& fastdds_profile, std::string client_id, ClientOptions options)
     : node_(std::make_unique<transport::DdsNode>(domain, fastdds_profile, "momentum_client", options.lease)),
@@ -248,10 +271,7 @@ void Client::on_data_available(DataReader* reader) {
 }
 
 void Client::onStatus(DataReader* reader) {
-  wire::PlannerStatus_ s;
-  SampleInfo info;
-  while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
+  takeEach<wire::PlannerStatus_>(reader, [&](const wire::PlannerStatus_& s) {
     DaemonInfo d;
     d.daemon_id = s.daemon_id();
     d.version = s.version();
@@ -266,23 +286,21 @@ void Client::onStatus(DataReader* reader) {
     d.last_seen = Clock::now();
     std::lock_guard<std::mutex> lock(mutex_);
     daemons_[d.daemon_id] = d;
-  }
+  });
 }
 
 void Client::onProgress(DataReader* reader) {
-  wire::Progress_ w;
-  SampleInfo info;
-  while (reader->take_next_sample(&w, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data || w.client_id() != client_id_) continue;
+  takeEach<wire::Progress_>(reader, [&](const wire::Progress_& w) {
+    if (w.client_id() != client_id_) return;
     ProgressCallback callback;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       const auto it = pending_.find(w.request_id());
-      if (it == pending_.end()) continue;
+      if (it == pending_.end()) return;
       it->second.last_heard = Clock::now();
       callback = it->second.on_progress;
     }
-    if (!callback) continue;
+    if (!callback) return;
     JobProgress p;
     p.request_id = w.request_id();
     p.daemon_id = w.daemon_id();
@@ -292,25 +310,23 @@ void Client::onProgress(DataReader* reader) {
     p.infeasibility = w.infeasibility();
     p.elapsed = w.elapsed();
     callback(p);
-  }
+  });
 }
 
 void Client::onResult(DataReader* reader) {
-  wire::PlanResult_ r;
-  SampleInfo info;
   // The answers are given after the last take: a waiting thread may destroy this Client (and its
   // reader) as soon as one is set, and a take on a destroyed reader wrote through freed memory
   // (seen under ASan: a bad free in ~PlanResult_).
   std::vector<std::pair<std::promise<plan::Plan>, plan::Plan>> answers;
-  while (reader->take_next_sample(&r, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data || r.client_id() != client_id_) continue;
+  takeEach<wire::PlanResult_>(reader, [&](const wire::PlanResult_& r) {
+    if (r.client_id() != client_id_) return;
     std::promise<plan::Plan> promise;
     wire::TaskSpec_ task;
     std::optional<wire::PlanRequest_> moved;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       const auto it = pending_.find(r.request_id());
-      if (it == pending_.end()) continue;  // answered already (a retry's second reply)
+      if (it == pending_.end()) return;  // answered already (a retry's second reply)
       if (r.status() == plan::SHUTTING_DOWN) {
         // A daemon that is stopping hands the job back: it goes to another daemon under the same
         // id, as after a daemon's death (a rolling restart fails no work). With no other daemon
@@ -329,7 +345,7 @@ void Client::onResult(DataReader* reader) {
           *answer.mutable_task() = transport::fromWire(it->second.request.task());
           it->second.handed_back = std::move(answer);
           it->second.handed_back_at = Clock::now();
-          continue;
+          return;
         }
       }
       if (!moved) promise = std::move(it->second.promise);
@@ -340,12 +356,12 @@ void Client::onResult(DataReader* reader) {
     }
     if (moved) {
       request_writer_->write(&*moved);
-      continue;
+      return;
     }
     plan::Plan plan = transport::fromWire(r);
     *plan.mutable_task() = transport::fromWire(task);
     answers.emplace_back(std::move(promise), std::move(plan));
-  }
+  });
   for (auto& [promise, plan] : answers) promise.set_value(std::move(plan));
 }
 
