@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace momentum::transport {
 namespace {
@@ -32,27 +33,32 @@ void requireModelsPlan(const plan::Plan& p, const Model& model) {
   }
 }
 
-builtin_interfaces::msg::dds_::Duration_ durationOf(double seconds) {
-  const long long ns = std::llround(seconds * 1e9);
-  builtin_interfaces::msg::dds_::Duration_ d;
-  d.sec(static_cast<int32_t>(ns / 1000000000LL));
-  d.nanosec(static_cast<uint32_t>(ns % 1000000000LL));
-  return d;
-}
-
-// The plan's start (the task's start_time; 0: none, executed on receipt) as a header stamp.
-builtin_interfaces::msg::dds_::Time_ stampOf(const plan::Plan& p) {
-  // Seconds and their fraction apart: in nanoseconds since the epoch a double keeps only ~256 ns.
-  const double t = p.task().start_time();
+// Whole seconds and nanoseconds, as ROS's Time and Duration carry them. Apart, not as nanoseconds in
+// one double: since the epoch a double keeps only ~256 ns.
+std::pair<int32_t, uint32_t> secondsAndNanoseconds(double t) {
   double sec = std::floor(t);
   long long ns = std::llround((t - sec) * 1e9);
   if (ns >= 1000000000LL) {
     sec += 1.0;
     ns -= 1000000000LL;
   }
+  return {static_cast<int32_t>(sec), static_cast<uint32_t>(ns)};
+}
+
+builtin_interfaces::msg::dds_::Duration_ durationOf(double seconds) {
+  const auto [sec, nanosec] = secondsAndNanoseconds(seconds);
+  builtin_interfaces::msg::dds_::Duration_ d;
+  d.sec(sec);
+  d.nanosec(nanosec);
+  return d;
+}
+
+// The plan's start (the task's start_time; 0: none, executed on receipt) as a header stamp.
+builtin_interfaces::msg::dds_::Time_ stampOf(const plan::Plan& p) {
+  const auto [sec, nanosec] = secondsAndNanoseconds(p.task().start_time());
   builtin_interfaces::msg::dds_::Time_ stamp;
-  stamp.sec(static_cast<int32_t>(sec));
-  stamp.nanosec(static_cast<uint32_t>(ns));
+  stamp.sec(sec);
+  stamp.nanosec(nanosec);
   return stamp;
 }
 
