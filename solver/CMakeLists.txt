@@ -7,6 +7,8 @@ add_library(momentum_model
   src/common/text_proto.cpp src/common/install_paths.cpp src/common/cpu_time.cpp
   src/model/model.cpp
   src/model/model_loader.cpp
+  src/model/mass_properties.cpp
+  src/model/mass_change.cpp
   src/algorithms/kinematics.cpp
   src/algorithms/centroidal.cpp
   src/algorithms/dynamics.cpp

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "ballbot_skeleton.hpp"
+#include "momentum/model/mass_change.hpp"
 
 namespace momentum::controller {
 
@@ -37,20 +38,18 @@ DartPlant::DartPlant(const Model& model, const std::string& urdf_path, const Sim
   reset(model.neutral_pose, VectorX::Zero(model.nq()));
 }
 
-void DartPlant::addMassError(const MassError& error) {
+void DartPlant::addMassError(const task::MassChange& error) {
   auto* node = skel_->getBodyNode(error.link());
   if (node == nullptr) throw std::invalid_argument("simulation.mass_errors: unknown link '" + error.link() + "'");
-  const Vector3 offset(error.x(), error.y(), error.z());
-  if (!(std::isfinite(error.added_mass()) && error.added_mass() >= 0.0 && error.added_mass() <= 1000.0) ||
-      !offset.allFinite() || offset.norm() > 1.0) {
-    throw std::invalid_argument("simulation.mass_errors of '" + error.link() +
-                                "': added_mass must be in [0, 1000] kg and the COM offset within 1 m");
+  const MassChange change{error.link(), error.added_mass(), Vector3(error.x(), error.y(), error.z())};
+  if (const std::string problem = massChangeError(change); !problem.empty()) {
+    throw std::invalid_argument("simulation.mass_errors of '" + error.link() + "': " + problem);
   }
-  constexpr double kPayloadRadius = 0.05;  // m: the added mass's own inertia, as a solid sphere
+  // As applyMassChange does on the planner's model (mass_change.hpp), here on DART's link.
   const dart::dynamics::Inertia& own = node->getInertia();
   const Eigen::Matrix3d moment =
-      own.getMoment() + 0.4 * error.added_mass() * kPayloadRadius * kPayloadRadius * Eigen::Matrix3d::Identity();
-  node->setInertia(dart::dynamics::Inertia(own.getMass() + error.added_mass(), own.getLocalCOM() + offset, moment));
+      own.getMoment() + 0.4 * change.added_mass * kAddedMassRadius * kAddedMassRadius * Eigen::Matrix3d::Identity();
+  node->setInertia(dart::dynamics::Inertia(own.getMass() + change.added_mass, own.getLocalCOM() + change.shift, moment));
 }
 
 void DartPlant::reset(const VectorX& q, const VectorX& qd) {

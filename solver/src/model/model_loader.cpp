@@ -13,6 +13,7 @@
 #include "momentum/algorithms/collision.hpp"
 #include "momentum/algorithms/kinematics.hpp"
 #include "momentum/common/text_proto.hpp"
+#include "momentum/model/mass_properties.hpp"
 
 #include <Eigen/LU>
 
@@ -28,12 +29,6 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   return out;
 }
 
-// Mass, COM and inertia of a link's <inertial> in the frame `link_in_body`.
-struct MassProperties {
-  double mass = 0.0;
-  Vector3 com = Vector3::Zero();
-  Matrix3 inertia = Matrix3::Zero();  // about com
-};
 
 MassProperties linkMass(const urdf::Link& link, const Eigen::Isometry3d& link_in_body) {
   MassProperties out;
@@ -52,18 +47,6 @@ MassProperties linkMass(const urdf::Link& link, const Eigen::Isometry3d& link_in
   return out;
 }
 
-void addMass(Body& body, const MassProperties& p) {
-  const double m = body.mass + p.mass;
-  if (m <= 0.0) return;
-  const Vector3 c = (body.mass * body.com + p.mass * p.com) / m;
-  auto shifted = [&](double mi, const Vector3& ci, const Matrix3& ii) {
-    const Vector3 d = ci - c;
-    return Matrix3(ii + mi * (d.squaredNorm() * Matrix3::Identity() - d * d.transpose()));
-  };
-  body.inertia = shifted(body.mass, body.com, body.inertia) + shifted(p.mass, p.com, p.inertia);
-  body.com = c;
-  body.mass = m;
-}
 
 class TreeBuilder {
  public:
@@ -203,12 +186,15 @@ class TreeBuilder {
   }
 
   void addLinkToBody(const urdf::Link& link, int body, const Eigen::Isometry3d& link_in_body) {
-    addMass(model_.bodies[static_cast<size_t>(body)], linkMass(link, link_in_body));
+    const MassProperties own = linkMass(link, link_in_body);
+    addMass(model_.bodies[static_cast<size_t>(body)], own);
     addCollisionShapes(link, body, link_in_body);
     Frame f;
     f.name = link.name;
     f.body = body;
     f.placement = link_in_body;
+    f.link_mass = own.mass;
+    f.link_com = link.inertial ? own.com : link_in_body.translation();
     if (link.parent_joint) f.parent_link = link.parent_joint->parent_link_name;
     model_.frames.push_back(f);
 

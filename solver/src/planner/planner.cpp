@@ -137,7 +137,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
 
 }  // namespace
 
-Planner::Planner(const Model& model, int threads) : model_(model), threads_(threads) {
+Planner::Planner(const Model& model, int threads) : base_model_(model), model_(model), threads_(threads) {
   cold_.app = makeApplication();
   cold_.app->Options()->SetStringValue("mu_strategy", "adaptive");
   cold_.app->Options()->SetNumericValue("mu_init", 0.1);
@@ -173,7 +173,7 @@ const Planner::WarmStart* Planner::warmStartFor(const PlanningProblem& problem) 
 }
 
 plan::Plan Planner::plan(const task::Task& task, const std::atomic<bool>* cancel, SolveProgress* progress) {
-  auto validated = validateTask(model_, task);
+  auto validated = validateTask(base_model_, task);
   if (auto* reason = std::get_if<std::string>(&validated)) {
     plan::Plan out;
     out.set_task_name(task.name());
@@ -240,10 +240,20 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   const auto wall_start = std::chrono::steady_clock::now();
   // The job's own CPU time: this thread's, and the knot evaluator worker's while it solves.
   const double thread_cpu_start = threadCpuSeconds();
-  if (Ipopt::IsNull(nlp_) || nlp_->layout().knots() != problem.knots() ||
-      !(nlp_->problem().constraints().formulation() == problem.formulation)) {
+  // Another horizon or formulation: other variables, so no warm start either. Other mass changes:
+  // the same variables on another model.
+  const bool same_variables = !Ipopt::IsNull(nlp_) && nlp_->layout().knots() == problem.knots() &&
+                              nlp_->problem().constraints().formulation() == problem.formulation;
+  const bool new_model = problem.mass_changes != mass_changes_;
+  if (new_model) {
+    nlp_ = nullptr;  // it refers to model_
+    model_ = base_model_;
+    for (const auto& change : problem.mass_changes) applyMassChange(model_, change);
+    mass_changes_ = problem.mass_changes;
+  }
+  if (!same_variables || new_model) {
     nlp_ = new IpoptAdapter(model_, problem.intervals, problem.formulation, threads_);
-    warm_.clear();
+    if (!same_variables) warm_.clear();
     cold_.solved_nlp = replan_.solved_nlp = false;
   }
   const double worker_cpu_start = nlp_->problem().evaluatorWorkerCpuSeconds();

@@ -48,6 +48,7 @@ VectorX stateVector(const google::protobuf::RepeatedField<double>& values, int n
 }
 
 constexpr size_t kMaxNameLength = 256;  // task and frame names, so that messages stay small
+constexpr int kMaxMassChanges = 64;     // more than a robot has links
 
 // Names travel on in protobuf strings, JSON plans and log lines: they must be UTF-8.
 bool validUtf8(const std::string& s) {
@@ -154,6 +155,25 @@ PlanningProblem build(const Model& model, const task::Task& given) {
 
   checkWeight(task.terminal_weight(), "terminal_weight");
   p.terminal_weight = task.terminal_weight();
+
+  check(task.mass_changes_size() <= kMaxMassChanges,
+        "mass_changes has " + std::to_string(task.mass_changes_size()) + " entries, at most " +
+            std::to_string(kMaxMassChanges) + " are allowed");
+  for (int i = 0; i < task.mass_changes_size(); ++i) {
+    const auto& c = task.mass_changes(i);
+    const std::string field = "mass_changes[" + std::to_string(i) + "]";
+    check(c.link().size() <= kMaxNameLength, field + ".link is longer than 256 characters");
+    check(validUtf8(c.link()), field + ".link is not valid UTF-8");
+    const int frame = model.frameIndex(c.link());
+    check(frame >= 0, field + ": unknown link '" + c.link() + "'");
+    check(model.frames[static_cast<size_t>(frame)].body >= model.body_index,
+          field + ": the mass of the ball link '" + c.link() + "' is fixed by the rolling model");
+    const MassChange change{c.link(), c.added_mass(), Vector3(c.x(), c.y(), c.z())};
+    const std::string error = massChangeError(change);
+    check(error.empty(), field + " of '" + c.link() + "': " + error);
+    for (const auto& other : p.mass_changes) check(other.link != c.link(), field + ": link '" + c.link() + "' has two changes");
+    p.mass_changes.push_back(change);
+  }
 
   const auto& s = task.solver();
   // A binary or wire task may carry an enum number the schema does not know: name it, do not guess.

@@ -33,6 +33,10 @@ struct Frame {
   int body = 0;
   Eigen::Isometry3d placement;  // frame pose in its body's frame
   std::string parent_link;      // the URDF's parent link ("" for the root link): the tf tree
+  // The link's own share of its body: its URDF mass and COM in the body's frame (mass_change.hpp
+  // moves it; 0 for the ball, whose mass is the model's ball_mass).
+  double link_mass = 0.0;
+  Vector3 link_com = Vector3::Zero();
 };
 
 struct EndEffector {

@@ -28,7 +28,8 @@ class Planner {
   plan::Plan plan(const PlanningProblem& problem, const std::atomic<bool>* cancel = nullptr,
                   SolveProgress* progress = nullptr);
 
-  const Model& model() const { return model_; }
+  // The model without any task's mass changes.
+  const Model& model() const { return base_model_; }
 
  private:
   // The last solution per goal family (task name), newest last; a few families stay warm at once.
@@ -52,7 +53,11 @@ class Planner {
   Ipopt::ApplicationReturnStatus solve(Solver& solver, const PlanningProblem& problem, bool start_budget,
                                        std::string& error);
 
-  const Model& model_;
+  const Model& base_model_;
+  // What the NLP is built on: the base model with the current problem's mass changes (rebuilt, with
+  // the NLP, when they change; the warm starts stay, their variables are the same).
+  Model model_;
+  std::vector<MassChange> mass_changes_;
   int threads_;
   Solver cold_;    // adaptive μ from 0.1
   Solver replan_;  // monotone μ at 1e-8, from a previous solution
