@@ -4,7 +4,7 @@ find_package(DART 6.12 REQUIRED COMPONENTS utils-urdf CONFIG)
 
 add_library(momentum_controller STATIC src/plan_reference.cpp src/tracking_controller.cpp src/gain_design.cpp
   src/controller_config.cpp
-  src/tracking_monitor.cpp src/closed_loop.cpp)
+  src/tracking_monitor.cpp src/closed_loop.cpp src/mass_estimator.cpp)
 target_include_directories(momentum_controller PUBLIC include)
 target_link_libraries(momentum_controller PUBLIC momentum_model momentum_proto)
 momentum_target_defaults(momentum_controller)

@@ -97,6 +97,9 @@ void addReplanCommand(CLI::App& app, int& exit_code) {
                 "(default: lock-step, simulated time waiting for the planner)");
   cmd->add_flag("--live", o->live, "print a status line to stderr every second of plant time");
   cmd->add_flag("--shift,!--no-shift", s.shift, "warm starts advanced along time (default) or as solved");
+  cmd->add_flag("--estimate-mass,!--no-estimate-mass", s.estimate_mass,
+                "re-plan with the payloads in the hands and the body's COM estimated from the robot's motion "
+                "(default), or with the task's masses only");
   cmd->add_option("--start", s.start,
                   "where each re-plan starts: the executing plan's state at its stamp plus the measured deviation "
                   "of the base (base, the default), of every coordinate (robot), or of none (plan)")

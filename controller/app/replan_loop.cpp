@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "dart_plant.hpp"
+#include "momentum/controller/mass_estimator.hpp"
 #include "momentum/common/quantile.hpp"
 
 namespace momentum::controller::app {
@@ -81,6 +82,58 @@ void setInitialState(task::Task& task, const VectorX& q, const VectorX& qd) {
   }
 }
 
+// A change worth planning with: what the estimate says beyond what fast motion alone makes it say
+// (a base goal jumping 0.5 m gave 0.16 kg in an empty hand).
+constexpr double kSignificantPayload = 0.25;  // kg
+constexpr double kSignificantShift = 0.003;   // m
+// And then a change of it worth a new model (a new NLP): 0.14 kg short of a 3 kg payload in the
+// plans left the hand swinging 3 cm.
+constexpr double kPayloadResolution = 0.05;  // kg
+constexpr double kShiftResolution = 0.001;   // m
+
+// The estimate's changes that differ from the URDF by a significant change.
+std::vector<MassChange> significant(const std::vector<MassChange>& estimate) {
+  std::vector<MassChange> out;
+  for (const auto& c : estimate) {
+    if (c.added_mass >= kSignificantPayload || c.shift.norm() >= kSignificantShift) out.push_back(c);
+  }
+  return out;
+}
+
+// Whether the plans' changes are still the estimate's, within the resolution (a new model costs the
+// planner a rebuild of its NLP, so it changes only when the estimate has moved).
+bool sameWithinResolution(const std::vector<MassChange>& a, const std::vector<MassChange>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (a[i].link != b[i].link || std::abs(a[i].added_mass - b[i].added_mass) >= kPayloadResolution ||
+        (a[i].shift - b[i].shift).norm() >= kShiftResolution) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The task's mass changes with the estimated ones in place of its own for the same links (the
+// estimate is of the whole change from the URDF; the task's changes of other links stay).
+void setMassChanges(task::Task& task, const std::vector<MassChange>& estimated,
+                    const std::vector<std::string>& estimated_links) {
+  auto* changes = task.mutable_mass_changes();
+  for (int i = changes->size() - 1; i >= 0; --i) {
+    const std::string& link = changes->Get(i).link();
+    if (std::find(estimated_links.begin(), estimated_links.end(), link) != estimated_links.end()) {
+      changes->DeleteSubrange(i, 1);
+    }
+  }
+  for (const auto& c : estimated) {
+    auto* m = task.add_mass_changes();
+    m->set_link(c.link);
+    m->set_added_mass(c.added_mass);
+    m->set_x(c.shift.x());
+    m->set_y(c.shift.y());
+    m->set_z(c.shift.z());
+  }
+}
+
 // A predicted state may overshoot a limit the task validation enforces: kept within them.
 void clampToLimits(const Model& model, VectorX& q, VectorX& qd) {
   for (int i = 0; i < q.size(); ++i) {
@@ -115,6 +168,13 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
   TrackingController controller(model, config);
   controller.hold(q_now);
   TrackingMonitor monitor(model, endEffectorLinks(model));
+  MassEstimatorOptions estimator_options;
+  estimator_options.payload_links = endEffectorLinks(model);
+  estimator_options.body_link = model.bodies[static_cast<size_t>(model.body_index)].name;
+  MassEstimator estimator(model, estimator_options);
+  std::vector<std::string> estimated_links = estimator_options.payload_links;
+  estimated_links.push_back(estimator_options.body_link);
+  VectorX tick_q(model.nq()), tick_qd(model.nq());  // each tick's start
 
   const std::vector<Goal> goals = goalsOf(model, task);
   for (const auto& g : goals) result.end_effectors.push_back(g.name);
@@ -172,10 +232,21 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     // The state predicted at the plan's stamp, one period on: the executing plan's there, with the
     // measured deviation from it (of the base, or of every coordinate) carried over.
     const double stamp = t + period;
+    // A new estimate of what the robot carries: this re-plan starts from the whole measured state,
+    // since the arms' deviation from the plans was the old model's error (once the plans knew a
+    // 3 kg payload, starting them from the plans' arms left a 3 cm swing for seconds).
+    bool new_model = false;
+    if (settings.estimate_mass && t > estimator_options.settle) {
+      const std::vector<MassChange> estimate = significant(estimator.changes());
+      if (!sameWithinResolution(estimate, result.mass_changes)) {
+        result.mass_changes = estimate;
+        new_model = true;
+      }
+    }
     reference->sample(t - plan_origin, q_now, qd_now, u);
     reference->sample(stamp - plan_origin, q_then, qd_then, u);
     VectorX q = q_then, qd = qd_then;
-    const int from_robot = settings.start == ReplanStart::kMeasured       ? model.nq()
+    const int from_robot = settings.start == ReplanStart::kMeasured || new_model ? model.nq()
                            : settings.start == ReplanStart::kMeasuredBase ? kBaseDofs
                                                                           : 0;
     q.head(from_robot) += plant.q().head(from_robot) - q_now.head(from_robot);
@@ -189,6 +260,7 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     task::Task next = goalsAt(task, settings.goal_changes, stamp);
     if (settings.shrink_to > 0.0) next.set_dt(std::max(settings.shrink_to, horizon - stamp) / next.intervals());
     setInitialState(next, q, qd);
+    if (settings.estimate_mass && t > estimator_options.settle) setMassChanges(next, result.mass_changes, estimated_links);
     if (settings.wall_clock) next.set_start_time(epoch_at_zero + stamp);
     next.mutable_solver()->set_warm_start(true);
     if (settings.shift) next.mutable_solver()->set_warm_start_shift(stamp - solved_origin);
@@ -231,12 +303,12 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
         settings.wall_clock ? std::max(request.asked_at + period, t) : request.asked_at + std::max(period, solve);
   };
 
-  double next_status = 1.0;
+  double next_status = settings.status_period;
   while (plant.time() < duration) {
     const double t = plant.time();
     if (settings.live != nullptr && t >= next_status - 1e-9) {
       *settings.live << replanStatusLine(result, t, lean) << std::endl;
-      next_status += 1.0;
+      next_status += settings.status_period;
     }
     if (request.active) {
       if (auto plan = planner.poll(std::chrono::milliseconds(0))) answered(*plan, t);
@@ -250,11 +322,16 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
       ask(t);
       if (!settings.wall_clock) answered(awaitAnswer(planner), t);  // simulated time waits for it
     }
+    tick_q = plant.q();
+    tick_qd = plant.qd();
     if (!loop.tick()) {
       result.fallen = true;
       break;
     }
+    if (settings.estimate_mass) estimator.observe(tick_q, tick_qd, plant.appliedInputs(), plant.time() - t);
   }
+  result.estimator_left_out = estimator.leftOut();
+  result.estimator_ticks = estimator.observed() + estimator.leftOut();
   if (request.active) planner.abandon();
   result.end_time = plant.time();
   result.rms_tracking_error.resize(goals.size());
@@ -281,6 +358,10 @@ std::string replanStatusLine(const ReplanResult& r, double t, double lean) {
     out << ", " << r.end_effectors[g] << " " << r.final_goal_error[g] * 100 << " cm";
   }
   if (r.final_base_error >= 0.0) out << ", ball " << r.final_base_error * 100 << " cm";
+  for (const auto& c : r.mass_changes) {
+    out << std::setprecision(2) << "; planned with " << c.link << " +" << c.added_mass << " kg";
+    if (c.shift.norm() > 0.0) out << " COM (" << c.shift.x() * 100 << ", " << c.shift.y() * 100 << ") cm";
+  }
   return out.str();
 }
 
@@ -307,6 +388,15 @@ std::string replanSummary(const ReplanResult& r, const ReplanSettings& settings)
         << std::accumulate(iterations.begin(), iterations.end(), 0.0);
     if (!r.first_not_ok.empty()) out << "; first not OK " << r.first_not_ok;
     if (r.held_at >= 0.0) out << "; held in place without a plan from " << std::setprecision(2) << r.held_at << " s";
+    if (settings.estimate_mass) {
+      out << "; planned with";
+      if (r.mass_changes.empty()) out << " the URDF's masses";
+      for (const auto& c : r.mass_changes) {
+        out << std::setprecision(2) << " " << c.link << " +" << c.added_mass << " kg";
+        if (c.shift.norm() > 0.0) out << " COM (" << c.shift.x() * 100 << ", " << c.shift.y() * 100 << ") cm";
+      }
+      out << " (estimator left out " << r.estimator_left_out << " of " << r.estimator_ticks << " ticks)";
+    }
   }
   return out.str();
 }

@@ -14,6 +14,7 @@
 
 #include "momentum/controller/closed_loop.hpp"
 #include "momentum/controller_config.pb.h"
+#include "momentum/model/mass_change.hpp"
 #include "momentum/model/model.hpp"
 #include "momentum/task.pb.h"
 #include "replan_planner.hpp"
@@ -51,16 +52,22 @@ struct ReplanSettings {
   // but no sooner than this many seconds after its stamp, on the same intervals (a finer step).
   // 0: receding, the task's horizon from every stamp (a goal the cost approaches lazily, e.g. a
   // reach after a push, is approached as lazily by every re-plan, and never reached). The default,
-  // 1 s, won 10 of the 11 scenarios through momentumd at the wall clock (README).
-  double shrink_to = 1.0;
+  // 2 s: with 1 s, reach_double pushed with 200 N stayed 5 cm off its goal (the last second of a
+  // plan too short for its cost to take the arms there); with 2 s every scenario ended within 1 cm
+  // (README).
+  double shrink_to = 2.0;
   double solve_time = -1.0;  // s a solve is taken to last (< 0: as measured, lock-step in real solve time)
   bool budget = false;       // each re-plan's CPU budget is the period
   double duration = 0.0;     // s of plant time (0: the horizon plus the settle time)
   // s without a plan taking over (all late or failed) after which the robot balances in place, and
   // re-plans start from its whole measured state; 0: never (the last plan runs to its end).
   double hold_after = 2.0;
+  // Plans made with what the robot is estimated to carry (MassEstimator: a payload in each hand, the
+  // body's COM), once the estimate has settled and differs from the URDF's by a change worth planning.
+  bool estimate_mass = true;
   std::vector<GoalChange> goal_changes;
-  std::ostream* live = nullptr;  // a status line every second of plant time (replanStatusLine)
+  std::ostream* live = nullptr;  // a status line every status_period of plant time (replanStatusLine)
+  double status_period = 1.0;    // s
 };
 
 struct ReplanResult {
@@ -80,6 +87,9 @@ struct ReplanResult {
   std::vector<double> latency_ms;  // from its request to its answer in the loop (transport and queue too)
   std::vector<int> iterations;     // and Ipopt iterations
   std::string planner;             // where the plans were solved
+  std::vector<MassChange> mass_changes;  // the last plans' (estimated) mass changes
+  int estimator_left_out = 0;            // ticks the estimator took for disturbances, of
+  int estimator_ticks = 0;
 };
 
 // The task's first plan is solved cold before the run (the robot waits for it at its start).

@@ -76,4 +76,16 @@ BallbotSkeleton makeBallbotSkeleton(const Model& model, const std::string& urdf_
   return out;
 }
 
+void applyMassChange(dart::dynamics::Skeleton& skeleton, const MassChange& change) {
+  auto* node = skeleton.getBodyNode(change.link);
+  if (node == nullptr) throw std::invalid_argument("mass change of '" + change.link + "': the robot has no such link");
+  if (const std::string error = massChangeError(change); !error.empty()) {
+    throw std::invalid_argument("mass change of '" + change.link + "': " + error);
+  }
+  const dart::dynamics::Inertia& own = node->getInertia();
+  const Eigen::Matrix3d moment =
+      own.getMoment() + 0.4 * change.added_mass * kAddedMassRadius * kAddedMassRadius * Eigen::Matrix3d::Identity();
+  node->setInertia(dart::dynamics::Inertia(own.getMass() + change.added_mass, own.getLocalCOM() + change.shift, moment));
+}
+
 }  // namespace momentum::controller

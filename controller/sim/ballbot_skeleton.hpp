@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "momentum/model/mass_change.hpp"
 #include "momentum/model/model.hpp"
 
 namespace momentum::controller {
@@ -29,5 +30,10 @@ struct BallbotSkeleton {
 
 // Throws std::runtime_error naming what DART could not load or find.
 BallbotSkeleton makeBallbotSkeleton(const Model& model, const std::string& urdf_path, BallSpin spin);
+
+// The change on DART's link, as applyMassChange makes it on our model (mass_change.hpp): the plant's
+// model error. Throws std::invalid_argument naming the link if the skeleton has no such link or the
+// change's numbers are invalid.
+void applyMassChange(dart::dynamics::Skeleton& skeleton, const MassChange& change);
 
 }  // namespace momentum::controller

@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "ballbot_skeleton.hpp"
-#include "momentum/model/mass_change.hpp"
 
 namespace momentum::controller {
 
@@ -30,26 +29,18 @@ DartPlant::DartPlant(const Model& model, const std::string& urdf_path, const Sim
     if (node == nullptr) throw std::invalid_argument("simulation.pushes: unknown link '" + push.link() + "'");
     push_links_.push_back(node);
   }
-  for (const auto& error : config_.mass_errors()) addMassError(error);
+  for (const auto& error : config_.mass_errors()) {
+    try {
+      applyMassChange(*skel_, {error.link(), error.added_mass(), Vector3(error.x(), error.y(), error.z())});
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("simulation.mass_errors: ") + e.what());
+    }
+  }
   forces_ = Eigen::VectorXd::Zero(model.nq());
   // effort_max is per coordinate; the inputs skip the two unactuated lean angles.
   input_limit_.resize(model.nu());
   for (int i = 0; i < model.nu(); ++i) input_limit_[i] = model.limits.effort_max[Model::coordinateOf(i)];
   reset(model.neutral_pose, VectorX::Zero(model.nq()));
-}
-
-void DartPlant::addMassError(const task::MassChange& error) {
-  auto* node = skel_->getBodyNode(error.link());
-  if (node == nullptr) throw std::invalid_argument("simulation.mass_errors: unknown link '" + error.link() + "'");
-  const MassChange change{error.link(), error.added_mass(), Vector3(error.x(), error.y(), error.z())};
-  if (const std::string problem = massChangeError(change); !problem.empty()) {
-    throw std::invalid_argument("simulation.mass_errors of '" + error.link() + "': " + problem);
-  }
-  // As applyMassChange does on the planner's model (mass_change.hpp), here on DART's link.
-  const dart::dynamics::Inertia& own = node->getInertia();
-  const Eigen::Matrix3d moment =
-      own.getMoment() + 0.4 * change.added_mass * kAddedMassRadius * kAddedMassRadius * Eigen::Matrix3d::Identity();
-  node->setInertia(dart::dynamics::Inertia(own.getMass() + change.added_mass, own.getLocalCOM() + change.shift, moment));
 }
 
 void DartPlant::reset(const VectorX& q, const VectorX& qd) {

@@ -34,7 +34,6 @@ class DartPlant : public Plant {
   const VectorX& appliedInputs() const { return u_applied_; }  // after the torque limits
 
  private:
-  void addMassError(const task::MassChange& error);
   void measure();
   void step(double dt);
 

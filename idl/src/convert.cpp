@@ -88,6 +88,15 @@ wire::TaskSpec_ toWire(const task::Task& task) {
   s.linear_solver(static_cast<uint8_t>(task.solver().linear_solver()));
   s.warm_start_shift(task.solver().warm_start_shift());
   s.start_time(task.start_time());
+  for (const auto& c : task.mass_changes()) {
+    wire::MassChange_ w;
+    w.link(c.link());
+    w.added_mass(c.added_mass());
+    w.x(c.x());
+    w.y(c.y());
+    w.z(c.z());
+    s.mass_changes().push_back(w);
+  }
   s.actuator_limits(static_cast<uint8_t>(task.actuator_limits()));
   s.self_collision(static_cast<uint8_t>(task.self_collision()));
   return s;
@@ -135,6 +144,14 @@ task::Task fromWire(const wire::TaskSpec_& s) {
   t.mutable_solver()->set_linear_solver(static_cast<task::SolverOptions::LinearSolver>(s.linear_solver()));
   t.mutable_solver()->set_warm_start_shift(s.warm_start_shift());
   t.set_start_time(s.start_time());
+  for (const auto& w : s.mass_changes()) {
+    auto* c = t.add_mass_changes();
+    c->set_link(w.link());
+    c->set_added_mass(w.added_mass());
+    c->set_x(w.x());
+    c->set_y(w.y());
+    c->set_z(w.z());
+  }
   return t;
 }
 

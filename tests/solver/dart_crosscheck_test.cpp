@@ -12,6 +12,7 @@
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
 #include "momentum/common/install_paths.hpp"
+#include "momentum/model/mass_change.hpp"
 #include "support/random_state.hpp"
 
 namespace momentum {
@@ -129,6 +130,66 @@ TEST_F(DartCrossCheck, InverseDynamics) {
     rnea(model_, data_, s.q, s.qd, s.qdd);
     ASSERT_LE(test::relativeError(data_.tau, theirs), kTolerance) << i;
   }
+}
+
+// A model with mass changes (a payload in a hand, COMs moved, on links that are bodies and on links
+// merged into their parent's body, with and without mass of their own) against DART's skeleton with
+// the same changes made on its links: mass, COM, mass matrix and inverse dynamics.
+TEST_F(DartCrossCheck, MassChangesAsOnDartsLinks) {
+  const std::vector<MassChange> changes = {
+      {"toolR", 3.0, Vector3(0.01, -0.02, 0.03)},      // massless, merged into RArm7's body
+      {"R_bh_base_link", 0.5, Vector3(0.0, 0.02, 0.01)},  // has mass, merged
+      {"Link_Body", 0.0, Vector3(0.02, -0.01, 0.01)},   // the body itself
+      {"LArm4", 1.2, Vector3(-0.01, 0.0, 0.02)},
+  };
+  Model changed = model_;
+  for (const auto& c : changes) {
+    applyMassChange(changed, c);
+    controller::applyMassChange(*skel_, c);
+  }
+  Data data(changed);
+  EXPECT_NEAR(skel_->getMass(), changed.total_mass, kTolerance);
+  EXPECT_NEAR(changed.total_mass, model_.total_mass + 4.7, kTolerance);
+  for (int i = 0; i < kStates; ++i) {
+    const auto s = test::randomState(changed, rng_);
+    setDartState(s);
+    computeCentroidal(changed, data, s.q, s.qd);
+    ASSERT_LE((data.com - skel_->getCOM()).norm(), kTolerance) << i;
+    crba(changed, data, s.q);
+    const Eigen::MatrixXd m = skel_->getMassMatrix();
+    MatrixX theirs(changed.nq(), changed.nq());
+    for (int a = 0; a < changed.nq(); ++a) {
+      for (int b = 0; b < changed.nq(); ++b)
+        theirs(a, b) = m(index_[static_cast<size_t>(a)], index_[static_cast<size_t>(b)]);
+    }
+    theirs(kBallX, kBallX) += spin();
+    theirs(kBallY, kBallY) += spin();
+    ASSERT_LE(test::relativeError(data.mass_matrix, theirs), kTolerance) << i;
+    skel_->computeInverseDynamics(false, false, false);
+    VectorX tau = fromDart(skel_->getForces());
+    tau[kBallX] += spin() * s.qdd[kBallX];
+    tau[kBallY] += spin() * s.qdd[kBallY];
+    rnea(changed, data, s.q, s.qd, s.qdd);
+    ASSERT_LE(test::relativeError(data.tau, tau), kTolerance) << i;
+  }
+}
+
+TEST_F(DartCrossCheck, AMassChangeNamesWhatIsWrong) {
+  Model changed = model_;
+  auto message = [&](const MassChange& c) {
+    try {
+      applyMassChange(changed, c);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({"toolX", 1.0, Vector3::Zero()}).find("'toolX': the model has no such link"), std::string::npos);
+  EXPECT_NE(message({"Link_Ball", 1.0, Vector3::Zero()}).find("ball"), std::string::npos);
+  EXPECT_NE(message({"toolR", -1.0, Vector3::Zero()}).find("added_mass must be in [0, 1000] kg"), std::string::npos);
+  EXPECT_NE(message({"toolR", 1.0, Vector3(NAN, 0, 0)}).find("within 1 m"), std::string::npos);
+  EXPECT_NE(message({"toolR", 1.0, Vector3(2, 0, 0)}).find("within 1 m"), std::string::npos);
+  EXPECT_EQ(changed.total_mass, model_.total_mass);  // nothing applied
 }
 
 // Our analytic derivatives of inverse dynamics against central differences of DART's own inverse

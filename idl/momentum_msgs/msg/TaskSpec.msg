@@ -28,3 +28,4 @@ uint8 self_collision                     # 0 default (avoid), 1 avoid, 2 allow
 uint8 linear_solver                      # 0 default (supernodal), 1 supernodal (ours), 2 MUMPS
 float64 warm_start_shift                 # s: with warm_start, the previous solution advanced by this along time (MPC)
 float64 start_time                       # s since the epoch of the plan's t = 0: its trajectories' header.stamp; 0 none
+MassChange[] mass_changes              # what the robot carries or how it differs from its URDF (a payload, a moved COM)
