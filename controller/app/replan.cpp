@@ -102,9 +102,10 @@ void addReplanCommand(CLI::App& app, int& exit_code) {
                 "(default), or with the task's masses only");
   cmd->add_option("--start", s.start,
                   "where each re-plan starts: the executing plan's state at its stamp plus the measured deviation "
-                  "of the base (base, the default), of every coordinate (robot), or of none (plan)")
+                  "of the base when it is off the plan by more than the feedback corrects (deviated, the default), "
+                  "of the base always (base), of every coordinate (robot), or of none (plan)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, ReplanStart>{
-          {"base", ReplanStart::kMeasuredBase}, {"robot", ReplanStart::kMeasured}, {"plan", ReplanStart::kPlan}}));
+          {"base", ReplanStart::kMeasuredBase}, {"deviated", ReplanStart::kDeviatedBase}, {"robot", ReplanStart::kMeasured}, {"plan", ReplanStart::kPlan}}));
   cmd->add_option("--intervals", s.intervals, "every plan's intervals over the task's horizon (default: the task's)")
       ->check(CLI::Range(4, 400));
   cmd->add_option("--shrink-to", s.shrink_to,

@@ -134,6 +134,16 @@ void setMassChanges(task::Task& task, const std::vector<MassChange>& estimated,
   }
 }
 
+// Whether the base is off the executing plan by more than the tracking controller corrects by itself
+// (a push): then the re-plan starts from the base's measured state, else from the plan's.
+bool baseDeviated(const VectorX& dq, const VectorX& dqd) {
+  constexpr double kBall = 0.02, kBallSpeed = 0.1;             // m, m/s
+  constexpr double kLean = 0.02, kLeanRate = 0.1, kYaw = 0.05;  // rad, rad/s
+  return std::hypot(dq[kBallX], dq[kBallY]) > kBall || std::hypot(dqd[kBallX], dqd[kBallY]) > kBallSpeed ||
+         std::hypot(dq[kLeanX], dq[kLeanY]) > kLean || std::hypot(dqd[kLeanX], dqd[kLeanY]) > kLeanRate ||
+         std::abs(dq[kYaw]) > kYaw;
+}
+
 // A predicted state may overshoot a limit the task validation enforces: kept within them.
 void clampToLimits(const Model& model, VectorX& q, VectorX& qd) {
   for (int i = 0; i < q.size(); ++i) {
@@ -246,9 +256,12 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     reference->sample(t - plan_origin, q_now, qd_now, u);
     reference->sample(stamp - plan_origin, q_then, qd_then, u);
     VectorX q = q_then, qd = qd_then;
-    const int from_robot = settings.start == ReplanStart::kMeasured || new_model ? model.nq()
-                           : settings.start == ReplanStart::kMeasuredBase ? kBaseDofs
-                                                                          : 0;
+    int from_robot = settings.start == ReplanStart::kMeasured || new_model ? model.nq()
+                     : settings.start == ReplanStart::kMeasuredBase             ? kBaseDofs
+                                                                                : 0;
+    if (settings.start == ReplanStart::kDeviatedBase && !new_model) {
+      from_robot = baseDeviated(plant.q() - q_now, plant.qd() - qd_now) ? kBaseDofs : 0;
+    }
     q.head(from_robot) += plant.q().head(from_robot) - q_now.head(from_robot);
     qd.head(from_robot) += plant.qd().head(from_robot) - qd_now.head(from_robot);
     if (holding) {

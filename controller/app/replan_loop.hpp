@@ -33,20 +33,26 @@ struct GoalChange {
 
 // Where a re-plan starts: the executing plan's state at the stamp, plus the measured deviation from
 // it of
-// - kMeasuredBase: the base (ball, lean, yaw), which a push moves and only a plan can bring back
-//   (underactuated); the arms' deviation stays the tracking controller's to correct. The default:
-//   re-planning from the arms' measured state folds a sag at a torque limit into the next plan,
-//   with no feedback left to correct it, and it drifted (reach_single pushed with 150 N ended 37 cm
-//   from its goal, against 0.56 cm from the base's state and 0.68 cm offline).
+// - kDeviatedBase (the default): the base (ball, lean, yaw), when it is off the plan by more than the
+//   tracking controller corrects by itself (2 cm, 0.1 m/s, 1.1 deg, 5.7 deg/s, 2.9 deg of yaw: a
+//   push); within that, none. Carrying every small deviation of the base over wiped out the
+//   controller's feedback on the ball, plan after plan, and after a few late plans the robot crept:
+//   reach_double pushed with 200 N drifted from 1 cm to 5-8 cm off its goals over 6 s (lock-step,
+//   real solve times), where this ends at 0.7 cm.
+// - kMeasuredBase: the base's, always. Why not the arms': re-planning from the arms' measured state
+//   folds a sag at a torque limit into the next plan, with no feedback left to correct it, and it
+//   drifted (reach_single pushed with 150 N ended 37 cm from its goal).
 // - kMeasured: every coordinate; kPlan: none (the plan re-optimized along itself, for goal changes).
-enum class ReplanStart { kMeasuredBase, kMeasured, kPlan };
+// Whatever the setting, the first re-plan with a new estimate of the robot's masses starts from
+// its whole measured state (the arms' deviation was the old model's error).
+enum class ReplanStart { kMeasuredBase, kDeviatedBase, kMeasured, kPlan };
 
 struct ReplanSettings {
   bool replan = true;       // false: the first plan alone, tracked (today's offline execution)
   bool wall_clock = false;  // the plant at real time while solves run (false: lock-step)
   double rate = 10.0;       // Hz of plant time
   bool shift = true;        // warm starts advanced along time (false: as solved)
-  ReplanStart start = ReplanStart::kMeasuredBase;
+  ReplanStart start = ReplanStart::kDeviatedBase;
   int intervals = 0;  // the grid of every plan over the task's horizon (0: the task's)
   // > 0: a shrinking horizon: every re-plan ends where the task's does (its horizon after the start),
   // but no sooner than this many seconds after its stamp, on the same intervals (a finer step).

@@ -10,7 +10,10 @@
 #    moves as offline; or, with no plan taking over for 1 s, it balances in place from then on;
 # 3. a push of 150 N for 0.2 s on the body mid-reach: offline the robot is off its plan by 1 cm rms;
 #    re-planned at 10 Hz from the base's measured state, within 0.3 cm of the plans it executes;
-# 4. bad flags get one-line errors naming what is wrong.
+# 4. an unmodelled 3 kg payload in the right hand: offline the hand ends > 20 cm from its goal;
+#    re-planned with the payload estimated from the robot's motion, within 2 cm, the plans made
+#    with 3 kg (±0.15) in the hand and nothing else; without the estimate, more than 2 cm off;
+# 5. bad flags get one-line errors naming what is wrong.
 # usage: replan_test.sh CONTROLLER CONFIG_DIR
 set -u
 controller_bin=$1 config=$2
@@ -52,12 +55,25 @@ replan 10 --solve-time 0 "${push[@]}" > "$work/push.out"
 check "pushed, re-planned at 10 Hz from the base's state: balanced, within 0.3 cm rms of its plans" "$work/push.out" \
   "re-planned: balanced at 6\.00 s.*rms 0\.[0-2][0-9] cm from its plan"
 
+payload=(--mass-error toolR,3)
+replan 10 --offline "${payload[@]}" > "$work/payload_offline.out"
+check "3 kg in the hand, offline: > 20 cm from the goal" "$work/payload_offline.out" \
+  "offline: balanced .* right ([2-9][0-9])\.[0-9]+ cm from its goal"
+replan 10 --solve-time 0 "${payload[@]}" > "$work/payload.out"
+check "3 kg in the hand, re-planned with the estimate: balanced, within 2 cm" "$work/payload.out" \
+  "re-planned: balanced .* right [01]\.[0-9]+ cm from its goal"
+check "3 kg in the hand: the plans made with 2.85-3.15 kg in it, nothing else" "$work/payload.out" \
+  "planned with toolR \+(2\.(8[5-9]|9[0-9])|3\.(0[0-9]|1[0-5])) kg \(estimator"
+replan 10 --solve-time 0 --no-estimate-mass "${payload[@]}" > "$work/payload_unestimated.out"
+check "3 kg in the hand, re-planned without the estimate: > 2 cm off" "$work/payload_unestimated.out" \
+  "re-planned: balanced .* right ([2-9]|[1-9][0-9])\.[0-9]+ cm from its goal"
+
 "$controller_bin" replan "$task" --move-goal right,0.5,x,0,0,0.5 > "$work/bad_number.out" 2>&1
 check "a bad number is named" "$work/bad_number.out" "--move-goal: 'x' in 'right,0.5,x,0,0,0.5' is not a finite number"
 "$controller_bin" replan "$task" --move-goal right,0.5,0,0,0,0 > "$work/bad_speed.out" 2>&1
 check "a zero speed is refused" "$work/bad_speed.out" "--move-goal needs NAME,START,DX,DY,DZ,SPEED \(SPEED > 0\)"
 "$controller_bin" replan "$task" --mass-error Link_Nowhere,3 > "$work/bad_link.out" 2>&1
-check "an unknown link is named" "$work/bad_link.out" "simulation.mass_errors: unknown link 'Link_Nowhere'"
+check "an unknown link is named" "$work/bad_link.out" "simulation.mass_errors: mass change of 'Link_Nowhere': the robot has no such link"
 "$controller_bin" replan "$task" --mass-error toolR,-3 > "$work/bad_mass.out" 2>&1
 check "a negative mass is refused" "$work/bad_mass.out" "added_mass must be in \[0, 1000\] kg"
 finish
