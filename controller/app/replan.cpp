@@ -104,8 +104,10 @@ void addReplanCommand(CLI::App& app, int& exit_code) {
                   "where each re-plan starts: the executing plan's state at its stamp plus the measured deviation "
                   "of the base when it is off the plan by more than the feedback corrects (deviated, the default), "
                   "of the base always (base), of every coordinate (robot), or of none (plan)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, ReplanStart>{
-          {"base", ReplanStart::kMeasuredBase}, {"deviated", ReplanStart::kDeviatedBase}, {"robot", ReplanStart::kMeasured}, {"plan", ReplanStart::kPlan}}));
+      ->transform(CLI::CheckedTransformer(std::map<std::string, ReplanStart>{{"base", ReplanStart::kMeasuredBase},
+                                                                             {"deviated", ReplanStart::kDeviatedBase},
+                                                                             {"robot", ReplanStart::kMeasured},
+                                                                             {"plan", ReplanStart::kPlan}}));
   cmd->add_option("--intervals", s.intervals, "every plan's intervals over the task's horizon (default: the task's)")
       ->check(CLI::Range(4, 400));
   cmd->add_option("--shrink-to", s.shrink_to,

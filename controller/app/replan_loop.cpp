@@ -10,8 +10,8 @@
 #include <stdexcept>
 
 #include "dart_plant.hpp"
-#include "momentum/controller/mass_estimator.hpp"
 #include "momentum/common/quantile.hpp"
+#include "momentum/controller/mass_estimator.hpp"
 
 namespace momentum::controller::app {
 
@@ -137,7 +137,7 @@ void setMassChanges(task::Task& task, const std::vector<MassChange>& estimated,
 // Whether the base is off the executing plan by more than the tracking controller corrects by itself
 // (a push): then the re-plan starts from the base's measured state, else from the plan's.
 bool baseDeviated(const VectorX& dq, const VectorX& dqd) {
-  constexpr double kBall = 0.02, kBallSpeed = 0.1;             // m, m/s
+  constexpr double kBall = 0.02, kBallSpeed = 0.1;              // m, m/s
   constexpr double kLean = 0.02, kLeanRate = 0.1, kYaw = 0.05;  // rad, rad/s
   return std::hypot(dq[kBallX], dq[kBallY]) > kBall || std::hypot(dqd[kBallX], dqd[kBallY]) > kBallSpeed ||
          std::hypot(dq[kLeanX], dq[kLeanY]) > kLean || std::hypot(dqd[kLeanX], dqd[kLeanY]) > kLeanRate ||
@@ -257,8 +257,8 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     reference->sample(stamp - plan_origin, q_then, qd_then, u);
     VectorX q = q_then, qd = qd_then;
     int from_robot = settings.start == ReplanStart::kMeasured || new_model ? model.nq()
-                     : settings.start == ReplanStart::kMeasuredBase             ? kBaseDofs
-                                                                                : 0;
+                     : settings.start == ReplanStart::kMeasuredBase        ? kBaseDofs
+                                                                           : 0;
     if (settings.start == ReplanStart::kDeviatedBase && !new_model) {
       from_robot = baseDeviated(plant.q() - q_now, plant.qd() - qd_now) ? kBaseDofs : 0;
     }
@@ -273,7 +273,8 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     task::Task next = goalsAt(task, settings.goal_changes, stamp);
     if (settings.shrink_to > 0.0) next.set_dt(std::max(settings.shrink_to, horizon - stamp) / next.intervals());
     setInitialState(next, q, qd);
-    if (settings.estimate_mass && t > estimator_options.settle) setMassChanges(next, result.mass_changes, estimated_links);
+    if (settings.estimate_mass && t > estimator_options.settle)
+      setMassChanges(next, result.mass_changes, estimated_links);
     if (settings.wall_clock) next.set_start_time(epoch_at_zero + stamp);
     next.mutable_solver()->set_warm_start(true);
     if (settings.shift) next.mutable_solver()->set_warm_start_shift(stamp - solved_origin);

@@ -85,7 +85,8 @@ void applyMassChange(dart::dynamics::Skeleton& skeleton, const MassChange& chang
   const dart::dynamics::Inertia& own = node->getInertia();
   const Eigen::Matrix3d moment =
       own.getMoment() + 0.4 * change.added_mass * kAddedMassRadius * kAddedMassRadius * Eigen::Matrix3d::Identity();
-  node->setInertia(dart::dynamics::Inertia(own.getMass() + change.added_mass, own.getLocalCOM() + change.shift, moment));
+  node->setInertia(
+      dart::dynamics::Inertia(own.getMass() + change.added_mass, own.getLocalCOM() + change.shift, moment));
 }
 
 }  // namespace momentum::controller

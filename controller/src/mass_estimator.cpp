@@ -81,9 +81,11 @@ void MassEstimator::observe(const VectorX& q, const VectorX& qd, const VectorX& 
 std::vector<MassChange> MassEstimator::changes() const {
   std::vector<MassChange> out;
   size_t j = 0;
-  for (const auto& link : options_.payload_links) out.push_back({link, std::max(0.0, theta_[static_cast<Eigen::Index>(j++)]), Vector3::Zero()});
+  for (const auto& link : options_.payload_links)
+    out.push_back({link, std::max(0.0, theta_[static_cast<Eigen::Index>(j++)]), Vector3::Zero()});
   if (!options_.body_link.empty()) {
-    out.push_back({options_.body_link, 0.0, Vector3(theta_[static_cast<Eigen::Index>(j)], theta_[static_cast<Eigen::Index>(j + 1)], 0.0)});
+    out.push_back({options_.body_link, 0.0,
+                   Vector3(theta_[static_cast<Eigen::Index>(j)], theta_[static_cast<Eigen::Index>(j + 1)], 0.0)});
   }
   return out;
 }

@@ -137,9 +137,9 @@ TEST_F(DartCrossCheck, InverseDynamics) {
 // the same changes made on its links: mass, COM, mass matrix and inverse dynamics.
 TEST_F(DartCrossCheck, MassChangesAsOnDartsLinks) {
   const std::vector<MassChange> changes = {
-      {"toolR", 3.0, Vector3(0.01, -0.02, 0.03)},      // massless, merged into RArm7's body
+      {"toolR", 3.0, Vector3(0.01, -0.02, 0.03)},         // massless, merged into RArm7's body
       {"R_bh_base_link", 0.5, Vector3(0.0, 0.02, 0.01)},  // has mass, merged
-      {"Link_Body", 0.0, Vector3(0.02, -0.01, 0.01)},   // the body itself
+      {"Link_Body", 0.0, Vector3(0.02, -0.01, 0.01)},     // the body itself
       {"LArm4", 1.2, Vector3(-0.01, 0.0, 0.02)},
   };
   Model changed = model_;

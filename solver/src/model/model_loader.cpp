@@ -29,7 +29,6 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   return out;
 }
 
-
 MassProperties linkMass(const urdf::Link& link, const Eigen::Isometry3d& link_in_body) {
   MassProperties out;
   if (!link.inertial) return out;
@@ -46,7 +45,6 @@ MassProperties linkMass(const urdf::Link& link, const Eigen::Isometry3d& link_in
   out.inertia = com_frame.linear() * i * com_frame.linear().transpose();
   return out;
 }
-
 
 class TreeBuilder {
  public:

@@ -156,9 +156,9 @@ PlanningProblem build(const Model& model, const task::Task& given) {
   checkWeight(task.terminal_weight(), "terminal_weight");
   p.terminal_weight = task.terminal_weight();
 
-  check(task.mass_changes_size() <= kMaxMassChanges,
-        "mass_changes has " + std::to_string(task.mass_changes_size()) + " entries, at most " +
-            std::to_string(kMaxMassChanges) + " are allowed");
+  check(task.mass_changes_size() <= kMaxMassChanges, "mass_changes has " + std::to_string(task.mass_changes_size()) +
+                                                         " entries, at most " + std::to_string(kMaxMassChanges) +
+                                                         " are allowed");
   for (int i = 0; i < task.mass_changes_size(); ++i) {
     const auto& c = task.mass_changes(i);
     const std::string field = "mass_changes[" + std::to_string(i) + "]";
@@ -171,7 +171,8 @@ PlanningProblem build(const Model& model, const task::Task& given) {
     const MassChange change{c.link(), c.added_mass(), Vector3(c.x(), c.y(), c.z())};
     const std::string error = massChangeError(change);
     check(error.empty(), field + " of '" + c.link() + "': " + error);
-    for (const auto& other : p.mass_changes) check(other.link != c.link(), field + ": link '" + c.link() + "' has two changes");
+    for (const auto& other : p.mass_changes)
+      check(other.link != c.link(), field + ": link '" + c.link() + "' has two changes");
     p.mass_changes.push_back(change);
   }
 

@@ -15,8 +15,8 @@ inline constexpr double kMaxAddedMass = 1000.0;  // kg
 inline constexpr double kMaxComShift = 1.0;      // m
 
 struct MassChange {
-  std::string link;         // a URDF link
-  double added_mass = 0.0;  // kg
+  std::string link;                 // a URDF link
+  double added_mass = 0.0;          // kg
   Vector3 shift = Vector3::Zero();  // m, of the link's COM, in the link frame
   bool operator==(const MassChange&) const = default;
 };

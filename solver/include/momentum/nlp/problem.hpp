@@ -72,7 +72,7 @@ struct PlanningProblem {
   VectorX joint_acceleration_weight;  // nq
   double friction_coefficient = TaskDefaults::friction_coefficient;
   double terminal_weight = TaskDefaults::terminal_weight;  // s: the goal terms' multiplier at the last knot
-  std::vector<MassChange> mass_changes;  // the model is planned with these (a payload, a moved COM)
+  std::vector<MassChange> mass_changes;                    // the model is planned with these (a payload, a moved COM)
 
   HessianMode hessian = HessianMode::kExact;
   Formulation formulation;
