@@ -105,7 +105,7 @@ add_test(NAME controller.replan COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/controller/r
 set_tests_properties(controller.replan PROPERTIES TIMEOUT 900)
 # The same loop through the real processes: momentumd solves, momentum-controller executes.
 add_test(NAME dds.replan_daemon COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/controller/replan_daemon.sh
-  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum-controller> ${MOMENTUM_CONFIG_DIR} 87)
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum-controller> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 87)
 set_tests_properties(dds.replan_daemon PROPERTIES TIMEOUT 900 LABELS dds)
 
 # The plan report in headless Chromium.

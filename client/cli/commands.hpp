@@ -13,6 +13,7 @@ void addSubmitCommand(CLI::App& app, int& exit_code);       // submit
 void addStatusCommand(CLI::App& app, int& exit_code);       // status
 void addLoadCommand(CLI::App& app, int& exit_code);         // load
 void addBenchDaemonCommand(CLI::App& app, int& exit_code);  // bench-daemon
-void addReportCommand(CLI::App& app, int& exit_code);       // report
+void addReportCommand(CLI::App& app, int& exit_code);
+void addLoopCommands(CLI::App& app, int& exit_code);        // loop-goal, loop-cancel
 
 }  // namespace momentum::cli

@@ -19,5 +19,6 @@ int main(int argc, char** argv) {
   momentum::cli::addLoadCommand(app, exit_code);
   momentum::cli::addBenchDaemonCommand(app, exit_code);
   momentum::cli::addReportCommand(app, exit_code);
+  momentum::cli::addLoopCommands(app, exit_code);
   return momentum::cli::run(app, argc, argv, exit_code);
 }

@@ -10,34 +10,14 @@
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "momentum/transport/take_each.hpp"
+
 namespace momentum::client {
 
 namespace wire = transport::wire;
 using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::SampleInfo;
 using Clock = std::chrono::steady_clock;
-
-namespace {
-
-// Takes every sample on `reader` and hands each valid one to `use`, on loan from the reader (its
-// memory, returned after each batch). Not deserialized into a sample of ours reused from take to
-// take: the DDS spec leaves the data of a sample without valid_data undefined (a writer gone, as in
-// a daemon's restart), and destroying such a reused sample freed a pointer that was not the heap's
-// (an ASan bad free in ~PlanResult_, and munmap_chunk(): invalid pointer in Release, both during
-// daemons' restarts in dds.daemon_end_to_end).
-template <class T, class Use>
-void takeEach(DataReader* reader, Use&& use) {
-  eprosima::fastdds::dds::LoanableSequence<T> data;
-  eprosima::fastdds::dds::SampleInfoSeq infos;
-  while (reader->take(data, infos) == ReturnCode_t::RETCODE_OK) {
-    for (eprosima::fastdds::dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
-      if (infos[i].valid_data) use(static_cast<const T&>(data[i]));
-    }
-    reader->return_loan(data, infos);
-  }
-}
-
-}  // namespace
 
 Client::Client(int domain, const std::string& fastdds_profile, std::string client_id, ClientOptions options)
     : node_(std::make_unique<transport::DdsNode>(domain, fastdds_profile, "momentum_client", options.lease)),
@@ -62,11 +42,7 @@ Client::~Client() {
   resender_.join();
   // No listener call starts from here on, and those running finish before DDS and the members
   // they touch go (one may be the call that answered the thread now destroying this Client).
-  {
-    std::unique_lock<std::mutex> lock(callbacks_mutex_);
-    callbacks_closed_ = true;
-    callbacks_left_.wait(lock, [&] { return callbacks_running_ == 0; });
-  }
+  callbacks_.close();
   result_reader_->set_listener(nullptr);
   progress_reader_->set_listener(nullptr);
   status_reader_->set_listener(nullptr);
@@ -252,11 +228,8 @@ unsigned long long Client::resends() const {
 }
 
 void Client::on_data_available(DataReader* reader) {
-  {
-    std::lock_guard<std::mutex> lock(callbacks_mutex_);
-    if (callbacks_closed_) return;
-    ++callbacks_running_;
-  }
+  const transport::ListenerGate::Call call(callbacks_);
+  if (!call.passed()) return;
   if (reader == status_reader_) {
     onStatus(reader);
   } else if (reader == progress_reader_) {
@@ -264,14 +237,10 @@ void Client::on_data_available(DataReader* reader) {
   } else {
     onResult(reader);
   }
-  // Notified under the lock: the destructor cannot wake, and destroy the mutex, before it is released.
-  std::lock_guard<std::mutex> lock(callbacks_mutex_);
-  --callbacks_running_;
-  callbacks_left_.notify_all();
 }
 
 void Client::onStatus(DataReader* reader) {
-  takeEach<wire::PlannerStatus_>(reader, [&](const wire::PlannerStatus_& s) {
+  transport::takeEach<wire::PlannerStatus_>(reader, [&](const wire::PlannerStatus_& s) {
     DaemonInfo d;
     d.daemon_id = s.daemon_id();
     d.version = s.version();
@@ -290,7 +259,7 @@ void Client::onStatus(DataReader* reader) {
 }
 
 void Client::onProgress(DataReader* reader) {
-  takeEach<wire::Progress_>(reader, [&](const wire::Progress_& w) {
+  transport::takeEach<wire::Progress_>(reader, [&](const wire::Progress_& w) {
     if (w.client_id() != client_id_) return;
     ProgressCallback callback;
     {
@@ -318,7 +287,7 @@ void Client::onResult(DataReader* reader) {
   // reader) as soon as one is set, and a take on a destroyed reader wrote through freed memory
   // (seen under ASan: a bad free in ~PlanResult_).
   std::vector<std::pair<std::promise<plan::Plan>, plan::Plan>> answers;
-  takeEach<wire::PlanResult_>(reader, [&](const wire::PlanResult_& r) {
+  transport::takeEach<wire::PlanResult_>(reader, [&](const wire::PlanResult_& r) {
     if (r.client_id() != client_id_) return;
     std::promise<plan::Plan> promise;
     wire::TaskSpec_ task;

@@ -12,6 +12,7 @@
 #include "momentum/common/command_line.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/model_loader.hpp"
+#include "momentum/transport/request_checks.hpp"
 #include "replan_loop.hpp"
 
 namespace momentum::controller::app {
@@ -26,6 +27,7 @@ struct ReplanOptions {
   bool daemon = false;
   bool live = false;
   double wait_for_daemon = 30.0;  // s
+  std::string loop_id;
   std::vector<std::string> move_goals, base_goal_changes;
 };
 
@@ -63,6 +65,18 @@ int replan(ReplanOptions& o) {
   o.settings.replan = !o.offline;
   o.settings.goal_changes = goalChanges(o);
   if (o.live) o.settings.live = &std::cerr;
+  std::unique_ptr<client::LoopGoalInbox> steering;
+  if (!o.loop_id.empty()) {
+    if (const std::string problem = transport::idProblem(o.loop_id, "--loop-id"); !problem.empty()) {
+      throw cli::UsageError(problem);
+    }
+    steering =
+        std::make_unique<client::LoopGoalInbox>(common.config.domain(), common.config.fastdds_profile(), o.loop_id);
+    o.settings.steering = steering.get();
+    o.settings.log = &std::cerr;
+    std::cerr << "re-planning loop " << o.loop_id << " on domain " << common.config.domain()
+              << ": steer it with momentum loop-goal / loop-cancel" << std::endl;
+  }
   const std::unique_ptr<ReplanPlanner> planner =
       o.daemon ? daemonPlanner(common.config.domain(), common.config.fastdds_profile(),
                                std::chrono::milliseconds(static_cast<long>(o.wait_for_daemon * 1e3)))
@@ -96,6 +110,9 @@ void addReplanCommand(CLI::App& app, int& exit_code) {
                 "run the plant at real time while each re-plan is solved, its solve and transport real delay "
                 "(default: lock-step, simulated time waiting for the planner)");
   cmd->add_flag("--live", o->live, "print a status line to stderr every second of plant time");
+  cmd->add_option("--loop-id", o->loop_id,
+                  "take new goals and a cancel for this id from other processes (momentum loop-goal, loop-cancel; "
+                  "rt/momentum/loop_goal on the config's or --domain's DDS domain)");
   cmd->add_flag("--shift,!--no-shift", s.shift, "warm starts advanced along time (default) or as solved");
   cmd->add_flag("--estimate-mass,!--no-estimate-mass", s.estimate_mass,
                 "re-plan with the payloads in the hands and the body's COM estimated from the robot's motion "
@@ -136,7 +153,9 @@ void addReplanCommand(CLI::App& app, int& exit_code) {
                     "momentum-controller replan config/tasks/reach_single.pbtxt --offline --push 1.0,0.2,150,0,0",
                     "momentum-controller replan config/tasks/reach_single.pbtxt --move-goal right,0.5,0,0.3,0,0.5",
                     "momentum-controller replan config/tasks/base_goal.pbtxt --move-base-goal 1.0,0.3,0",
-                    "momentum-controller replan config/tasks/reach_single.pbtxt --daemon --wall-clock --rate 10"});
+                    "momentum-controller replan config/tasks/reach_single.pbtxt --daemon --wall-clock --rate 10",
+                    "momentum-controller replan config/tasks/reach_single.pbtxt --daemon --wall-clock --loop-id arm1 "
+                    "--duration 20"});
   cmd->callback([o, &exit_code] { exit_code = replan(*o); });
 }
 

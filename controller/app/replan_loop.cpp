@@ -8,10 +8,13 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 #include "dart_plant.hpp"
 #include "momentum/common/quantile.hpp"
 #include "momentum/controller/mass_estimator.hpp"
+#include "momentum/planner/task_validation.hpp"
+#include "momentum/transport/request_checks.hpp"
 
 namespace momentum::controller::app {
 
@@ -186,14 +189,24 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
   estimated_links.push_back(estimator_options.body_link);
   VectorX tick_q(model.nq()), tick_qd(model.nq());  // each tick's start
 
-  const std::vector<Goal> goals = goalsOf(model, task);
-  for (const auto& g : goals) result.end_effectors.push_back(g.name);
-  result.final_goal_error.assign(goals.size(), 0.0);
-  std::vector<double> tracking_sq(goals.size(), 0.0);
+  std::vector<Goal> goals;
+  std::vector<double> tracking_sq;
+  bool has_base_goal = false;
   int samples = 0;
+  // The task's goals as the run judges them (again when another process changes them).
+  auto takeGoals = [&] {
+    goals = goalsOf(model, task);
+    result.end_effectors.clear();
+    for (const auto& g : goals) result.end_effectors.push_back(g.name);
+    result.final_goal_error.assign(goals.size(), 0.0);
+    tracking_sq.assign(goals.size(), 0.0);
+    samples = 0;
+    has_base_goal = task.base().weight_x() > 0.0 || task.base().weight_y() > 0.0;
+    result.final_base_error = -1.0;
+  };
+  takeGoals();
   double last_off_goal = 0.0;
   double lean = 0.0;  // rad, now
-  const bool has_base_goal = task.base().weight_x() > 0.0 || task.base().weight_y() > 0.0;
   ClosedLoopOptions options = loop_options;
   options.settle_time = 1e9;  // the run ends at its duration, not at a plan's end
   if (settings.wall_clock) options.realtime_factor = 1.0;
@@ -317,9 +330,51 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
         settings.wall_clock ? std::max(request.asked_at + period, t) : request.asked_at + std::max(period, solve);
   };
 
+  bool cancelled = false;
+  auto log = [&](double t, const std::string& line) {
+    if (settings.log != nullptr)
+      *settings.log << std::fixed << std::setprecision(2) << "t " << t << " s: " << line << std::endl;
+  };
+  // A command from another process: new goals (validated as the task they make), or a cancel.
+  auto steer = [&](const client::LoopCommand& command, double t) {
+    if (command.cancel) {
+      if (cancelled) return;
+      cancelled = true;
+      result.cancelled_at = t;
+      if (request.active) planner.abandon();
+      request.active = false;
+      loop.holdInPlace();
+      holding = true;
+      log(t, "goal cancelled: balancing in place, no more re-plans");
+      return;
+    }
+    task::Task changed = task;
+    *changed.mutable_end_effectors() = command.goals.end_effectors();
+    *changed.mutable_base() = command.goals.base();
+    const auto validated = validateTask(model, changed);
+    if (const auto* reason = std::get_if<std::string>(&validated)) {
+      ++result.goals_refused;
+      log(t, "goals refused: " + transport::logSafe(*reason));
+      return;
+    }
+    if (cancelled) {
+      ++result.goals_refused;
+      log(t, "goals refused: the loop's goal was cancelled");
+      return;
+    }
+    task = changed;
+    takeGoals();
+    ++result.goals_taken;
+    next_replan = std::min(next_replan, t);  // re-planned for them at once
+    log(t, "new goals taken");
+  };
+
   double next_status = settings.status_period;
   while (plant.time() < duration) {
     const double t = plant.time();
+    if (settings.steering != nullptr) {
+      while (auto command = settings.steering->take()) steer(*command, t);
+    }
     if (settings.live != nullptr && t >= next_status - 1e-9) {
       *settings.live << replanStatusLine(result, t, lean) << std::endl;
       next_status += settings.status_period;
@@ -327,12 +382,13 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     if (request.active) {
       if (auto plan = planner.poll(std::chrono::milliseconds(0))) answered(*plan, t);
     }
-    if (settings.replan && settings.hold_after > 0.0 && !holding && t > last_taken_over + settings.hold_after) {
+    if (settings.replan && !cancelled && settings.hold_after > 0.0 && !holding &&
+        t > last_taken_over + settings.hold_after) {
       loop.holdInPlace();
       holding = true;
       if (result.held_at < 0.0) result.held_at = t;
     }
-    if (settings.replan && !request.active && t >= next_replan - 1e-9) {
+    if (settings.replan && !cancelled && !request.active && t >= next_replan - 1e-9) {
       ask(t);
       if (!settings.wall_clock) answered(awaitAnswer(planner), t);  // simulated time waits for it
     }
@@ -402,6 +458,11 @@ std::string replanSummary(const ReplanResult& r, const ReplanSettings& settings)
         << std::accumulate(iterations.begin(), iterations.end(), 0.0);
     if (!r.first_not_ok.empty()) out << "; first not OK " << r.first_not_ok;
     if (r.held_at >= 0.0) out << "; held in place without a plan from " << std::setprecision(2) << r.held_at << " s";
+    if (r.goals_taken + r.goals_refused > 0) {
+      out << "; goals from another process: " << r.goals_taken << " taken, " << r.goals_refused << " refused";
+    }
+    if (r.cancelled_at >= 0.0)
+      out << "; cancelled at " << std::setprecision(2) << r.cancelled_at << " s, held in place";
     if (settings.estimate_mass) {
       out << "; planned with";
       if (r.mass_changes.empty()) out << " the URDF's masses";

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "momentum/client/loop_steering.hpp"
 #include "momentum/controller/closed_loop.hpp"
 #include "momentum/controller_config.pb.h"
 #include "momentum/model/mass_change.hpp"
@@ -73,7 +74,11 @@ struct ReplanSettings {
   bool estimate_mass = true;
   std::vector<GoalChange> goal_changes;
   std::ostream* live = nullptr;  // a status line every status_period of plant time (replanStatusLine)
-  double status_period = 1.0;    // s
+  // Goals and cancels from other processes (rt/momentum/loop_goal), taken every tick; what the loop
+  // did with each goes to `log`, one line each.
+  client::LoopGoalInbox* steering = nullptr;
+  std::ostream* log = nullptr;
+  double status_period = 1.0;  // s
 };
 
 struct ReplanResult {
@@ -93,8 +98,10 @@ struct ReplanResult {
   std::vector<double> latency_ms;  // from its request to its answer in the loop (transport and queue too)
   std::vector<int> iterations;     // and Ipopt iterations
   std::string planner;             // where the plans were solved
-  std::vector<MassChange> mass_changes;  // the last plans' (estimated) mass changes
-  int estimator_left_out = 0;            // ticks the estimator took for disturbances, of
+  std::vector<MassChange> mass_changes;    // the last plans' (estimated) mass changes
+  int goals_taken = 0, goals_refused = 0;  // from steering
+  double cancelled_at = -1.0;              // s of plant time a cancel came (< 0: none)
+  int estimator_left_out = 0;              // ticks the estimator took for disturbances, of
   int estimator_ticks = 0;
 };
 

@@ -74,6 +74,8 @@ ChannelSpec spec(Channel channel) {
       return {"rt/tf_static", true, true, 1, 1};
     case Channel::kRobotDescription:
       return {"rt/robot_description", true, true, 1, 1};
+    case Channel::kLoopGoal:
+      return {"rt/momentum/loop_goal", false, false, 16, 16};
   }
   throw TransportError("unknown channel");
 }
@@ -129,6 +131,8 @@ TopicDataType* newType(Channel channel, std::atomic<uint64_t>* dropped) {
       return new CheckedType<tf2_msgs::msg::dds_::TFMessage_PubSubType>(dropped);
     case Channel::kRobotDescription:
       return new CheckedType<std_msgs::msg::dds_::String_PubSubType>(dropped);
+    case Channel::kLoopGoal:
+      return new CheckedType<m::LoopGoal_PubSubType>(dropped);
   }
   throw TransportError("unknown channel");
 }

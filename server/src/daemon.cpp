@@ -13,7 +13,7 @@
 #include "momentum/common/text_proto.hpp"
 #include "momentum/planner/planner.hpp"
 #include "momentum/planner/task_validation.hpp"
-#include "request_checks.hpp"
+#include "momentum/transport/request_checks.hpp"
 #include "sensor_msgs.h"
 #include "std_msgs.h"
 
@@ -24,6 +24,9 @@ using eprosima::fastdds::dds::SampleInfo;
 using eprosima::fastrtps::rtps::SampleIdentity;
 using eprosima::fastrtps::rtps::WriteParams;
 namespace wire = transport::wire;
+using transport::idProblem;
+using transport::kMaxIdLength;
+using transport::logSafe;
 
 namespace {
 

@@ -8,10 +8,14 @@
 # 2. the wall clock (the plant at real time while momentumd solves): the robot stays balanced and
 #    reaches its goal whether or not the re-plans come in time (a late one is dropped, never
 #    executed late), and the summary counts what came and when;
-# 3. no daemon: a one-line error, no hang.
-# usage: replan_daemon.sh MOMENTUMD CONTROLLER CONFIG_DIR DOMAIN
+# 3. steered from another process (momentum loop-goal / loop-cancel on rt/momentum/loop_goal), in
+#    lock-step paced at real time: a goal naming an unknown end effector is refused and said so, one
+#    for another loop is ignored, the right hand's goal moved 30 cm is taken and reached within 2 cm;
+#    a cancel stops the re-plans and the robot balances in place;
+# 4. no daemon: a one-line error, no hang.
+# usage: replan_daemon.sh MOMENTUMD CONTROLLER MOMENTUM CONFIG_DIR DOMAIN
 set -u
-daemon_bin=$1 controller_bin=$2 config=$3 domain=$4
+daemon_bin=$1 controller_bin=$2 momentum_bin=$3 config=$4 domain=$5
 profile=$config/fastdds/loopback.xml
 source "$(dirname "$0")/../support/checks.sh"
 
@@ -37,6 +41,28 @@ replan 10 --wall-clock --duration 5 --hold-after 0 > "$work/wall.out"
 check "wall clock: balanced, within 2 cm of the goal" "$work/wall.out" "re-planned: balanced at 5\.00 s.* right [01]\.[0-9]+ cm from its goal"
 check "wall clock: every answer counted as used or late" "$work/wall.out" \
   "re-plans [1-9][0-9]*: [0-9]+ used, [0-9]+ late, 0 not OK.*answered after p50 [0-9.]+ p95 [0-9.]+ ms \(momentumd planner, wall clock\)"
+
+sed 's/name: "right"/name: "tail"/' "$task" > "$work/unknown.pbtxt"
+sed 's/position { x: 0.3 y: 1.0 z: 1.0 }/position { x: 0.0 y: 1.0 z: 1.0 }/' "$task" > "$work/moved.pbtxt"
+steer() { "$momentum_bin" "$@" --domain "$domain" --profile "$profile" --timeout 120 >> "$work/steer_cli.out" 2>&1; }
+replan 10 --solve-time 0 --realtime-factor 1 --duration 20 --loop-id steered > "$work/steered.out" &
+steered=$!
+steer loop-goal steered "$work/unknown.pbtxt"
+steer loop-goal other "$work/moved.pbtxt"
+steer loop-goal steered "$work/moved.pbtxt"
+wait "$steered"
+check "steered: the unknown end effector refused, named" "$work/steered.out" \
+  "goals refused: end_effectors\[0\]: unknown end effector 'tail'"
+check "steered: the moved goal taken and reached within 2 cm, the other loop's ignored" "$work/steered.out" \
+  "re-planned: balanced at 20\.00 s.* right [01]\.[0-9]+ cm from its goal.*goals from another process: 1 taken, 1 refused"
+replan 10 --solve-time 0 --realtime-factor 1 --duration 8 --loop-id cancelled > "$work/cancelled.out" &
+cancelled=$!
+steer loop-cancel cancelled
+wait "$cancelled"
+check "cancelled: balanced in place, no more re-plans" "$work/cancelled.out" \
+  "re-planned: balanced at 8\.00 s.*cancelled at [0-9.]+ s, held in place"
+"$momentum_bin" loop-cancel nobody --domain "$domain" --profile "$profile" --timeout 1 > "$work/no_loop.out" 2>&1
+check "no loop listening: named" "$work/no_loop.out" "no re-planning loop listens on domain $domain"
 
 kill -TERM "${pids[0]}"; wait "${pids[0]}" 2>/dev/null
 "$controller_bin" replan "$task" --daemon --domain "$domain" --profile "$profile" --wait-for-daemon 2 \

@@ -1,10 +1,13 @@
 // Ids are checked before anything is kept or logged for them, and what is logged cannot forge a line.
 #include <gtest/gtest.h>
 
-#include "request_checks.hpp"
+#include "momentum/transport/request_checks.hpp"
 
 namespace momentum::server {
 namespace {
+
+using transport::idProblem;
+using transport::logSafe;
 
 TEST(RequestChecks, IdsAreBoundedAndPrintable) {
   EXPECT_EQ(idProblem("job-1/a", "request_id"), "");

@@ -21,6 +21,7 @@
 #include "momentum/task.pb.h"
 #include "momentum/transport/convert.hpp"
 #include "momentum/transport/dds_node.hpp"
+#include "momentum/transport/listener_gate.hpp"
 
 namespace momentum::client {
 
@@ -140,13 +141,8 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
   std::condition_variable stop_;
   std::thread resender_;
 
-  // Listener calls still running. Fast DDS does not wait for a running on_data_available when its
-  // listener is unset or its reader deleted, and a waiter may destroy this Client the moment its
-  // answer is set from inside one: the destructor closes the door and waits for them to leave.
-  std::mutex callbacks_mutex_;
-  std::condition_variable callbacks_left_;
-  int callbacks_running_ = 0;
-  bool callbacks_closed_ = false;
+  // A waiter may destroy this Client the moment its answer is set from inside a listener call.
+  transport::ListenerGate callbacks_;
 };
 
 }  // namespace momentum::client

@@ -46,8 +46,9 @@ enum class Channel {
   kTf,                // tf2_msgs/TFMessage: the robot's moving transforms (ros_tf.hpp)
   kTfStatic,          // tf2_msgs/TFMessage: the transforms across fixed joints, once
   kRobotDescription,  // std_msgs/String: the URDF the planner's model was built from
+  kLoopGoal,          // new goals or a cancel for a running re-planning loop (LoopGoal.msg)
 };
-inline constexpr size_t kChannelCount = 14;
+inline constexpr size_t kChannelCount = 15;
 
 // The DDS topic name of a channel ("rt/momentum/plan_request", ...).
 const char* topicName(Channel channel);

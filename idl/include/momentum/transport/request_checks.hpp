@@ -1,10 +1,11 @@
 #pragma once
-// What momentumd checks on a request before it allocates or logs anything for it: ids bounded and
-// printable, and every string it logs escaped, so that no log line can be forged.
+// What momentumd (and a re-planning loop) checks on a request before it allocates or logs anything
+// for it: ids bounded and printable, and every string it logs escaped, so that no log line can be
+// forged.
 #include <string>
 #include <string_view>
 
-namespace momentum::server {
+namespace momentum::transport {
 
 inline constexpr size_t kMaxIdLength = 128;
 
@@ -43,4 +44,4 @@ inline std::string logSafe(std::string_view text, size_t limit = 256) {
   return out;
 }
 
-}  // namespace momentum::server
+}  // namespace momentum::transport
