@@ -2,13 +2,16 @@
 // (every script and style inlined; it opens with no network) with the plan's plots (end effectors
 // against goals, momentum, ball, lean and yaw, joints against limits, contact force and friction
 // margin, solve statistics) and a three.js replay; a controller tracking log is overlaid.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 #include "commands.hpp"
 #include "momentum/algorithms/kinematics.hpp"
@@ -353,6 +356,43 @@ std::string reportData(const Model& model, const std::string& urdf_xml, const pl
       });
     });
     frames(executed);
+    // The plans that took over (a re-planned run), each from its start to the next one's: the
+    // sequence of references the robot was given, one curve per end effector with a gap (null) at
+    // each switch.
+    if (log->replans_size() > 0) {
+      std::vector<double> times;
+      std::vector<std::vector<std::optional<Vector3>>> points(model.end_effectors.size());
+      for (int r = 0; r < log->replans_size(); ++r) {
+        const auto& replan = log->replans(r);
+        // None past the run's end (a plan stamped after it never took over).
+        const double run_end = log->samples(log->samples_size() - 1).t();
+        const double end = r + 1 < log->replans_size() ? std::min(log->replans(r + 1).start(), run_end) : run_end;
+        if (replan.start() > end) break;
+        for (const auto& knot : replan.knots()) {
+          const double t = replan.start() + knot.t();
+          if (t > end + 1e-9) break;
+          forwardKinematics(model, data, toVector(knot.q(), n, "re-plan knot q"));
+          times.push_back(t);
+          for (size_t e = 0; e < points.size(); ++e) {
+            points[e].push_back(data.frame_pose[static_cast<size_t>(model.end_effectors[e].frame)].translation());
+          }
+        }
+        times.push_back(times.empty() ? replan.start() : times.back());
+        for (auto& p : points) p.push_back(std::nullopt);
+      }
+      j.raw(",").key("replans").raw("{").key("count").num(log->replans_size()).raw(",").key("t");
+      j.array(times, [&](double t) { j.num(t); });
+      j.raw(",").key("end_effectors").array(points, [&](const std::vector<std::optional<Vector3>>& path) {
+        j.array(path, [&](const std::optional<Vector3>& p) {
+          if (p) {
+            j.raw("[").num(p->x()).raw(",").num(p->y()).raw(",").num(p->z()).raw("]");
+          } else {
+            j.raw("null");
+          }
+        });
+      });
+      j.raw("}");
+    }
     j.raw("}");
   } else {
     j.raw("null");

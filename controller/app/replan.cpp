@@ -27,7 +27,7 @@ struct ReplanOptions {
   bool daemon = false;
   bool live = false;
   double wait_for_daemon = 30.0;  // s
-  std::string loop_id;
+  std::string loop_id, first_plan_path, log_path;
   std::vector<std::string> move_goals, base_goal_changes;
 };
 
@@ -73,7 +73,7 @@ int replan(ReplanOptions& o) {
     steering =
         std::make_unique<client::LoopGoalInbox>(common.config.domain(), common.config.fastdds_profile(), o.loop_id);
     o.settings.steering = steering.get();
-    o.settings.log = &std::cerr;
+    o.settings.steering_log = &std::cerr;
     std::cerr << "re-planning loop " << o.loop_id << " on domain " << common.config.domain()
               << ": steer it with momentum loop-goal / loop-cancel" << std::endl;
   }
@@ -81,9 +81,13 @@ int replan(ReplanOptions& o) {
       o.daemon ? daemonPlanner(common.config.domain(), common.config.fastdds_profile(),
                                std::chrono::milliseconds(static_cast<long>(o.wait_for_daemon * 1e3)))
                : inProcessPlanner(model);
+  TrackingLog record;
+  if (!o.log_path.empty()) o.settings.record = &record;
   const ReplanResult r = runReplanLoop(model, modelUrdfPath(common.config.model()), common.config, loopOptions(common),
                                        task, o.settings, *planner);
   std::cout << replanSummary(r, o.settings) << "\n";
+  if (!o.log_path.empty()) writeMessage(o.log_path, record);
+  if (!o.first_plan_path.empty()) writeMessage(o.first_plan_path, r.first_plan);
   return r.fallen ? cli::kExitPlanNotOk : cli::kExitOk;
 }
 
@@ -109,6 +113,9 @@ void addReplanCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--wall-clock", s.wall_clock,
                 "run the plant at real time while each re-plan is solved, its solve and transport real delay "
                 "(default: lock-step, simulated time waiting for the planner)");
+  cmd->add_option("-o,--output", o->first_plan_path, "write the first plan here (the PLAN of momentum report)");
+  cmd->add_option("--log", o->log_path,
+                  "write what was executed and every plan that took over here (momentum report --tracking)");
   cmd->add_flag("--live", o->live, "print a status line to stderr every second of plant time");
   cmd->add_option("--loop-id", o->loop_id,
                   "take new goals and a cancel for this id from other processes (momentum loop-goal, loop-cancel; "

@@ -15,6 +15,7 @@
 #include "momentum/controller/mass_estimator.hpp"
 #include "momentum/planner/task_validation.hpp"
 #include "momentum/transport/request_checks.hpp"
+#include "tracking_log_record.hpp"
 
 namespace momentum::controller::app {
 
@@ -173,6 +174,7 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     throw std::runtime_error("the first plan of " + task.name() + " ended " +
                              plan::Status_Name(first.statistics().status()) + ": " + first.statistics().message());
   }
+  result.first_plan = first;
   auto reference = std::make_shared<const PlanReference>(first, model.nq(), model.nu());
   DartPlant plant(model, urdf_path, config.simulation());
   VectorX q_now(model.nq()), qd_now(model.nq()), q_then(model.nq()), qd_then(model.nq()), u(model.nu());
@@ -229,9 +231,15 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     }
     if (off_goal) last_off_goal = p.time();
     ++samples;
+    if (settings.record != nullptr) appendSample(*settings.record, p.time(), sample, p);
   };
   ClosedLoop loop(plant, controller, monitor, options);
   loop.schedule(reference, 0.0);
+  if (settings.record != nullptr) {
+    settings.record->set_task_name(task.name());
+    for (const auto& name : model.jointNames()) settings.record->add_joint_names(name);
+    appendReplan(*settings.record, 0.0, first);
+  }
   // At the wall clock, plant time is paced from here: the epoch time of plant time 0, for the plans'
   // start_time (their trajectories' header.stamp).
   const double epoch_at_zero =
@@ -320,6 +328,7 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     } else {
       reference = std::make_shared<const PlanReference>(plan, model.nq(), model.nu());
       loop.scheduleReplan(reference, request.stamp);
+      if (settings.record != nullptr) appendReplan(*settings.record, request.stamp, plan);
       plan_origin = request.stamp;
       last_taken_over = request.stamp;
       holding = false;
@@ -332,8 +341,8 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
 
   bool cancelled = false;
   auto log = [&](double t, const std::string& line) {
-    if (settings.log != nullptr)
-      *settings.log << std::fixed << std::setprecision(2) << "t " << t << " s: " << line << std::endl;
+    if (settings.steering_log != nullptr)
+      *settings.steering_log << std::fixed << std::setprecision(2) << "t " << t << " s: " << line << std::endl;
   };
   // A command from another process: new goals (validated as the task they make), or a cancel.
   auto steer = [&](const client::LoopCommand& command, double t) {

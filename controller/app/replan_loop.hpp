@@ -17,7 +17,9 @@
 #include "momentum/controller_config.pb.h"
 #include "momentum/model/mass_change.hpp"
 #include "momentum/model/model.hpp"
+#include "momentum/plan.pb.h"
 #include "momentum/task.pb.h"
+#include "momentum/tracking_log.pb.h"
 #include "replan_planner.hpp"
 
 namespace momentum::controller::app {
@@ -77,7 +79,10 @@ struct ReplanSettings {
   // Goals and cancels from other processes (rt/momentum/loop_goal), taken every tick; what the loop
   // did with each goes to `log`, one line each.
   client::LoopGoalInbox* steering = nullptr;
-  std::ostream* log = nullptr;
+  std::ostream* steering_log = nullptr;
+  // When set: the executed motion at the report rate and every plan that took over (the first too),
+  // on the run's clock, for `momentum report --tracking`.
+  TrackingLog* record = nullptr;
   double status_period = 1.0;  // s
 };
 
@@ -98,6 +103,7 @@ struct ReplanResult {
   std::vector<double> latency_ms;  // from its request to its answer in the loop (transport and queue too)
   std::vector<int> iterations;     // and Ipopt iterations
   std::string planner;             // where the plans were solved
+  plan::Plan first_plan;           // the plan the run began with
   std::vector<MassChange> mass_changes;    // the last plans' (estimated) mass changes
   int goals_taken = 0, goals_refused = 0;  // from steering
   double cancelled_at = -1.0;              // s of plant time a cancel came (< 0: none)

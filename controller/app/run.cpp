@@ -14,6 +14,7 @@
 #include "momentum/model/model_loader.hpp"
 #include "momentum/tracking_log.pb.h"
 #include "summary_text.hpp"
+#include "tracking_log_record.hpp"
 
 namespace momentum::controller::app {
 
@@ -43,13 +44,8 @@ int run(const RunOptions& options) {
   log.set_task_name(plan.task_name());
   for (const auto& name : model.jointNames()) log.add_joint_names(name);
   if (!log_path.empty()) {
-    // Recording is the offline tool's business: it allocates, at the report rate, outside the tick.
     loop.on_sample = [&log](const TrackingSample& sample, const Plant& p, const VectorX&, bool) {
-      auto* s = log.add_samples();
-      s->set_t(sample.t);
-      for (int k = 0; k < p.q().size(); ++k) s->add_q(p.q()[k]);
-      for (double e : sample.end_effector_errors) s->add_end_effector_errors(e);
-      s->set_lean(sample.lean);
+      appendSample(log, sample.t, sample, p);
     };
   }
   const TrackingSummary s = executePlan(plant, controller, monitor, reference, loop);

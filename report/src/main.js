@@ -34,8 +34,8 @@ if (data.warnings.length) {
   warnings.textContent = 'Within the actuator limits, at rest at the end, clear of self-collision, balanced on the tracked trajectory.';
 }
 
-// End effectors against their goals (Fig. 5), with the executed motion when tracked: x, its goal and
-// its executed curve share x's colour.
+// End effectors against their goals (Fig. 5), with the executed motion when tracked and the sequence
+// of plans of a re-planned run: x, its goal, its executed and re-planned curves share x's colour.
 const ee = section('End-effector positions against their goals ({I}, m)');
 data.end_effectors.forEach((name, i) => {
   const goal = data.goals.find((g) => g.name === name);
@@ -44,6 +44,9 @@ data.end_effectors.forEach((name, i) => {
     series.push(curve(a, S.end_effectors[i].map((p) => p[j]), j));
     if (goal) series.push(curve(`${a} goal`, [goal.position[j], goal.position[j]], j, 'goal', [0, duration]));
     if (data.tracking) series.push(curve(`${a} executed`, data.tracking.end_effectors[i].map((p) => p[j]), j, 'executed', data.tracking.t));
+    // A re-planned run: the plans that took over, each until the next one did (broken at each switch).
+    const replans = data.tracking && data.tracking.replans;
+    if (replans) series.push(curve(`${a} re-plans`, replans.end_effectors[i].map((p) => (p === null ? null : p[j])), j, 'replan', replans.t));
   });
   plot(ee, `${name} end effector`, 'position (m)', series);
   if (S.orientation_errors[i]) plot(ee, `${name} orientation error`, 'angle to goal (deg)', [curve('error', S.orientation_errors[i], 0)]);

@@ -61,7 +61,7 @@ function resample(times, s) {
   });
 }
 
-// series: [{name, t, values, color, style: 'solid' | 'goal' | 'executed' | 'limit'}].
+// series: [{name, t, values, color, style: 'solid' | 'goal' | 'executed' | 'limit' | 'replan'}].
 // options: {duration, limits: [{name, value}], width, height}.
 export function linePlot(parent, title, yLabel, series, options) {
   const figure = document.createElement('figure');
@@ -72,7 +72,7 @@ export function linePlot(parent, title, yLabel, series, options) {
   for (const l of options.limits || []) {
     all.push({ name: l.name, values: times.map(() => l.value), color: LIMIT_COLOR, style: 'limit' });
   }
-  const dash = { solid: [], goal: [8, 4], executed: [2, 3], limit: [5, 3] };
+  const dash = { solid: [], goal: [8, 4], executed: [2, 3], limit: [5, 3], replan: [10, 2, 2, 2] };
   const plot = { title, yLabel, xLabel: 't (s)', time: null, series: all.map((s) => s.name), u: null };
   plot.u = new uPlot({
     title,
@@ -91,7 +91,7 @@ export function linePlot(parent, title, yLabel, series, options) {
       ...all.map((s, i) => ({
         label: s.name,
         stroke: s.color || COLORS[i % COLORS.length],
-        width: s.style === 'limit' ? 1 : 1.6,
+        width: s.style === 'limit' || s.style === 'replan' ? 1 : 1.6,
         dash: dash[s.style || 'solid'],
         spanGaps: false,
         value: (u, v) => (v === null ? '–' : Math.abs(v) >= 100 ? v.toFixed(0) : v.toPrecision(3)),

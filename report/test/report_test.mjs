@@ -3,11 +3,13 @@
 // range, paired colours, values on hover and a zoom that all plots follow; the 3D replay drawing
 // the robot's links, moving them with the slider and when playing, orbiting with the mouse, with
 // the task's goal markers only; the filmstrip of snapshots; no console errors. Keeps screenshots.
-// usage: node report_test.mjs REPORT.html SCREENSHOT.png
+// With --replans (the report of a re-planned run), also that the sequence of plans is drawn.
+// usage: node report_test.mjs REPORT.html SCREENSHOT.png [--replans]
 import { chromium } from 'playwright-core';
 import { pathToFileURL } from 'node:url';
 
 const [report, screenshot] = process.argv.slice(2);
+const replanned = process.argv.includes('--replans');
 const failures = [];
 const check = (ok, what) => {
   console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
@@ -62,6 +64,10 @@ try {
   check(hand && hand.series.includes('x executed') && colorOf(hand, 'x executed') === colorOf(hand, 'x') &&
     colorOf(hand, 'y executed') === colorOf(hand, 'y') && colorOf(hand, 'x') !== colorOf(hand, 'y'),
   'an executed curve has its quantity\'s colour');
+  if (replanned) {
+    check(hand && hand.series.includes('x re-plans') && colorOf(hand, 'x re-plans') === colorOf(hand, 'x') &&
+      colorOf(hand, 'z re-plans') === colorOf(hand, 'z'), 'the sequence of re-plans is drawn in its quantity\'s colour');
+  }
 
   // Hover: the legend shows the values under the cursor.
   const over = await page.$('.uplot .u-over');
