@@ -1,6 +1,6 @@
 #include "momentum/client/tracking_listener.hpp"
 
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include "momentum/transport/take_each.hpp"
 
 namespace momentum::client {
 
@@ -10,19 +10,20 @@ TrackingListener::TrackingListener(int domain, const std::string& fastdds_profil
 }
 
 TrackingListener::~TrackingListener() {
+  gate_.close();
   reader_->set_listener(nullptr);
   node_.reset();
 }
 
 void TrackingListener::on_data_available(eprosima::fastdds::dds::DataReader* reader) {
-  momentum_msgs::msg::dds_::TrackingSummary_ s;
-  eprosima::fastdds::dds::SampleInfo info;
-  while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    std::lock_guard<std::mutex> lock(mutex_);
-    summaries_.push_back(s);
-    arrived_.notify_all();
-  }
+  const transport::ListenerGate::Call call(gate_);
+  if (!call.passed()) return;
+  transport::takeEach<momentum_msgs::msg::dds_::TrackingSummary_>(
+      reader, [&](const momentum_msgs::msg::dds_::TrackingSummary_& s) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        summaries_.push_back(s);
+        arrived_.notify_all();
+      });
 }
 
 std::optional<momentum_msgs::msg::dds_::TrackingSummary_> TrackingListener::next(std::chrono::milliseconds timeout) {

@@ -24,7 +24,9 @@
 #include "momentum/model/model_loader.hpp"
 #include "momentum/transport/dds_node.hpp"
 #include "momentum/transport/latched_writer.hpp"
+#include "momentum/transport/request_checks.hpp"
 #include "momentum/transport/ros_tf.hpp"
+#include "momentum/transport/take_each.hpp"
 #include "momentum_msgs.h"
 #include "sensor_msgs.h"
 #include "summary_text.hpp"
@@ -64,10 +66,8 @@ class TrajectoryInbox : public eprosima::fastdds::dds::DataReaderListener {
  public:
   explicit TrajectoryInbox(const Model& model) : model_(model) {}
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
-    trajectory_msgs::msg::dds_::JointTrajectory_ t;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&t, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
+    using Trajectory = trajectory_msgs::msg::dds_::JointTrajectory_;
+    transport::takeEach<Trajectory>(reader, [&](const Trajectory& t) {
       try {
         auto reference = std::make_unique<PlanReference>(planOf(t, model_), model_.nq(), model_.nu());
         const double stamp = t.header().stamp().sec() + t.header().stamp().nanosec() * 1e-9;
@@ -76,9 +76,9 @@ class TrajectoryInbox : public eprosima::fastdds::dds::DataReaderListener {
         stamp_ = stamp;
         ++received_;
       } catch (const std::exception& e) {
-        spdlog::warn("joint trajectory rejected: {}", e.what());
+        spdlog::warn("joint trajectory rejected: {}", transport::logSafe(e.what()));
       }
-    }
+    });
   }
   // The newest unclaimed trajectory (nullptr if none) and its stamp (s since the epoch, 0: now).
   std::unique_ptr<PlanReference> take(double* stamp) {

@@ -60,7 +60,8 @@ void MassEstimator::observe(const VectorX& q, const VectorX& qd, const VectorX& 
     rnea(unit_models_[j], data_, q, qd_filtered_, qdd_filtered_);
     y_.col(static_cast<Eigen::Index>(j)) = (data_.tau - tau_) / units_[j];
   }
-  unexplained_.noalias() = r_ - y_ * theta_;
+  unexplained_ = r_;
+  unexplained_.noalias() -= y_ * theta_;
   const double square = unexplained_.squaredNorm();
   if (time_ > options_.settle && square > options_.outlier_ratio * options_.outlier_ratio * mean_square_) {
     ++left_out_;

@@ -14,6 +14,7 @@
 #include "momentum/planner/planner.hpp"
 #include "momentum/planner/task_validation.hpp"
 #include "momentum/transport/request_checks.hpp"
+#include "momentum/transport/take_each.hpp"
 #include "sensor_msgs.h"
 #include "std_msgs.h"
 
@@ -187,108 +188,107 @@ void Daemon::on_subscription_matched(DataReader* reader,
 }
 
 void Daemon::onRequests(DataReader* reader) {
-  wire::PlanRequest_ request;
-  SampleInfo info;
-  while (reader->take_next_sample(&request, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    if (!request.target_daemon_id().empty() && request.target_daemon_id() != options_.daemon_id) continue;
-    const Requester from{request.client_id(), request.request_id(), request.task().name(), info.sample_identity};
-    std::string bad_id = idProblem(request.client_id(), "client_id");
-    if (bad_id.empty()) bad_id = idProblem(request.request_id(), "request_id");
-    if (!bad_id.empty()) {
-      // Not planned, not cached (an invalid id identifies nothing): answered, so the client learns why.
-      spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"",
-                   logSafe(request.client_id()), logSafe(request.request_id()), bad_id);
-      replyStatus(from, plan::INVALID_REQUEST, bad_id);
-      continue;
-    }
-    const std::string key = jobKey(request.client_id(), request.request_id());
-    // Converted once: the job plans this task (with the daemon's budget and robot state filled in).
-    task::Task task = transport::fromWire(request.task());
-    const size_t fingerprint = fingerprintOf(task);
-    wire::PlanResult_ cached;
-    HeldJob held;
-    switch (board_.arrive(key, fingerprint, &cached, &held)) {
-      case Arrival::kCached:
-        spdlog::info("job id={} client={} answered from the result cache", request.request_id(), request.client_id());
-        answerFromCache(std::move(cached), info.sample_identity);
-        continue;
-      case Arrival::kHeld:  // a retry of a job this daemon holds: say so, and plan it once
-        publishProgress(held);
-        continue;
-      case Arrival::kConflict: {
-        const std::string reason = "request_id '" + request.request_id() + "' was used before for a different task";
-        spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
-                     request.client_id(), reason);
-        replyStatus(from, plan::INVALID_REQUEST, reason);
-        continue;
-      }
-      case Arrival::kShuttingDown:
-        replyStatus(from, plan::SHUTTING_DOWN, "the daemon is stopping");
-        continue;
-      case Arrival::kNew:
-        break;
-    }
-    // Validated once, here; the worker plans the problem as validated.
-    if (task.solver().time_budget() == 0.0) task.mutable_solver()->set_time_budget(options_.default_time_budget);
-    if (task.initial_state().from_robot()) {
-      const std::string reason = fillRobotState(task);
-      if (!reason.empty()) {
-        spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
-                     request.client_id(), logSafe(reason));
-        answerFinally(key, fingerprint, from, plan::INVALID_REQUEST, reason);
-        continue;
-      }
-    }
-    auto validated = validateTask(model_, task);
-    if (const auto* reason = std::get_if<std::string>(&validated)) {
+  transport::takeEach<wire::PlanRequest_>(
+      reader, [&](const wire::PlanRequest_& request, const SampleInfo& info) { onRequest(request, info); });
+}
+
+void Daemon::onRequest(const wire::PlanRequest_& request, const SampleInfo& info) {
+  if (!request.target_daemon_id().empty() && request.target_daemon_id() != options_.daemon_id) return;
+  const Requester from{request.client_id(), request.request_id(), request.task().name(), info.sample_identity};
+  std::string bad_id = idProblem(request.client_id(), "client_id");
+  if (bad_id.empty()) bad_id = idProblem(request.request_id(), "request_id");
+  if (!bad_id.empty()) {
+    // Not planned, not cached (an invalid id identifies nothing): answered, so the client learns why.
+    spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"", logSafe(request.client_id()),
+                 logSafe(request.request_id()), bad_id);
+    replyStatus(from, plan::INVALID_REQUEST, bad_id);
+    return;
+  }
+  const std::string key = jobKey(request.client_id(), request.request_id());
+  // Converted once: the job plans this task (with the daemon's budget and robot state filled in).
+  task::Task task = transport::fromWire(request.task());
+  const size_t fingerprint = fingerprintOf(task);
+  wire::PlanResult_ cached;
+  HeldJob held;
+  switch (board_.arrive(key, fingerprint, &cached, &held)) {
+    case Arrival::kCached:
+      spdlog::info("job id={} client={} answered from the result cache", request.request_id(), request.client_id());
+      answerFromCache(std::move(cached), info.sample_identity);
+      return;
+    case Arrival::kHeld:  // a retry of a job this daemon holds: say so, and plan it once
+      publishProgress(held);
+      return;
+    case Arrival::kConflict: {
+      const std::string reason = "request_id '" + request.request_id() + "' was used before for a different task";
       spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
-                   request.client_id(), logSafe(*reason));
-      answerFinally(key, fingerprint, from, plan::INVALID_REQUEST, *reason);
-      continue;
+                   request.client_id(), reason);
+      replyStatus(from, plan::INVALID_REQUEST, reason);
+      return;
     }
-    DaemonJob job{key,
-                  request.client_id(),
-                  request.request_id(),
-                  fingerprint,
-                  std::move(std::get<PlanningProblem>(validated)),
-                  std::move(task),
-                  info.sample_identity,
-                  participantOf(info.sample_identity),
-                  std::chrono::steady_clock::now()};
-    switch (board_.admit(std::move(job), &held)) {
-      case Admission::kQueued:
-        publishProgress(held);
-        publishStatus(true);  // a fresh load figure for the clients choosing a daemon
-        break;
-      case Admission::kBusy:
-        spdlog::info("job id={} client={} status=BUSY queue={}", request.request_id(), request.client_id(),
-                     board_.queueLimit());
-        replyStatus(from, plan::BUSY, "queue full (" + std::to_string(board_.queueLimit()) + " jobs waiting)");
-        break;
-      case Admission::kHeld:
-        break;
-      case Admission::kShuttingDown:
-        replyStatus(from, plan::SHUTTING_DOWN, "the daemon is stopping");
-        break;
+    case Arrival::kShuttingDown:
+      replyStatus(from, plan::SHUTTING_DOWN, "the daemon is stopping");
+      return;
+    case Arrival::kNew:
+      break;
+  }
+  // Validated once, here; the worker plans the problem as validated.
+  if (task.solver().time_budget() == 0.0) task.mutable_solver()->set_time_budget(options_.default_time_budget);
+  if (task.initial_state().from_robot()) {
+    const std::string reason = fillRobotState(task);
+    if (!reason.empty()) {
+      spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
+                   request.client_id(), logSafe(reason));
+      answerFinally(key, fingerprint, from, plan::INVALID_REQUEST, reason);
+      return;
     }
+  }
+  auto validated = validateTask(model_, task);
+  if (const auto* reason = std::get_if<std::string>(&validated)) {
+    spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(), request.client_id(),
+                 logSafe(*reason));
+    answerFinally(key, fingerprint, from, plan::INVALID_REQUEST, *reason);
+    return;
+  }
+  DaemonJob job{key,
+                request.client_id(),
+                request.request_id(),
+                fingerprint,
+                std::move(std::get<PlanningProblem>(validated)),
+                std::move(task),
+                info.sample_identity,
+                participantOf(info.sample_identity),
+                std::chrono::steady_clock::now()};
+  switch (board_.admit(std::move(job), &held)) {
+    case Admission::kQueued:
+      publishProgress(held);
+      publishStatus(true);  // a fresh load figure for the clients choosing a daemon
+      break;
+    case Admission::kBusy:
+      spdlog::info("job id={} client={} status=BUSY queue={}", request.request_id(), request.client_id(),
+                   board_.queueLimit());
+      replyStatus(from, plan::BUSY, "queue full (" + std::to_string(board_.queueLimit()) + " jobs waiting)");
+      break;
+    case Admission::kHeld:
+      break;
+    case Admission::kShuttingDown:
+      replyStatus(from, plan::SHUTTING_DOWN, "the daemon is stopping");
+      break;
   }
 }
 
 void Daemon::onJointStates(DataReader* reader) {
-  sensor_msgs::msg::dds_::JointState_ state;
-  SampleInfo info;
   const auto names = model_.jointNames();
-  while (reader->take_next_sample(&state, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    if (state.name() != names || state.position().size() != names.size() || state.velocity().size() != names.size()) {
-      continue;  // another robot's, or a partial state: not ours to plan from
-    }
-    std::lock_guard<std::mutex> lock(robot_mutex_);
-    robot_q_ = state.position();
-    robot_qd_ = state.velocity();
-    robot_seen_ = std::chrono::steady_clock::now();
-  }
+  transport::takeEach<sensor_msgs::msg::dds_::JointState_>(
+      reader, [&](const sensor_msgs::msg::dds_::JointState_& state) {
+        if (state.name() != names || state.position().size() != names.size() ||
+            state.velocity().size() != names.size()) {
+          return;  // another robot's, or a partial state: not ours to plan from
+        }
+        std::lock_guard<std::mutex> lock(robot_mutex_);
+        robot_q_ = state.position();
+        robot_qd_ = state.velocity();
+        robot_seen_ = std::chrono::steady_clock::now();
+      });
 }
 
 std::string Daemon::fillRobotState(task::Task& task) {
@@ -307,10 +307,7 @@ std::string Daemon::fillRobotState(task::Task& task) {
 }
 
 void Daemon::onCancels(DataReader* reader) {
-  wire::Cancel_ cancel;
-  SampleInfo info;
-  while (reader->take_next_sample(&cancel, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
+  transport::takeEach<wire::Cancel_>(reader, [&](const wire::Cancel_& cancel, const SampleInfo& info) {
     std::optional<DaemonJob> waiting;
     switch (
         board_.cancel(jobKey(cancel.client_id(), cancel.request_id()), participantOf(info.sample_identity), &waiting)) {
@@ -318,13 +315,15 @@ void Daemon::onCancels(DataReader* reader) {
         // Job keys can be read on the progress topic: only the participant that sent the request
         // may cancel it.
         spdlog::warn("job id={} client={} cancel refused: sent by another participant than the request",
-                     cancel.request_id(), cancel.client_id());
+                     logSafe(cancel.request_id()), logSafe(cancel.client_id()));
         break;
       case Cancellation::kRunning:
-        spdlog::info("job id={} client={} cancel requested while running", cancel.request_id(), cancel.client_id());
+        spdlog::info("job id={} client={} cancel requested while running", logSafe(cancel.request_id()),
+                     logSafe(cancel.client_id()));
         break;
       case Cancellation::kRemovedFromQueue:
-        spdlog::info("job id={} client={} status=CANCELLED while queued", cancel.request_id(), cancel.client_id());
+        spdlog::info("job id={} client={} status=CANCELLED while queued", logSafe(cancel.request_id()),
+                     logSafe(cancel.client_id()));
         answerFinally(waiting->key, waiting->fingerprint, requesterOf(*waiting), plan::CANCELLED,
                       "cancelled before it started");
         break;
@@ -332,7 +331,7 @@ void Daemon::onCancels(DataReader* reader) {
       case Cancellation::kNotHeld:      // not ours, or finished (its result is on its way)
         break;
     }
-  }
+  });
 }
 
 void Daemon::workerLoop(int index) {

@@ -3,6 +3,7 @@
 // and replies to the requesting client only (related_sample_identity), with a heartbeat, progress
 // of the running jobs, cancellation, and each plan also as a ROS 2 JointTrajectory.
 #include <fastdds/rtps/common/SampleIdentity.h>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -77,6 +78,8 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   }
 
   void onRequests(eprosima::fastdds::dds::DataReader* reader);
+  // One request, on loan from the reader (transport::takeEach).
+  void onRequest(const transport::wire::PlanRequest_& request, const eprosima::fastdds::dds::SampleInfo& info);
   void onJointStates(eprosima::fastdds::dds::DataReader* reader);
   // For a request that starts from the robot: its initial state from the newest joint state.
   // Returns the reason when there is none to use.

@@ -12,6 +12,7 @@
 #include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/controller/controller_config.hpp"
+#include "momentum/controller/mass_estimator.hpp"
 #include "momentum/controller/tracking_controller.hpp"
 #include "momentum/nlp/ipopt_adapter.hpp"
 #include "momentum/planner/task_validation.hpp"
@@ -149,6 +150,23 @@ TEST(NoAllocation, ControllerTick) {
   AllocationCounter counter;
   for (int k = 1; k < 700; ++k) ctl.compute(0.002 * k, s.q, s.qd, u);  // through the plan, its end and the hold
   EXPECT_EQ(counter.count(), 0);
+}
+
+// The re-planning loop's mass estimator observes every tick.
+TEST(NoAllocation, MassEstimatorTick) {
+  const Model& model = test::ballbot();
+  controller::MassEstimatorOptions options;
+  options.payload_links = {"toolL", "toolR"};
+  options.body_link = "Link_Body";
+  controller::MassEstimator estimator(model, options);
+  std::mt19937 rng(5);
+  const auto s = test::randomState(model, rng);
+  const VectorX u = VectorX::Constant(model.nu(), 0.5);
+  estimator.observe(s.q, s.qd, u, 0.002);  // the first tick outside the count
+  AllocationCounter counter;
+  for (int k = 1; k < 700; ++k) estimator.observe(s.q, s.qd, u, 0.002);  // past the settling and the filter
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_GT(estimator.observed() + estimator.leftOut(), 600);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "momentum/transport/dds_node.hpp"
+#include "momentum/transport/listener_gate.hpp"
 #include "momentum_msgs.h"
 
 namespace momentum::client {
@@ -26,6 +27,7 @@ class TrackingListener : public eprosima::fastdds::dds::DataReaderListener {
  private:
   std::unique_ptr<transport::DdsNode> node_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  transport::ListenerGate gate_;  // a waiter may destroy this listener as soon as next() returns
   std::mutex mutex_;
   std::condition_variable arrived_;
   std::deque<momentum_msgs::msg::dds_::TrackingSummary_> summaries_;
