@@ -147,7 +147,9 @@ void addReplanCommand(CLI::App& app, int& exit_code) {
                   "s without a new plan taking over after which the robot balances in place (0: never)")
       ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();
-  cmd->add_flag("--budget", s.budget, "give each re-plan the period as its CPU budget");
+  cmd->add_flag("--budget,!--no-budget", s.budget,
+                "give each re-plan 85 % of the period as its CPU budget (the default): one that would come late "
+                "stops as TIMEOUT (not used), and the next starts warm from where it stopped; or the task's budget");
   cmd->add_option("--duration", s.duration, "s of plant time (default: the task's horizon plus the settle time)")
       ->check(CLI::Range(0.0, 600.0));
   cmd->add_option("--move-goal", o->move_goals,

@@ -86,6 +86,10 @@ void setInitialState(task::Task& task, const VectorX& q, const VectorX& qd) {
   }
 }
 
+// Of the period, a re-plan's CPU budget (--budget): the rest for the iteration that overshoots it
+// (the budget is checked once per iteration) and the answer's transport, so that it arrives on time.
+constexpr double kBudgetShare = 0.85;
+
 // A change worth planning with: what the estimate says beyond what fast motion alone makes it say
 // (a base goal jumping 0.5 m gave 0.16 kg in an empty hand).
 constexpr double kSignificantPayload = 0.25;  // kg
@@ -299,7 +303,8 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     if (settings.wall_clock) next.set_start_time(epoch_at_zero + stamp);
     next.mutable_solver()->set_warm_start(true);
     if (settings.shift) next.mutable_solver()->set_warm_start_shift(stamp - solved_origin);
-    if (settings.budget) next.mutable_solver()->set_time_budget(period);
+    // Not with a fixed solve time: such a run must not depend on the machine's speed.
+    if (settings.budget && settings.solve_time < 0.0) next.mutable_solver()->set_time_budget(kBudgetShare * period);
     request = {true, t, stamp, std::chrono::steady_clock::now()};
     planner.start(next);
   };
@@ -410,7 +415,8 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     if (settings.estimate_mass) estimator.observe(tick_q, tick_qd, plant.appliedInputs(), plant.time() - t);
   }
   result.estimator_left_out = estimator.leftOut();
-  result.estimator_ticks = estimator.observed() + estimator.leftOut();
+  result.estimator_too_fast = estimator.tooFast();
+  result.estimator_ticks = estimator.observed() + estimator.leftOut() + estimator.tooFast();
   if (request.active) planner.abandon();
   result.end_time = plant.time();
   result.rms_tracking_error.resize(goals.size());
@@ -479,7 +485,8 @@ std::string replanSummary(const ReplanResult& r, const ReplanSettings& settings)
         out << std::setprecision(2) << " " << c.link << " +" << c.added_mass << " kg";
         if (c.shift.norm() > 0.0) out << " COM (" << c.shift.x() * 100 << ", " << c.shift.y() * 100 << ") cm";
       }
-      out << " (estimator left out " << r.estimator_left_out << " of " << r.estimator_ticks << " ticks)";
+      out << " (estimator: of " << r.estimator_ticks << " ticks " << r.estimator_left_out << " left out as disturbed, "
+          << r.estimator_too_fast << " as too fast)";
     }
   }
   return out.str();

@@ -66,8 +66,12 @@ struct ReplanSettings {
   // (README).
   double shrink_to = 2.0;
   double solve_time = -1.0;  // s a solve is taken to last (< 0: as measured, lock-step in real solve time)
-  bool budget = false;       // each re-plan's CPU budget is the period
-  double duration = 0.0;     // s of plant time (0: the horizon plus the settle time)
+  // Each re-plan's CPU budget is 85 % of the period (the rest: the last iteration's overshoot and
+  // the transport), so that a re-plan that would come late stops as TIMEOUT and the next one starts
+  // warm from its iterate. Through momentumd at the wall clock it took the disturbed runs' solve p95
+  // from 53-205 ms to 56-93 ms, with no plan late (README). Not with a fixed solve_time.
+  bool budget = true;
+  double duration = 0.0;  // s of plant time (0: the horizon plus the settle time)
   // s without a plan taking over (all late or failed) after which the robot balances in place, and
   // re-plans start from its whole measured state; 0: never (the last plan runs to its end).
   double hold_after = 2.0;
@@ -107,8 +111,9 @@ struct ReplanResult {
   std::vector<MassChange> mass_changes;    // the last plans' (estimated) mass changes
   int goals_taken = 0, goals_refused = 0;  // from steering
   double cancelled_at = -1.0;              // s of plant time a cancel came (< 0: none)
-  int estimator_left_out = 0;              // ticks the estimator took for disturbances, of
-  int estimator_ticks = 0;
+  int estimator_ticks = 0;                 // the estimator's, and of them
+  int estimator_left_out = 0;              // left out as disturbed (a push)
+  int estimator_too_fast = 0;              // left out for their acceleration
 };
 
 // The task's first plan is solved cold before the run (the robot waits for it at its start).

@@ -51,6 +51,10 @@ void MassEstimator::observe(const VectorX& q, const VectorX& qd, const VectorX& 
   u_filtered_ += blend * (u - u_filtered_);
   time_ += dt;
   if (time_ < options_.filter) return;  // the filters have not forgotten their start yet
+  if (qdd_filtered_.cwiseAbs().maxCoeff() > options_.max_acceleration) {
+    ++fast_;
+    return;
+  }
   actuationMatrix(model_, q, s_);
   rnea(model_, data_, q, qd_filtered_, qdd_filtered_);
   tau_ = data_.tau;
@@ -63,12 +67,21 @@ void MassEstimator::observe(const VectorX& q, const VectorX& qd, const VectorX& 
   unexplained_ = r_;
   unexplained_.noalias() -= y_ * theta_;
   const double square = unexplained_.squaredNorm();
-  if (time_ > options_.settle && square > options_.outlier_ratio * options_.outlier_ratio * mean_square_) {
+  const bool outlier =
+      time_ > options_.settle && square > options_.outlier_ratio * options_.outlier_ratio * mean_square_;
+  if (!outlier) {
+    outliers_since_ = -1.0;
+  } else if (outliers_since_ < 0.0) {
+    outliers_since_ = time_;
+  }
+  if (outlier && time_ - outliers_since_ < options_.persistent) {
     ++left_out_;
     return;
   }
   const double keep = std::exp(-dt / options_.time_constant);
-  mean_square_ = keep * mean_square_ + (1.0 - keep) * square;
+  // Unexplained for longer than a push lasts: the robot changed (or the estimate was wrong), and the
+  // rms starts over from here instead of locking every later tick out.
+  mean_square_ = outlier ? square : keep * mean_square_ + (1.0 - keep) * square;
   a_ *= keep;
   b_ *= keep;
   a_.noalias() += dt * y_.transpose() * y_;

@@ -15,7 +15,7 @@ namespace {
 
 struct Estimate {
   VectorX parameters;  // toolL kg, toolR kg, body COM x, y m
-  int left_out = 0;
+  int left_out = 0;    // as disturbed or too fast
 };
 
 // The robot balancing in place for `seconds` on a plant with `config`'s model errors and pushes,
@@ -43,7 +43,7 @@ Estimate estimate(SimulationConfig simulation, double seconds) {
     EXPECT_TRUE(loop.tick()) << "fell at " << t << " s";
     estimator.observe(q, qd, plant.appliedInputs(), plant.time() - t);
   }
-  return {estimator.parameters(), estimator.leftOut()};
+  return {estimator.parameters(), estimator.leftOut() + estimator.tooFast()};
 }
 
 TEST(MassEstimator, FindsAPayloadAndAMovedComTheModelDoesNotHave) {

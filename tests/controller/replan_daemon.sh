@@ -7,7 +7,8 @@
 #    used; and the right hand's goal moving 30 cm is followed to within 2 cm;
 # 2. the wall clock (the plant at real time while momentumd solves): the robot stays balanced and
 #    reaches its goal whether or not the re-plans come in time (a late one is dropped, never
-#    executed late), and the summary counts what came and when;
+#    executed late; one out of its budget, 85 % of the period, is not OK and not used), and the
+#    summary counts what came and when;
 # 3. steered from another process (momentum loop-goal / loop-cancel on rt/momentum/loop_goal), in
 #    lock-step paced at real time: a goal naming an unknown end effector is refused and said so, one
 #    for another loop is ignored, the right hand's goal moved 30 cm is taken and reached within 2 cm;
@@ -39,8 +40,8 @@ check "the moving goal followed to within 2 cm" "$work/move.out" "re-planned: ba
 
 replan 10 --wall-clock --duration 5 --hold-after 0 > "$work/wall.out"
 check "wall clock: balanced, within 2 cm of the goal" "$work/wall.out" "re-planned: balanced at 5\.00 s.* right [01]\.[0-9]+ cm from its goal"
-check "wall clock: every answer counted as used or late" "$work/wall.out" \
-  "re-plans [1-9][0-9]*: [0-9]+ used, [0-9]+ late, 0 not OK.*answered after p50 [0-9.]+ p95 [0-9.]+ ms \(momentumd planner, wall clock\)"
+check "wall clock: every answer counted as used, late or not OK (out of its budget)" "$work/wall.out" \
+  "re-plans [1-9][0-9]*: [0-9]+ used, [0-9]+ late, [0-9]+ not OK.*answered after p50 [0-9.]+ p95 [0-9.]+ ms \(momentumd planner, wall clock\)"
 
 sed 's/name: "right"/name: "tail"/' "$task" > "$work/unknown.pbtxt"
 sed 's/position { x: 0.3 y: 1.0 z: 1.0 }/position { x: 0.0 y: 1.0 z: 1.0 }/' "$task" > "$work/moved.pbtxt"

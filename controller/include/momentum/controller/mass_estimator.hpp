@@ -12,7 +12,9 @@
 //
 // A push is not a model error: once the estimate has had `settle` seconds, a tick whose residual
 // the estimate explains worse than `outlier_ratio` times its running rms is left out (a push of
-// 150 N on the body puts ~100 N m on the lean rows, a 2 cm COM shift ~12 N m).
+// 150 N on the body puts ~100 N m on the lean rows, a 2 cm COM shift ~12 N m), unless such ticks
+// have lasted `persistent` seconds: that is no push. Without that, an estimate made early in fast
+// motion locked out every later tick (base_goal with its COM 2 cm off: 2,488 of 2,976).
 // observe() allocates nothing.
 #include <string>
 #include <vector>
@@ -29,6 +31,10 @@ struct MassEstimatorOptions {
   double filter = 0.05;                    // s: of the low-pass on q̇ and u
   double settle = 0.5;                     // s before outliers are left out
   double outlier_ratio = 4.0;
+  double persistent = 0.5;  // s: ticks unexplained for longer are no push (a push lasts 0.2 s) and count
+  // Ticks with a filtered q̈ beyond this (rad/s² or m/s², any coordinate) are left out: the filters'
+  // lag errs most in fast motion (base_goal's goal jumping 0.5 m made 0.30 kg of an empty hand).
+  double max_acceleration = 1.0;
 };
 
 class MassEstimator {
@@ -42,7 +48,8 @@ class MassEstimator {
   std::vector<MassChange> changes() const;
   const VectorX& parameters() const { return theta_; }  // [payload masses (kg)..., COM x, y (m)]
   int observed() const { return observed_; }
-  int leftOut() const { return left_out_; }
+  int leftOut() const { return left_out_; }  // as disturbances (outliers)
+  int tooFast() const { return fast_; }      // for their acceleration
 
  private:
   const Model& model_;
@@ -54,7 +61,8 @@ class MassEstimator {
   VectorX r_, tau_, b_, theta_, unexplained_, qd_filtered_, qdd_filtered_, u_filtered_;
   Eigen::LDLT<MatrixX> ldlt_;
   double time_ = 0.0, mean_square_ = 0.0;
-  int observed_ = 0, left_out_ = 0;
+  double outliers_since_ = -1.0;  // s: when the current run of outliers began (< 0: none)
+  int observed_ = 0, left_out_ = 0, fast_ = 0;
   bool started_ = false;
 };
 
