@@ -20,5 +20,6 @@ int main(int argc, char** argv) {
   momentum::cli::addBenchDaemonCommand(app, exit_code);
   momentum::cli::addReportCommand(app, exit_code);
   momentum::cli::addLoopCommands(app, exit_code);
+  momentum::cli::addMpcCommand(app, exit_code);
   return momentum::cli::run(app, argc, argv, exit_code);
 }

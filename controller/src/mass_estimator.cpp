@@ -35,7 +35,7 @@ MassEstimator::MassEstimator(const Model& model, MassEstimatorOptions options)
   r_ = tau_ = unexplained_ = qd_filtered_ = qdd_filtered_ = VectorX::Zero(n);
   u_filtered_ = VectorX::Zero(model.nu());
   b_ = theta_ = VectorX::Zero(p);
-  ldlt_ = Eigen::LDLT<MatrixX>(p);
+  ldlt_.compute(MatrixX::Identity(p, p));  // sized, and its state set (LDLT(size) leaves it undefined)
 }
 
 void MassEstimator::observe(const VectorX& q, const VectorX& qd, const VectorX& u, double dt) {

@@ -161,6 +161,7 @@ wire::PlanResult_ toWire(const plan::Plan& p) {
   r.message(p.statistics().message());
   r.task_name(p.task_name());
   r.request_id(p.request_id());
+  r.start_time(p.start_time());
   r.daemon_id(p.daemon_id());
   r.joint_names({p.joint_names().begin(), p.joint_names().end()});
   r.end_effector_names({p.end_effector_names().begin(), p.end_effector_names().end()});
@@ -229,6 +230,7 @@ plan::Plan fromWire(const wire::PlanResult_& r) {
   plan::Plan p;
   p.set_task_name(r.task_name());
   p.set_request_id(r.request_id());
+  p.set_start_time(r.start_time());
   p.set_daemon_id(r.daemon_id());
   for (const auto& n : r.joint_names()) p.add_joint_names(n);
   for (const auto& n : r.end_effector_names()) p.add_end_effector_names(n);

@@ -13,7 +13,8 @@
 #    lock-step paced at real time: a goal naming an unknown end effector is refused and said so, one
 #    for another loop is ignored, the right hand's goal moved 30 cm is taken and reached within 2 cm;
 #    a cancel stops the re-plans and the robot balances in place;
-# 4. no daemon: a one-line error, no hang.
+# 4. `momentum mpc` runs the same loop (wall clock, live status line) from the planner's CLI;
+# 5. no daemon: a one-line error, no hang.
 # usage: replan_daemon.sh MOMENTUMD CONTROLLER MOMENTUM CONFIG_DIR DOMAIN
 set -u
 daemon_bin=$1 controller_bin=$2 momentum_bin=$3 config=$4 domain=$5
@@ -42,6 +43,12 @@ replan 10 --wall-clock --duration 5 --hold-after 0 > "$work/wall.out"
 check "wall clock: balanced, within 2 cm of the goal" "$work/wall.out" "re-planned: balanced at 5\.00 s.* right [01]\.[0-9]+ cm from its goal"
 check "wall clock: every answer counted as used, late or not OK (out of its budget)" "$work/wall.out" \
   "re-plans [1-9][0-9]*: [0-9]+ used, [0-9]+ late, [0-9]+ not OK.*answered after p50 [0-9.]+ p95 [0-9.]+ ms \(momentumd planner, wall clock\)"
+
+"$momentum_bin" mpc "$task" --domain "$domain" --profile "$profile" --wait-for-daemon 120 --intervals 20 --duration 3 \
+  --hold-after 0 2>&1 | grep -v Warning > "$work/mpc.out"
+check "momentum mpc: the loop through momentumd at the wall clock, with its live status line" "$work/mpc.out" \
+  "^t 1\.0 s: [0-9]+ plans used"
+check "momentum mpc: balanced, its summary" "$work/mpc.out" "re-planned: balanced at 3\.00 s.*\(momentumd planner, wall clock\)"
 
 sed 's/name: "right"/name: "tail"/' "$task" > "$work/unknown.pbtxt"
 sed 's/position { x: 0.3 y: 1.0 z: 1.0 }/position { x: 0.0 y: 1.0 z: 1.0 }/' "$task" > "$work/moved.pbtxt"

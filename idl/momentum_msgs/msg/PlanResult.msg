@@ -8,6 +8,7 @@ uint8 INTERNAL_ERROR=6
 uint8 BUSY=7
 uint8 SHUTTING_DOWN=8
 string request_id
+float64 start_time                       # s since the epoch of t = 0 (the task's; its trajectories' header.stamp); 0 none
 string client_id
 string daemon_id
 uint8 status

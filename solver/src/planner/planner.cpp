@@ -183,6 +183,7 @@ plan::Plan Planner::plan(const task::Task& task, const std::atomic<bool>* cancel
   }
   plan::Plan out = plan(std::get<PlanningProblem>(validated), cancel, progress);
   *out.mutable_task() = task;
+  out.set_start_time(task.start_time());
   return out;
 }
 
