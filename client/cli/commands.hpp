@@ -14,7 +14,7 @@ void addStatusCommand(CLI::App& app, int& exit_code);       // status
 void addLoadCommand(CLI::App& app, int& exit_code);         // load
 void addBenchDaemonCommand(CLI::App& app, int& exit_code);  // bench-daemon
 void addReportCommand(CLI::App& app, int& exit_code);
-void addLoopCommands(CLI::App& app, int& exit_code);        // loop-goal, loop-cancel
-void addMpcCommand(CLI::App& app, int& exit_code);          // mpc
+void addLoopCommands(CLI::App& app, int& exit_code);  // loop-goal, loop-cancel
+void addMpcCommand(CLI::App& app, int& exit_code);    // mpc
 
 }  // namespace momentum::cli

@@ -59,6 +59,25 @@ class DartCrossCheck : public ::testing::Test {
     skel_->setAccelerations(toDart(s.qdd));
   }
   double spin() const { return model_.ball_inertia / (model_.ball_radius * model_.ball_radius); }
+  // DART's mass matrix and inverse dynamics at its state, in our order, the ball's spin added.
+  MatrixX dartMassMatrix() const {
+    const Eigen::MatrixXd m = skel_->getMassMatrix();
+    MatrixX out(model_.nq(), model_.nq());
+    for (int a = 0; a < model_.nq(); ++a) {
+      for (int b = 0; b < model_.nq(); ++b)
+        out(a, b) = m(index_[static_cast<size_t>(a)], index_[static_cast<size_t>(b)]);
+    }
+    out(kBallX, kBallX) += spin();
+    out(kBallY, kBallY) += spin();
+    return out;
+  }
+  VectorX dartInverseDynamics(const VectorX& qdd) const {
+    skel_->computeInverseDynamics(false, false, false);
+    VectorX out = fromDart(skel_->getForces());
+    out[kBallX] += spin() * qdd[kBallX];
+    out[kBallY] += spin() * qdd[kBallY];
+    return out;
+  }
 
   const Model& model_ = test::ballbot();
   Data data_{model_};
@@ -107,15 +126,7 @@ TEST_F(DartCrossCheck, MassMatrix) {
     const auto s = test::randomState(model_, rng_);
     setDartState(s);
     crba(model_, data_, s.q);
-    MatrixX theirs(model_.nq(), model_.nq());
-    const Eigen::MatrixXd m = skel_->getMassMatrix();
-    for (int a = 0; a < model_.nq(); ++a) {
-      for (int b = 0; b < model_.nq(); ++b)
-        theirs(a, b) = m(index_[static_cast<size_t>(a)], index_[static_cast<size_t>(b)]);
-    }
-    theirs(kBallX, kBallX) += spin();
-    theirs(kBallY, kBallY) += spin();
-    ASSERT_LE(test::relativeError(data_.mass_matrix, theirs), kTolerance) << i;
+    ASSERT_LE(test::relativeError(data_.mass_matrix, dartMassMatrix()), kTolerance) << i;
   }
 }
 
@@ -123,12 +134,8 @@ TEST_F(DartCrossCheck, InverseDynamics) {
   for (int i = 0; i < kStates; ++i) {
     const auto s = test::randomState(model_, rng_);
     setDartState(s);
-    skel_->computeInverseDynamics(false, false, false);
-    VectorX theirs = fromDart(skel_->getForces());
-    theirs[kBallX] += spin() * s.qdd[kBallX];
-    theirs[kBallY] += spin() * s.qdd[kBallY];
     rnea(model_, data_, s.q, s.qd, s.qdd);
-    ASSERT_LE(test::relativeError(data_.tau, theirs), kTolerance) << i;
+    ASSERT_LE(test::relativeError(data_.tau, dartInverseDynamics(s.qdd)), kTolerance) << i;
   }
 }
 
@@ -156,21 +163,9 @@ TEST_F(DartCrossCheck, MassChangesAsOnDartsLinks) {
     computeCentroidal(changed, data, s.q, s.qd);
     ASSERT_LE((data.com - skel_->getCOM()).norm(), kTolerance) << i;
     crba(changed, data, s.q);
-    const Eigen::MatrixXd m = skel_->getMassMatrix();
-    MatrixX theirs(changed.nq(), changed.nq());
-    for (int a = 0; a < changed.nq(); ++a) {
-      for (int b = 0; b < changed.nq(); ++b)
-        theirs(a, b) = m(index_[static_cast<size_t>(a)], index_[static_cast<size_t>(b)]);
-    }
-    theirs(kBallX, kBallX) += spin();
-    theirs(kBallY, kBallY) += spin();
-    ASSERT_LE(test::relativeError(data.mass_matrix, theirs), kTolerance) << i;
-    skel_->computeInverseDynamics(false, false, false);
-    VectorX tau = fromDart(skel_->getForces());
-    tau[kBallX] += spin() * s.qdd[kBallX];
-    tau[kBallY] += spin() * s.qdd[kBallY];
+    ASSERT_LE(test::relativeError(data.mass_matrix, dartMassMatrix()), kTolerance) << i;
     rnea(changed, data, s.q, s.qd, s.qdd);
-    ASSERT_LE(test::relativeError(data.tau, tau), kTolerance) << i;
+    ASSERT_LE(test::relativeError(data.tau, dartInverseDynamics(s.qdd)), kTolerance) << i;
   }
 }
 
