@@ -142,6 +142,13 @@ set_tests_properties(dds.foreign_cancel PROPERTIES TIMEOUT 900 LABELS dds)
 add_test(NAME dds.client_vanished COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/client_vanished.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 85)
 set_tests_properties(dds.client_vanished PROPERTIES TIMEOUT 900 LABELS dds)
+# Memory comes back after a 1,000-interval job (Release only: the sanitizers' allocators keep what
+# is freed).
+if(NOT MOMENTUM_SANITIZE)
+  add_test(NAME dds.memory_return COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/memory_return.sh
+    $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 86)
+  set_tests_properties(dds.memory_return PROPERTIES TIMEOUT 600 LABELS dds)
+endif()
 add_test(NAME dds.load_small COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/load_small.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 76)
 set_tests_properties(dds.load_small PROPERTIES TIMEOUT 900 LABELS dds)

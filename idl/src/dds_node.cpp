@@ -143,6 +143,10 @@ void configure(Qos& q, bool transient_local, int depth) {
   q.durability().kind = transient_local ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
   q.history().kind = KEEP_LAST_HISTORY_QOS;
   q.history().depth = depth;
+  // Payloads sized per sample and freed with it: Fast DDS's default (preallocated, grown on demand)
+  // keeps each history slot at the largest sample it ever held, so one 1,000-knot plan left its
+  // size in every slot of the result and trajectory writers for the daemon's life.
+  q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <spdlog/spdlog.h>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <malloc.h>
+
 #include <filesystem>
 #include <optional>
 
@@ -41,6 +43,10 @@ size_t fingerprintOf(const task::Task& task) {
   coded.Trim();
   return std::hash<std::string>{}(bytes);
 }
+
+// A job beyond this many intervals (the shipped tasks have 40) leaves its worker's planner empty
+// after it: its NLP and Ipopt's factors for 1,000 intervals held 530 MB until the next job.
+constexpr int kLargeJobIntervals = 200;
 
 double millisecondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
@@ -385,7 +391,16 @@ void Daemon::workerLoop(int index) {
     // After reply(): a retry from here on is answered from the cache.
     board_.finish(job->key, job->fingerprint, &sent);
     publishStatus(board_.accepting());
+    if (job->problem.intervals > kLargeJobIntervals) planner.releaseSolverMemory();
+    releaseFreedMemory();
   }
+}
+
+void Daemon::releaseFreedMemory() {
+  // glibc keeps what a big job freed (its NLP, KKT factors: 600 MB for 1,000 intervals) in its
+  // arenas, and a long-lived daemon would hold its largest job's memory forever; malloc_trim hands
+  // free pages back to the system (a few ms, after the reply, between jobs).
+  malloc_trim(0);
 }
 
 void Daemon::answerFromCache(wire::PlanResult_ cached, const SampleIdentity& identity) {

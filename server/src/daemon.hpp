@@ -86,6 +86,7 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   std::string fillRobotState(task::Task& task);
   void onCancels(eprosima::fastdds::dds::DataReader* reader);
   void workerLoop(int index);
+  void releaseFreedMemory();  // after each job
   // Publishes a cached result again, to a new requester.
   void answerFromCache(transport::wire::PlanResult_ cached, const eprosima::fastrtps::rtps::SampleIdentity& identity);
   // Sends `plan` to the requester; returns what was sent (the result a retry is answered with).

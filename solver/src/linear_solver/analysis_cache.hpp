@@ -17,8 +17,12 @@ struct Analysis {
   std::vector<int> irn, icn;
   Ordering ordering;
   Symbolic symbolic;
+  std::size_t bytes = 0;  // what it holds, for the cache's memory bound
 };
 
+// The cache keeps at most a few analyses, and beyond the most recently used one no more than a
+// bound of memory: one 1,000-interval job's analysis (about 100 MB) must not stay in a daemon for
+// the rest of its life.
 // The analysis of this pattern (1-based triplets) with this layout hint, computed on a miss.
 // Throws what orderKkt and analyseSymbolic throw.
 std::shared_ptr<const Analysis> analysisFor(int n, int nz, const int* irn, const int* icn, int hint);

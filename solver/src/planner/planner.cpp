@@ -138,6 +138,11 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
 }  // namespace
 
 Planner::Planner(const Model& model, int threads) : base_model_(model), model_(model), threads_(threads) {
+  makeSolvers();
+}
+
+void Planner::makeSolvers() {
+  cold_ = {};
   cold_.app = makeApplication();
   cold_.app->Options()->SetStringValue("mu_strategy", "adaptive");
   cold_.app->Options()->SetNumericValue("mu_init", 0.1);
@@ -147,6 +152,7 @@ Planner::Planner(const Model& model, int threads) : base_model_(model), model_(m
   // at 1e-9 to 1e-11; of 1e-7 to 1e-11, 1e-8 took the fewest iterations over bench --sweep). The
   // adaptive μ oracle costs two more back-solves per iteration; over the sweep it takes 39 / 54 / 25
   // iterations against monotone's 39 / 57 / 31, but each monotone iteration is cheaper.
+  replan_ = {};
   replan_.app = makeApplication();
   auto options = replan_.app->Options();
   options->SetStringValue("mu_strategy", "monotone");
@@ -162,6 +168,14 @@ Planner::Planner(const Model& model, int threads) : base_model_(model), model_(m
   // pays for the 3–7 factorizations of a re-plan.
   options->SetIntegerValue("mumps_permuting_scaling", 1);
   replan_.app->Initialize();
+}
+
+void Planner::releaseSolverMemory() {
+  // The applications hold the last solve's iterates and KKT factors; the NLP its derivative
+  // buffers: all sized by the last horizon.
+  nlp_ = nullptr;
+  warm_.clear();
+  makeSolvers();
 }
 
 const Planner::WarmStart* Planner::warmStartFor(const PlanningProblem& problem) const {

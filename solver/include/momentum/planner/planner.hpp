@@ -28,6 +28,11 @@ class Planner {
   plan::Plan plan(const PlanningProblem& problem, const std::atomic<bool>* cancel = nullptr,
                   SolveProgress* progress = nullptr);
 
+  // Frees what the last solve holds (its NLP, Ipopt's iterates and factors, the warm starts):
+  // after a job far larger than the usual, so that a long-lived process does not keep its memory.
+  // The next solve starts cold.
+  void releaseSolverMemory();
+
   // The model without any task's mass changes.
   const Model& model() const { return base_model_; }
 
@@ -47,6 +52,7 @@ class Planner {
     bool solved_nlp = false;  // has solved the current nlp_ once
   };
 
+  void makeSolvers();  // cold_ and replan_, new
   // The last solution of the problem's goal family (its task name), or nullptr.
   const WarmStart* warmStartFor(const PlanningProblem& problem) const;
   // One Ipopt solve of nlp_ as set up; fills the statistics Ipopt knows and returns its status.
