@@ -142,6 +142,10 @@ set_tests_properties(dds.foreign_cancel PROPERTIES TIMEOUT 900 LABELS dds)
 add_test(NAME dds.client_vanished COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/client_vanished.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 85)
 set_tests_properties(dds.client_vanished PROPERTIES TIMEOUT 900 LABELS dds)
+# Daemons sharing a domain: duplicate ids, untargeted requests, another model, fake heartbeats.
+add_test(NAME dds.shared_daemons COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/shared_daemons.sh
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> $<TARGET_FILE:dds_probe> ${MOMENTUM_CONFIG_DIR} 88)
+set_tests_properties(dds.shared_daemons PROPERTIES TIMEOUT 900 LABELS dds)
 # Memory comes back after a 1,000-interval job (Release only: the sanitizers' allocators keep what
 # is freed).
 if(NOT MOMENTUM_SANITIZE)

@@ -28,10 +28,10 @@ struct BenchDaemonOptions {
 int benchDaemon(const BenchDaemonOptions& o) {
   const Connection& c = o.c;
   const int runs = o.runs, jobs = o.jobs;
-  client::Client client(c.domain, c.profile);
+  client::Client client(c.domain, c.profile, "", c.clientOptions());
   const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
   if (!client.waitForDaemon(timeout)) {
-    std::cerr << "momentum: no momentumd answered on domain " << c.domain << "\n";
+    std::cerr << "momentum: " << c.noDaemonMessage() << "\n";
     return kExitNoDaemon;
   }
   task::Task base = loadExperiment("reach_single");

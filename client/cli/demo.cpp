@@ -54,11 +54,10 @@ std::string trackingText(const momentum_msgs::msg::dds_::TrackingSummary_& s) {
 
 // One experiment at a time: planned by the daemon, executed by the controller, then the next.
 std::vector<plan::Plan> planAndExecute(const Connection& c) {
-  client::Client client(c.domain, c.profile);
+  client::Client client(c.domain, c.profile, "", c.clientOptions());
   client::TrackingListener tracking(c.domain, c.profile);
   const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
-  if (!client.waitForDaemon(timeout))
-    throw NoDaemonError("no momentumd answered on domain " + std::to_string(c.domain));
+  if (!client.waitForDaemon(timeout)) throw NoDaemonError(c.noDaemonMessage());
   std::vector<plan::Plan> plans;
   for (const auto& name : experimentNames()) {
     auto submission = client.submit(loadExperiment(name));
@@ -74,10 +73,9 @@ std::vector<plan::Plan> planAndExecute(const Connection& c) {
 }
 
 std::vector<plan::Plan> planThroughDaemon(const Connection& c) {
-  client::Client client(c.domain, c.profile);
+  client::Client client(c.domain, c.profile, "", c.clientOptions());
   const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
-  if (!client.waitForDaemon(timeout))
-    throw NoDaemonError("no momentumd answered on domain " + std::to_string(c.domain));
+  if (!client.waitForDaemon(timeout)) throw NoDaemonError(c.noDaemonMessage());
   for (const auto& d : client.daemons()) {
     std::cout << "momentumd " << d.daemon_id << " v" << d.version << ": " << d.workers << " workers\n";
   }

@@ -55,7 +55,7 @@ int load(const LoadOptions& o) {
   std::vector<std::thread> threads;
   for (int k = 0; k < clients; ++k) {
     threads.emplace_back([&, k] {
-      client::Client client(c.domain, c.profile);
+      client::Client client(c.domain, c.profile, "", c.clientOptions());
       const bool found = client.waitForDaemon(std::chrono::seconds(30));
       ++ready;
       while (!go.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -51,7 +51,7 @@ void addLoopCommands(CLI::App& app, int& exit_code) {
   cmd->add_option("LOOP_ID", goal->loop_id, "the loop's id")->required();
   cmd->add_option("TASK_FILE", goal->task_path, "a task whose end_effectors and base goals become the loop's")
       ->required();
-  addConnectionOptions(*cmd, goal->c);
+  addConnectionOptions(*cmd, goal->c, false);
   setExamples(*cmd, {"momentum loop-goal arm1 config/tasks/reach_single.pbtxt --domain 7"});
   cmd->callback([goal, &exit_code] { exit_code = steer(*goal, false); });
 
@@ -59,7 +59,7 @@ void addLoopCommands(CLI::App& app, int& exit_code) {
   CLI::App* c = app.add_subcommand(
       "loop-cancel", "cancel a running re-planning loop's goal: the robot balances in place where it stands");
   c->add_option("LOOP_ID", cancel->loop_id, "the loop's id")->required();
-  addConnectionOptions(*c, cancel->c);
+  addConnectionOptions(*c, cancel->c, false);
   setExamples(*c, {"momentum loop-cancel arm1 --domain 7"});
   c->callback([cancel, &exit_code] { exit_code = steer(*cancel, true); });
 }

@@ -36,10 +36,10 @@ int submit(const SubmitOptions& o) {
   const double cancel_after = o.cancel_after;
   task::Task task;
   readMessage(task_path, &task);
-  client::Client client(c.domain, c.profile);
+  client::Client client(c.domain, c.profile, "", c.clientOptions());
   const auto timeout = std::chrono::milliseconds(static_cast<long>(c.timeout * 1e3));
   if (!client.waitForDaemon(timeout)) {
-    std::cerr << "momentum: no momentumd answered on domain " << c.domain << "\n";
+    std::cerr << "momentum: " << c.noDaemonMessage() << "\n";
     return kExitNoDaemon;
   }
   // The live progress line: rewritten in place on a terminal, one line per change of state otherwise.
@@ -84,6 +84,8 @@ google::protobuf::Value daemonJson(const client::DaemonInfo& d) {
   auto& f = *v.mutable_struct_value()->mutable_fields();
   f["daemon_id"].set_string_value(d.daemon_id);
   f["version"].set_string_value(d.version);
+  f["model_name"].set_string_value(d.model_name);
+  f["model_hash"].set_string_value(d.model_hash);
   f["accepting"].set_bool_value(d.accepting);
   f["workers"].set_number_value(d.workers);
   f["workers_busy"].set_number_value(d.workers_busy);
@@ -119,10 +121,10 @@ int status(const StatusOptions& o) {
     return kExitNoDaemon;
   }
   for (const auto& d : daemons) {
-    std::cout << d.daemon_id << " v" << d.version << (d.accepting ? "" : " (stopping)") << ": workers "
-              << d.workers_busy << "/" << d.workers << " busy, queue " << d.queue_depth << "/" << d.queue_limit
-              << ", jobs done " << d.jobs_done << ", failed " << d.jobs_failed << ", up " << static_cast<long>(d.uptime)
-              << " s\n";
+    std::cout << d.daemon_id << " v" << d.version << (d.accepting ? "" : " (stopping)") << ", model " << d.model_name
+              << " (" << d.model_hash << "): workers " << d.workers_busy << "/" << d.workers << " busy, queue "
+              << d.queue_depth << "/" << d.queue_limit << ", jobs done " << d.jobs_done << ", failed " << d.jobs_failed
+              << ", up " << static_cast<long>(d.uptime) << " s\n";
   }
   return 0;
 }
@@ -147,7 +149,7 @@ void addStatusCommand(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<StatusOptions>();
   CLI::App* cmd = app.add_subcommand("status", "list the daemons on a domain and their load");
   cmd->add_flag("--json", o->json, "as JSON: {\"domain\": D, \"daemons\": [...]}");
-  addConnectionOptions(*cmd, o->c);
+  addConnectionOptions(*cmd, o->c, false);
   setExamples(*cmd, {"momentum status --domain 7", "momentum status --domain 7 --json"});
   cmd->callback([o, &exit_code] { exit_code = status(*o); });
 }

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include <fastdds/rtps/common/InstanceHandle.h>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
@@ -15,6 +16,12 @@
 namespace momentum::client {
 
 namespace wire = transport::wire;
+namespace {
+// Heartbeats of this many daemons at most are kept (made-up ones cannot grow the table).
+constexpr size_t kMaxDaemons = 256;
+// How long a daemon that left a request unacknowledged is avoided.
+constexpr auto kAvoidFor = std::chrono::seconds(30);
+}  // namespace
 using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::SampleInfo;
 using Clock = std::chrono::steady_clock;
@@ -25,7 +32,7 @@ Client::Client(int domain, const std::string& fastdds_profile, std::string clien
       options_(options) {
   if (client_id_.empty()) client_id_ = "client-" + node_->guid();
   rng_.seed(static_cast<unsigned>(std::hash<std::string>{}(client_id_)) ^ std::random_device{}());
-  request_writer_ = node_->writer(transport::Channel::kRequest);
+  request_writer_ = node_->writer(transport::Channel::kRequest, &request_readers_);
   cancel_writer_ = node_->writer(transport::Channel::kCancel);
   result_reader_ = node_->reader(transport::Channel::kResult, this);
   progress_reader_ = node_->reader(transport::Channel::kProgress, this);
@@ -40,6 +47,7 @@ Client::~Client() {
   }
   stop_.notify_all();
   resender_.join();
+  request_writer_->set_listener(nullptr);
   // No listener call starts from here on, and those running finish before DDS and the members
   // they touch go (one may be the call that answered the thread now destroying this Client).
   callbacks_.close();
@@ -49,24 +57,57 @@ Client::~Client() {
   node_.reset();
 }
 
+void Client::RequestReaders::on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                                                    const eprosima::fastdds::dds::PublicationMatchedStatus& info) {
+  eprosima::fastrtps::rtps::GUID_t reader;
+  eprosima::fastrtps::rtps::iHandle2GUID(reader, info.last_subscription_handle);
+  const auto& prefix = reader.guidPrefix.value;
+  const std::string participant(reinterpret_cast<const char*>(prefix), sizeof(prefix));
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (info.current_count_change > 0) {
+    ++readers_[participant];
+  } else if (info.current_count_change < 0 && --readers_[participant] <= 0) {
+    readers_.erase(participant);
+  }
+}
+
+bool Client::RequestReaders::has(const std::string& participant) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return readers_.count(participant) > 0;
+}
+
 std::string Client::pickDaemon() const {
   // Least loaded by waiting plus running jobs per worker; ties (heartbeats come once a second, so
-  // a burst of clients sees the same figures) are broken at random, so they spread.
+  // a burst of clients sees the same figures) are broken at random, so they spread. Daemons that
+  // can take the request (their participant reads the request topic) and have not ignored one
+  // come first: a made-up heartbeat is never chosen while a real daemon is known.
   std::vector<std::string> best_ids;
   double best = 1e300;
+  int best_tier = 2;
   const auto now = Clock::now();
   for (const auto& [id, d] : daemons_) {
     if (!d.accepting || now - d.last_seen > options_.daemon_timeout || d.workers == 0) continue;
+    if (!options_.model_hash.empty() && d.model_hash != options_.model_hash) continue;
+    const auto avoided = unresponsive_.find(id);
+    const bool responsive = avoided == unresponsive_.end() || now - avoided->second > kAvoidFor;
+    const int tier = request_readers_.has(d.participant) && responsive ? 0 : 1;
     const double load = static_cast<double>(d.queue_depth + d.workers_busy) / d.workers;
-    if (load < best - 1e-9) {
+    if (tier < best_tier || (tier == best_tier && load < best - 1e-9)) {
+      best_tier = tier;
       best = load;
       best_ids.clear();
     }
-    if (load <= best + 1e-9) best_ids.push_back(id);
+    if (tier == best_tier && load <= best + 1e-9) best_ids.push_back(id);
   }
   if (best_ids.empty()) return "";
   std::uniform_int_distribution<size_t> pick(0, best_ids.size() - 1);
   return best_ids[pick(rng_)];
+}
+
+void Client::heardFrom(const std::string& daemon_id, Pending& pending) {
+  pending.last_heard = Clock::now();
+  if (daemon_id == pending.request.target_daemon_id()) pending.acknowledged = true;
+  unresponsive_.erase(daemon_id);
 }
 
 bool Client::alive(const std::string& daemon_id, Clock::time_point now) const {
@@ -77,6 +118,7 @@ bool Client::alive(const std::string& daemon_id, Clock::time_point now) const {
 Submission Client::submit(const task::Task& task, ProgressCallback on_progress) {
   wire::PlanRequest_ request;
   request.client_id(client_id_);
+  request.model_hash(options_.model_hash);
   request.task(transport::toWire(task));
   Submission submission;
   {
@@ -103,6 +145,23 @@ void Client::resendLoop() {
     for (auto it = pending_.begin(); it != pending_.end();) {
       Pending& p = it->second;
       const std::string& target = p.request.target_daemon_id();
+      const auto avoided = unresponsive_.find(target);
+      if (!target.empty() && alive(target, now) && !p.acknowledged && now - p.last_sent >= options_.ack_deadline &&
+          (avoided == unresponsive_.end() || now - avoided->second > kAvoidFor)) {
+        unresponsive_[target] = now;
+        // It took the request and said nothing: avoided from now on (until it acknowledges one),
+        // and the request goes to another daemon if there is one.
+        const std::string other = pickDaemon();
+        if (!other.empty() && other != target) {
+          p.request.target_daemon_id(other);
+          p.acknowledged = false;
+          p.last_sent = now;
+          ++resends_;
+          to_send.push_back(p.request);
+          ++it;
+          continue;
+        }
+      }
       if (!target.empty() && !alive(target, now)) {
         // Its daemon is gone (killed, or stopping): the same request id goes to another one.
         const std::string other = pickDaemon();
@@ -119,12 +178,14 @@ void Client::resendLoop() {
           continue;
         }
         p.request.target_daemon_id(other);
+        p.acknowledged = false;
         p.handed_back.reset();
       } else if (now - p.last_heard < options_.resend_after || now - p.last_sent < options_.resend_after) {
         ++it;
         continue;
       } else if (target.empty()) {
         p.request.target_daemon_id(pickDaemon());
+        p.acknowledged = false;
       }
       p.last_sent = now;
       ++resends_;
@@ -194,7 +255,7 @@ bool Client::anyAcceptingDaemon() const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = Clock::now();
   for (const auto& [id, d] : daemons_) {
-    if (alive(id, now)) return true;
+    if (alive(id, now) && (options_.model_hash.empty() || d.model_hash == options_.model_hash)) return true;
   }
   return false;
 }
@@ -240,10 +301,14 @@ void Client::on_data_available(DataReader* reader) {
 }
 
 void Client::onStatus(DataReader* reader) {
-  transport::takeEach<wire::PlannerStatus_>(reader, [&](const wire::PlannerStatus_& s) {
+  transport::takeEach<wire::PlannerStatus_>(reader, [&](const wire::PlannerStatus_& s, const SampleInfo& info) {
     DaemonInfo d;
     d.daemon_id = s.daemon_id();
     d.version = s.version();
+    d.model_name = s.model_name();
+    d.model_hash = s.model_hash();
+    const auto& prefix = info.sample_identity.writer_guid().guidPrefix.value;
+    d.participant.assign(reinterpret_cast<const char*>(prefix), sizeof(prefix));
     d.workers = s.workers();
     d.workers_busy = s.workers_busy();
     d.queue_depth = s.queue_depth();
@@ -254,6 +319,15 @@ void Client::onStatus(DataReader* reader) {
     d.accepting = s.accepting();
     d.last_seen = Clock::now();
     std::lock_guard<std::mutex> lock(mutex_);
+    if (daemons_.count(d.daemon_id) == 0 && daemons_.size() >= kMaxDaemons) {
+      for (auto it = daemons_.begin(); it != daemons_.end();) {
+        it = d.last_seen - it->second.last_seen > options_.daemon_timeout ? daemons_.erase(it) : std::next(it);
+      }
+      for (auto it = unresponsive_.begin(); it != unresponsive_.end();) {
+        it = daemons_.count(it->first) == 0 ? unresponsive_.erase(it) : std::next(it);
+      }
+      if (daemons_.size() >= kMaxDaemons) return;
+    }
     daemons_[d.daemon_id] = d;
   });
 }
@@ -266,7 +340,7 @@ void Client::onProgress(DataReader* reader) {
       std::lock_guard<std::mutex> lock(mutex_);
       const auto it = pending_.find(w.request_id());
       if (it == pending_.end()) return;
-      it->second.last_heard = Clock::now();
+      heardFrom(w.daemon_id(), it->second);
       callback = it->second.on_progress;
     }
     if (!callback) return;
@@ -296,6 +370,7 @@ void Client::onResult(DataReader* reader) {
       std::lock_guard<std::mutex> lock(mutex_);
       const auto it = pending_.find(r.request_id());
       if (it == pending_.end()) return;  // answered already (a retry's second reply)
+      heardFrom(r.daemon_id(), it->second);
       if (r.status() == plan::SHUTTING_DOWN) {
         // A daemon that is stopping hands the job back: it goes to another daemon under the same
         // id, as after a daemon's death (a rolling restart fails no work). With no other daemon
@@ -305,6 +380,7 @@ void Client::onResult(DataReader* reader) {
         const std::string other = pickDaemon();
         if (!other.empty() && other != r.daemon_id()) {
           it->second.request.target_daemon_id(other);
+          it->second.acknowledged = false;
           it->second.last_sent = it->second.last_heard = Clock::now();
           it->second.handed_back.reset();
           ++resends_;

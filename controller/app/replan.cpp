@@ -79,6 +79,7 @@ int replan(ReplanOptions& o) {
   }
   const std::unique_ptr<ReplanPlanner> planner =
       o.daemon ? daemonPlanner(common.config.domain(), common.config.fastdds_profile(),
+                               modelIdentity(common.config.model()).hash,
                                std::chrono::milliseconds(static_cast<long>(o.wait_for_daemon * 1e3)))
                : inProcessPlanner(model);
   TrackingLog record;

@@ -43,11 +43,13 @@ class InProcessPlanner final : public ReplanPlanner {
 
 class DaemonPlanner final : public ReplanPlanner {
  public:
-  DaemonPlanner(int domain, const std::string& profile, std::chrono::milliseconds wait_for_daemon)
-      : client_(domain, profile) {
+  DaemonPlanner(int domain, const std::string& profile, const std::string& model_hash,
+                std::chrono::milliseconds wait_for_daemon)
+      : client_(domain, profile, "", optionsFor(model_hash)) {
     if (!client_.waitForDaemon(wait_for_daemon)) {
       throw std::runtime_error("no momentumd answered on domain " + std::to_string(domain) + " within " +
-                               std::to_string(wait_for_daemon.count()) + " ms");
+                               std::to_string(wait_for_daemon.count()) + " ms (serving the model hash " + model_hash +
+                               ")");
     }
   }
   ~DaemonPlanner() override { abandon(); }
@@ -76,6 +78,12 @@ class DaemonPlanner final : public ReplanPlanner {
   }
 
  private:
+  static client::ClientOptions optionsFor(const std::string& model_hash) {
+    client::ClientOptions o;
+    o.model_hash = model_hash;
+    return o;
+  }
+
   client::Client client_;
   client::Submission submission_;
 };
@@ -86,9 +94,9 @@ std::unique_ptr<ReplanPlanner> inProcessPlanner(const Model& model) {
   return std::make_unique<InProcessPlanner>(model);
 }
 
-std::unique_ptr<ReplanPlanner> daemonPlanner(int domain, const std::string& profile,
+std::unique_ptr<ReplanPlanner> daemonPlanner(int domain, const std::string& profile, const std::string& model_hash,
                                              std::chrono::milliseconds wait_for_daemon) {
-  return std::make_unique<DaemonPlanner>(domain, profile, wait_for_daemon);
+  return std::make_unique<DaemonPlanner>(domain, profile, model_hash, wait_for_daemon);
 }
 
 plan::Plan awaitAnswer(ReplanPlanner& planner) {

@@ -31,7 +31,8 @@ std::unique_ptr<ReplanPlanner> inProcessPlanner(const Model& model);
 
 // Sends each solve to momentumd on `domain` (`profile`: Fast DDS's, "" for its defaults). Throws
 // std::runtime_error when no daemon answers within `wait_for_daemon`.
-std::unique_ptr<ReplanPlanner> daemonPlanner(int domain, const std::string& profile,
+// model_hash: only a daemon serving the controller's model (momentum::modelIdentity) plans.
+std::unique_ptr<ReplanPlanner> daemonPlanner(int domain, const std::string& profile, const std::string& model_hash,
                                              std::chrono::milliseconds wait_for_daemon);
 
 // The answer of the solve in flight, waiting for as long as it takes (a daemon that dies answers

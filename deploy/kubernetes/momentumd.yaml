@@ -14,6 +14,7 @@ data:
     workers: 2
     queue_limit: 16
     default_time_budget: 10
+    max_time_budget: 60
     log_level: "info"
     result_cache_size: 256
   # config/fastdds/discovery_client.xml with the discovery Service's cluster address.

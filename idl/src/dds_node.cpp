@@ -351,11 +351,11 @@ Topic* DdsNode::topic(Channel channel) {
   return t;
 }
 
-DataWriter* DdsNode::writer(Channel channel) {
+DataWriter* DdsNode::writer(Channel channel, DataWriterListener* listener) {
   const ChannelSpec s = spec(channel);
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
   configure(qos, s.writer_transient_local, s.writer_depth);
-  DataWriter* w = publisher_->create_datawriter(topic(channel), qos);
+  DataWriter* w = publisher_->create_datawriter(topic(channel), qos, listener);
   if (w == nullptr) {
     throw TransportError(std::string("cannot create a DDS writer on ") + s.topic +
                          (secure_ ? " (does this identity's DDS-Security permissions allow publishing it?)" : ""));

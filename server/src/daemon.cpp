@@ -6,12 +6,14 @@
 
 #include <malloc.h>
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 
+#include "momentum/common/stable_hash.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/planner/planner.hpp"
 #include "momentum/planner/task_validation.hpp"
@@ -73,6 +75,14 @@ DaemonOptions readDaemonConfig(const std::string& path, std::string* model_confi
   o.queue_limit = c.queue_limit();
   if (!(c.default_time_budget() > 0.0)) throw FileFormatError(path + ": default_time_budget must be > 0");
   o.default_time_budget = c.default_time_budget();
+  if (c.max_time_budget() < 0.0 || !std::isfinite(c.max_time_budget())) {
+    throw FileFormatError(path + ": max_time_budget must be >= 0 (0 = " + std::to_string(o.max_time_budget) + " s)");
+  }
+  if (c.max_time_budget() > 0.0) o.max_time_budget = c.max_time_budget();
+  if (o.max_time_budget < o.default_time_budget) {
+    throw FileFormatError(path + ": max_time_budget (" + std::to_string(o.max_time_budget) +
+                          " s) is below default_time_budget (" + std::to_string(o.default_time_budget) + " s)");
+  }
   if (!c.log_level().empty()) {
     const auto level = spdlog::level::from_str(c.log_level());
     if (level == spdlog::level::off && c.log_level() != "off") {
@@ -116,6 +126,7 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
   for (int i = 0; i < options_.workers; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
   cancel_reader_ = node_->reader(transport::Channel::kCancel, this);
   joint_state_reader_ = node_->reader(transport::Channel::kJointStates, this);
+  status_reader_ = node_->reader(transport::Channel::kStatus, this);
   request_reader_ = node_->reader(transport::Channel::kRequest, this);
   publishStatus(true);
   spdlog::info("momentumd {} ready: domain {}, {} workers, queue limit {}", options_.daemon_id, options_.domain,
@@ -124,6 +135,7 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
 
 Daemon::~Daemon() {
   request_reader_->set_listener(nullptr);
+  status_reader_->set_listener(nullptr);
   cancel_reader_->set_listener(nullptr);
   joint_state_reader_->set_listener(nullptr);
   board_.shutdown();
@@ -136,7 +148,7 @@ Daemon::~Daemon() {
 void Daemon::run(const std::atomic<bool>& stop) {
   auto next_heartbeat = std::chrono::steady_clock::now();
   auto next_progress = next_heartbeat;
-  while (!stop.load()) {
+  while (!stop.load() && !duplicate_.load()) {
     const auto now = std::chrono::steady_clock::now();
     if (now >= next_heartbeat) {
       publishStatus(true);
@@ -159,15 +171,24 @@ void Daemon::run(const std::atomic<bool>& stop) {
   for (auto& w : workers_) {
     if (w.joinable()) w.join();
   }
-  publishStatus(false);
+  // A duplicate says nothing more under the id it shares: a last "not accepting" heartbeat would
+  // tell the clients that the other daemon, the one that keeps the id, stops.
+  if (!duplicate_.load()) publishStatus(false);
   // Let the last replies and the final heartbeat reach their readers before the participant goes.
   result_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
   status_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
   spdlog::info("momentumd {} stopped: {} jobs done, {} failed", options_.daemon_id, done_.load(), failed_.load());
 }
 
+std::string Daemon::duplicateOf() const {
+  std::lock_guard<std::mutex> lock(peers_mutex_);
+  return duplicate_of_;
+}
+
 void Daemon::on_data_available(DataReader* reader) {
-  if (reader == cancel_reader_) {
+  if (reader == status_reader_) {
+    onStatus(reader);
+  } else if (reader == cancel_reader_) {
     onCancels(reader);
   } else if (reader == joint_state_reader_) {
     onJointStates(reader);
@@ -198,9 +219,72 @@ void Daemon::onRequests(DataReader* reader) {
       reader, [&](const wire::PlanRequest_& request, const SampleInfo& info) { onRequest(request, info); });
 }
 
+void Daemon::onStatus(DataReader* reader) {
+  const auto& own = status_writer_->guid();
+  transport::takeEach<wire::PlannerStatus_>(reader, [&](const wire::PlannerStatus_& s, const SampleInfo& info) {
+    if (info.sample_identity.writer_guid() == own) return;  // this daemon's own heartbeat
+    const auto now = std::chrono::steady_clock::now();
+    std::lock_guard<std::mutex> lock(peers_mutex_);
+    if (s.daemon_id() == options_.daemon_id) {
+      // Two daemons with one id would both plan the jobs sent to it. The younger one goes.
+      const double own_uptime = millisecondsSince(started_) / 1e3;
+      if (s.uptime() > own_uptime) {
+        duplicate_of_ = "daemon id '" + logSafe(s.daemon_id()) + "' is already used by another momentumd on domain " +
+                        std::to_string(options_.domain) + " (up " + std::to_string(s.uptime()) +
+                        " s): give each daemon its own --daemon-id";
+        duplicate_ = true;
+      } else if (now - duplicate_warned_ > std::chrono::seconds(10)) {
+        duplicate_warned_ = now;
+        spdlog::error("another participant sends heartbeats under this daemon's id '{}' (up {:.1f} s): it should stop",
+                      logSafe(s.daemon_id()), s.uptime());
+      }
+      return;
+    }
+    if (idProblem(s.daemon_id(), "daemon_id").size() > 0) return;
+    auto it = peers_.find(s.daemon_id());
+    if (it == peers_.end()) {
+      for (auto p = peers_.begin(); peers_.size() >= kMaxPeers && p != peers_.end();) {
+        p = now - p->second.last_seen > std::chrono::seconds(3) ? peers_.erase(p) : std::next(p);
+      }
+      if (peers_.size() >= kMaxPeers) return;
+      it = peers_.emplace(s.daemon_id(), Peer{}).first;
+    }
+    it->second = {s.model_hash(), s.accepting(), now};
+  });
+}
+
+bool Daemon::electedFor(const std::string& key, const std::string& model_hash) {
+  // The heartbeats' timeout as the clients have it (ClientOptions::daemon_timeout).
+  constexpr auto kAlive = std::chrono::seconds(3);
+  auto score = [&](const std::string& id) { return stableHash(key, stableHash(id + '\n')); };
+  const std::uint64_t own = score(options_.daemon_id);
+  const auto now = std::chrono::steady_clock::now();
+  std::lock_guard<std::mutex> lock(peers_mutex_);
+  for (const auto& [id, peer] : peers_) {
+    if (!peer.accepting || now - peer.last_seen > kAlive) continue;
+    if (!model_hash.empty() && peer.model_hash != model_hash) continue;
+    const std::uint64_t theirs = score(id);
+    if (theirs > own || (theirs == own && id < options_.daemon_id)) return false;
+  }
+  return true;
+}
+
 void Daemon::onRequest(const wire::PlanRequest_& request, const SampleInfo& info) {
-  if (!request.target_daemon_id().empty() && request.target_daemon_id() != options_.daemon_id) return;
+  const bool untargeted = request.target_daemon_id().empty();
+  if (!untargeted && request.target_daemon_id() != options_.daemon_id) return;
   const Requester from{request.client_id(), request.request_id(), request.task().name(), info.sample_identity};
+  if (!request.model_hash().empty() && request.model_hash() != options_.model_hash) {
+    if (untargeted) return;  // for a daemon of another model
+    const std::string reason = "this daemon serves the model '" + options_.model_name + "' (hash " +
+                               options_.model_hash + "), not the requested hash '" + logSafe(request.model_hash()) +
+                               "'";
+    spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"", logSafe(request.client_id()),
+                 logSafe(request.request_id()), reason);
+    replyStatus(from, plan::INVALID_REQUEST, reason);
+    return;
+  }
+  // One daemon plans a request that names none (each would, and the client get two answers).
+  if (untargeted && !electedFor(jobKey(request.client_id(), request.request_id()), request.model_hash())) return;
   std::string bad_id = idProblem(request.client_id(), "client_id");
   if (bad_id.empty()) bad_id = idProblem(request.request_id(), "request_id");
   if (!bad_id.empty()) {
@@ -239,6 +323,16 @@ void Daemon::onRequest(const wire::PlanRequest_& request, const SampleInfo& info
   }
   // Validated once, here; the worker plans the problem as validated.
   if (task.solver().time_budget() == 0.0) task.mutable_solver()->set_time_budget(options_.default_time_budget);
+  if (task.solver().time_budget() > options_.max_time_budget) {
+    // A worker is a shared resource: a job may not take one for longer than the daemon allows.
+    const std::string reason = "solver.time_budget " + std::to_string(task.solver().time_budget()) +
+                               " s is above this daemon's max_time_budget of " +
+                               std::to_string(options_.max_time_budget) + " s";
+    spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(), request.client_id(),
+                 reason);
+    answerFinally(key, fingerprint, from, plan::INVALID_REQUEST, reason);
+    return;
+  }
   if (task.initial_state().from_robot()) {
     const std::string reason = fillRobotState(task);
     if (!reason.empty()) {
@@ -474,6 +568,7 @@ void Daemon::publishStatus(bool accepting) {
   s.daemon_id(options_.daemon_id);
   s.version(MOMENTUM_VERSION);
   s.model_hash(options_.model_hash);
+  s.model_name(options_.model_name);
   s.workers(static_cast<uint32_t>(options_.workers));
   s.workers_busy(static_cast<uint32_t>(board_.busy()));
   s.queue_depth(static_cast<uint32_t>(board_.queued()));

@@ -35,10 +35,11 @@ struct DaemonOptions {
   int workers = 2;
   int queue_limit = 16;
   double default_time_budget = TaskDefaults::time_budget;  // for tasks that give none
+  double max_time_budget = 60.0;                           // a task may ask for no more
   int result_cache_size = 64;
   bool arm_trajectory_effort = false;
-  std::string model_hash;
-  std::string robot_description;  // the model's URDF, published on rt/robot_description ("" = not)
+  std::string model_hash, model_name;  // momentum::modelIdentity of the model served
+  std::string robot_description;       // the model's URDF, published on rt/robot_description ("" = not)
 };
 
 // Reads config/momentumd.pbtxt-style files; throws with a message naming the bad field.
@@ -50,8 +51,11 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   ~Daemon() override;
 
   // Publishes heartbeats until stop is set, then shuts down in order: stop accepting, cancel the
-  // running jobs, answer the queued ones SHUTTING_DOWN, publish a last heartbeat.
+  // running jobs, answer the queued ones SHUTTING_DOWN, publish a last heartbeat. Also returns,
+  // with duplicateOf() set, when an older daemon on the domain has this daemon's id.
   void run(const std::atomic<bool>& stop);
+  // Why this daemon stopped as a duplicate ("" if it did not).
+  std::string duplicateOf() const;
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
   // A request writer that is gone (its participant's lease expired, or it closed): its jobs are
@@ -85,6 +89,12 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   // Returns the reason when there is none to use.
   std::string fillRobotState(task::Task& task);
   void onCancels(eprosima::fastdds::dds::DataReader* reader);
+  // Heartbeats of the other daemons (and of one that claims this daemon's id).
+  void onStatus(eprosima::fastdds::dds::DataReader* reader);
+  // Whether this daemon plans a request that names no daemon: each daemon computes the same
+  // winner among the live, accepting daemons (those serving model_hash, when given) from their
+  // heartbeats, by rendezvous hashing of the job key, so that one of them plans it.
+  bool electedFor(const std::string& key, const std::string& model_hash);
   void workerLoop(int index);
   void releaseFreedMemory();  // after each job
   // Publishes a cached result again, to a new requester.
@@ -114,6 +124,21 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* request_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* cancel_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* joint_state_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
+
+  // The other daemons on the domain, by id, from their heartbeats. Bounded: made-up heartbeats
+  // cannot grow it (the stale are dropped first, then new ids are not taken).
+  struct Peer {
+    std::string model_hash;
+    bool accepting = false;
+    std::chrono::steady_clock::time_point last_seen;
+  };
+  static constexpr size_t kMaxPeers = 256;
+  mutable std::mutex peers_mutex_;
+  std::unordered_map<std::string, Peer> peers_;
+  std::string duplicate_of_;  // under peers_mutex_
+  std::atomic<bool> duplicate_{false};
+  std::chrono::steady_clock::time_point duplicate_warned_;
 
   // The robot's newest state from the controller, in the model's coordinate order.
   std::mutex robot_mutex_;

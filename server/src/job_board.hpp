@@ -42,6 +42,12 @@ struct Job {
   std::chrono::steady_clock::time_point received;
 };
 
+// Whose share of the workers a job counts against: its requester's identity, else its client id
+// (a client id is the client's own claim; a participant cannot pass for another).
+inline const std::string& requesterOf(const std::string& owner, const std::string& client_id) {
+  return owner.empty() ? client_id : owner;
+}
+
 // A job the board holds: queued (worker -1) or running on a worker.
 struct HeldJob {
   std::string client_id, request_id;
@@ -103,11 +109,17 @@ class JobBoard {
     return Admission::kQueued;
   }
 
-  // Blocks for the next job of `worker` (its own family first); nullopt once shut down. A job
-  // cancelled between leaving the queue and starting comes back with *cancelled set and is no
-  // longer held; otherwise the job is running on `worker` and its cancel flag is cleared.
+  // Blocks for the next job of `worker`; nullopt once shut down. Fair between requesters: the job
+  // of the requester with the fewest running jobs goes first (one client's burst cannot hold every
+  // worker while another waits); among those, the worker's own family (warm in its planner), then
+  // the oldest. A job cancelled between leaving the queue and starting comes back with *cancelled
+  // set and is no longer held; otherwise the job is running on `worker` and its cancel flag is
+  // cleared.
   std::optional<JobT> take(int worker, const std::string& family, bool* cancelled) {
-    auto job = queue_.pop([&](const JobT& j) { return !family.empty() && j.task.name() == family; });
+    auto job = queue_.pop([&](const JobT& j) {
+      const bool own_family = !family.empty() && j.task.name() == family;
+      return 2L * runningOf(requesterOf(j.owner, j.client_id)) + (own_family ? 0 : 1);
+    });
     if (!job) return job;
     std::lock_guard<std::mutex> lock(held_mutex_);
     const auto it = held_.find(job->key);
@@ -117,6 +129,7 @@ class JobBoard {
     } else {
       it->second.worker = worker;
       ++busy_;
+      countRunning(requesterOf(it->second.owner, it->second.client_id), +1);
       // A cancel of the previous job must not carry over (during shutdown every job is cancelled).
       if (accepting_) cancel_[static_cast<size_t>(worker)]->store(false);
     }
@@ -137,7 +150,10 @@ class JobBoard {
     std::lock_guard<std::mutex> lock(held_mutex_);
     const auto it = held_.find(key);
     if (it != held_.end()) {
-      if (it->second.worker >= 0) --busy_;
+      if (it->second.worker >= 0) {
+        --busy_;
+        countRunning(requesterOf(it->second.owner, it->second.client_id), -1);
+      }
       held_.erase(it);
     }
   }
@@ -220,7 +236,21 @@ class JobBoard {
   }
 
  private:
+  // Running jobs per requester (for take's fairness). Its own lock, taken inside the queue's and
+  // the held jobs' locks, and never around another.
+  int runningOf(const std::string& requester) const {
+    std::lock_guard<std::mutex> lock(running_mutex_);
+    const auto it = running_.find(requester);
+    return it == running_.end() ? 0 : it->second;
+  }
+  void countRunning(const std::string& requester, int change) {
+    std::lock_guard<std::mutex> lock(running_mutex_);
+    if ((running_[requester] += change) <= 0) running_.erase(requester);
+  }
+
   JobQueue<JobT> queue_;
+  mutable std::mutex running_mutex_;
+  std::unordered_map<std::string, int> running_;
   std::vector<std::unique_ptr<std::atomic<bool>>> cancel_;
   std::atomic<bool> accepting_{true};
   std::atomic<int> busy_{0};

@@ -24,15 +24,22 @@ class JobQueue {
     return true;
   }
 
-  // Blocks until a job or close(); nullopt once closed and empty. Takes the oldest job that
-  // `prefer` accepts (a worker's own goal family, warm in its planner), else the oldest.
-  template <class Prefer>
-  std::optional<Job> pop(Prefer prefer) {
+  // Blocks until a job or close(); nullopt once closed and empty. Takes the job of least `rank`
+  // (an integer; called under the queue's lock), the oldest of those.
+  template <class Rank>
+  std::optional<Job> pop(Rank rank) {
     std::unique_lock<std::mutex> lock(mutex_);
     ready_.wait(lock, [&] { return closed_ || !jobs_.empty(); });
     if (jobs_.empty()) return std::nullopt;
-    auto it = std::find_if(jobs_.begin(), jobs_.end(), prefer);
-    if (it == jobs_.end()) it = jobs_.begin();
+    auto it = jobs_.begin();
+    long best = rank(*it);
+    for (auto j = std::next(jobs_.begin()); j != jobs_.end() && best > 0; ++j) {
+      const long r = rank(*j);
+      if (r < best) {
+        best = r;
+        it = j;
+      }
+    }
     Job job = std::move(*it);
     jobs_.erase(it);
     return job;

@@ -49,10 +49,16 @@ int main(int argc, char** argv) {
     if (!daemon_id.empty()) options.daemon_id = daemon_id;
     if (options.daemon_id.empty()) options.daemon_id = "momentumd-" + std::to_string(getpid());
     const momentum::Model model = momentum::loadModel(model_path);
-    options.model_hash = std::to_string(std::hash<std::string>{}(momentum::readFile(model_path)));
+    const momentum::ModelIdentity identity = momentum::modelIdentity(model_path);
+    options.model_hash = identity.hash;
+    options.model_name = identity.name;
     options.robot_description = momentum::readFile(momentum::modelUrdfPath(model_path));
     momentum::server::Daemon daemon(model, options);
     daemon.run(g_stop);
+    if (const std::string why = daemon.duplicateOf(); !why.empty()) {
+      spdlog::error("momentumd {} stopped: {}", options.daemon_id, why);
+      exit_code = 1;
+    }
   });
   return momentum::cli::run(app, argc, argv, exit_code);
 }

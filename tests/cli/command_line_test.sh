@@ -60,6 +60,10 @@ exit_is "a Hessian that does not exist" 2 $momentum plan "$config/tasks/base_goa
 check "a Hessian that does not exist: option and value" "$work/err" "--hessian: newton not in"
 exit_is "momentumd: bad workers" 2 $momentumd --workers 0
 check "momentumd: bad workers named" "$work/err" "^momentumd: --workers: must be in \[1, 64\], got 0"
+sed -e "s#^model: .*#model: \"$config/ballbot/model.pbtxt\"#" -e "s#^max_time_budget: .*#max_time_budget: 5#" \
+  "$config/momentumd.pbtxt" > "$work/low_max.pbtxt"
+exit_is "momentumd: a maximum budget below the default" 1 $momentumd --config "$work/low_max.pbtxt"
+check "momentumd: the budgets named" "$work/err" "max_time_budget \(5.0* s\) is below default_time_budget \(10.0* s\)"
 exit_is "controller: a push without its forces" 2 $controller run plan.json --push 1,2
 check "controller: the push named" "$work/err" "--push needs START,DURATION,FX,FY,FZ\[,LINK\], got '1,2'"
 exit_is "controller: noise needs two numbers" 2 $controller bench --noise 0.1

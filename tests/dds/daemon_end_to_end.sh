@@ -63,6 +63,10 @@ check "bad request → INVALID_REQUEST" "$work/bad.out" "^bad: INVALID_REQUEST \
 printf 'name: "nan"\nintervals: 40\ndt: 0.1\nend_effectors { name: "left" position { x: nan } }\n' > "$work/nan.pbtxt"
 submit "$work/nan.pbtxt" "$work/nan.out"
 check "NaN goal → INVALID_REQUEST" "$work/nan.out" "INVALID_REQUEST \(end_effectors\[0\].position.x is not finite\)"
+{ cat "$work/tasks/base_goal.pbtxt"; echo "solver { time_budget: 3601 }"; } > "$work/greedy.pbtxt"
+submit "$work/greedy.pbtxt" "$work/greedy.out"
+check "a budget above the daemon's maximum → INVALID_REQUEST, named" "$work/greedy.out" \
+  "^base_goal: INVALID_REQUEST \(solver.time_budget 3601.0* s is above this daemon's max_time_budget of 3600.0* s\)"
 "$probe" garbage "$domain" "$profile" > "$work/garbage.out" 2>&1
 "$probe" oversized "$domain" "$profile" > "$work/oversized.out" 2>&1
 check "garbage written to the request topic" "$work/garbage.out" "^garbage samples sent: [1-9]"

@@ -15,6 +15,12 @@
 //   dds_probe summaries DOMAIN PROFILE N TIMEOUT_S  prints N tracking summaries of the controller
 //   dds_probe cancel_all DOMAIN PROFILE SECONDS     cancels every job it sees on the progress topic
 //                                                  (from a participant that requested none of them)
+//   dds_probe fake_daemons DOMAIN PROFILE N SECONDS MODEL_HASH [reads]
+//                                                  heartbeats of N made-up daemons (idle, accepting,
+//                                                  serving MODEL_HASH) that never plan; with reads,
+//                                                  the participant also reads the request topic
+//   dds_probe untargeted DOMAIN PROFILE N SECONDS   N requests that name no daemon; counts the answers
+//                                                  per request
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -25,6 +31,7 @@
 #include <cmath>
 #include <cstring>
 #include <iostream>
+#include <map>
 #include <random>
 #include <set>
 #include <thread>
@@ -431,6 +438,123 @@ int summaries(int domain, const std::string& profile, int count, double timeout)
   return seen == count ? 0 : 1;
 }
 
+// Made-up daemons: what any participant can publish on the heartbeat topic.
+int fakeDaemons(int domain, const std::string& profile, int count, double seconds, const std::string& model_hash,
+                bool reads) {
+  DomainParticipant* p = participant(domain, profile);
+  TypeSupport status_type(new m::PlannerStatus_PubSubType());
+  TypeSupport request_type(new m::PlanRequest_PubSubType());
+  status_type.register_type(p);
+  request_type.register_type(p);
+  DataWriterQos qos = reliableWriter();
+  qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.history().kind = KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = count;
+  DataWriter* writer =
+      p->create_publisher(PUBLISHER_QOS_DEFAULT)
+          ->create_datawriter(
+              p->create_topic("rt/momentum/planner_status", status_type.get_type_name(), TOPIC_QOS_DEFAULT), qos);
+  DataReader* requests = nullptr;
+  if (reads) {
+    DataReaderQos reliable = DATAREADER_QOS_DEFAULT;
+    reliable.reliability().kind = RELIABLE_RELIABILITY_QOS;
+    requests =
+        p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)
+            ->create_datareader(
+                p->create_topic("rt/momentum/plan_request", request_type.get_type_name(), TOPIC_QOS_DEFAULT), reliable);
+  }
+  std::cout << "publishing " << count << " fake daemons" << (reads ? " that read requests" : "") << "\n" << std::flush;
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + std::chrono::milliseconds(static_cast<long>(seconds * 1e3));
+  int taken = 0;
+  m::PlanRequest_ request;
+  SampleInfo info;
+  while (std::chrono::steady_clock::now() < deadline) {
+    for (int i = 0; i < count; ++i) {
+      m::PlannerStatus_ s;
+      s.daemon_id("fake-" + std::to_string(i));
+      s.version("0.1.0");
+      s.model_hash(model_hash);
+      s.model_name("cmu_ballbot");
+      s.workers(4);
+      s.queue_limit(16);
+      s.accepting(true);
+      s.uptime(1000.0 + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      writer->write(&s);
+    }
+    while (requests && requests->take_next_sample(&request, &info) == ReturnCode_t::RETCODE_OK)
+      taken += info.valid_data;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  std::cout << "requests read and ignored: " << taken << "\n";
+  p->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(p);
+  return 0;
+}
+
+// Requests that name no daemon, as a client that has heard no heartbeat sends them: each should be
+// planned by one daemon and answered once.
+int untargeted(int domain, const std::string& profile, int count, double seconds) {
+  DomainParticipant* p = participant(domain, profile);
+  TypeSupport request_type(new m::PlanRequest_PubSubType());
+  TypeSupport result_type(new m::PlanResult_PubSubType());
+  request_type.register_type(p);
+  result_type.register_type(p);
+  DataWriter* writer = p->create_publisher(PUBLISHER_QOS_DEFAULT)
+                           ->create_datawriter(p->create_topic("rt/momentum/plan_request", request_type.get_type_name(),
+                                                               TOPIC_QOS_DEFAULT),
+                                               reliableWriter());
+  DataReaderQos reliable = DATAREADER_QOS_DEFAULT;
+  reliable.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  reliable.history().kind = KEEP_ALL_HISTORY_QOS;
+  DataReader* results =
+      p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)
+          ->create_datareader(
+              p->create_topic("rt/momentum/plan_result", result_type.get_type_name(), TOPIC_QOS_DEFAULT), reliable);
+  if (!waitMatched(writer, 30)) {
+    std::cout << "no daemon matched\n";
+    return 1;
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // every daemon has heard the others' heartbeats
+  for (int i = 1; i <= count; ++i) {
+    m::PlanRequest_ request;
+    request.client_id("untargeted");
+    request.request_id("u-" + std::to_string(i));
+    request.task().name("hold");
+    request.task().intervals(10);
+    request.task().dt(0.1);
+    request.task().actuator_limits(2);  // IGNORE_LIMITS: a cheap solve
+    request.task().self_collision(2);   // ALLOW_COLLISION
+    writer->write(&request);
+  }
+  std::map<std::string, int> answers;
+  std::set<std::string> daemons;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1e3));
+  m::PlanResult_ result;
+  SampleInfo info;
+  while (std::chrono::steady_clock::now() < deadline) {
+    while (results->take_next_sample(&result, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || result.client_id() != "untargeted") continue;
+      ++answers[result.request_id()];
+      daemons.insert(result.daemon_id());
+      std::cout << "answer: " + result.request_id() + " from " + result.daemon_id() + " status " +
+                       std::to_string(result.status()) + "\n"
+                << std::flush;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  int most = 0, total = 0;
+  for (const auto& [id, n] : answers) {
+    most = std::max(most, n);
+    total += n;
+  }
+  std::cout << "requests: " << count << ", answered: " << answers.size() << ", answers: " << total
+            << ", most for one request: " << most << ", daemons that answered: " << daemons.size() << "\n";
+  p->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(p);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() >= 3 && args[0] == "garbage") return garbage(std::stoi(args[1]), args[2]);
@@ -438,6 +562,13 @@ int main(int argc, char** argv) {
   if (args.size() >= 3 && args[0] == "oversized") return oversized(std::stoi(args[1]), args[2]);
   if (args.size() >= 5 && args[0] == "summaries") {
     return summaries(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]));
+  }
+  if (args.size() >= 6 && args[0] == "fake_daemons") {
+    return fakeDaemons(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]), args[5],
+                       args.size() >= 7 && args[6] == "reads");
+  }
+  if (args.size() >= 5 && args[0] == "untargeted") {
+    return untargeted(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]));
   }
   if (args.size() >= 4 && args[0] == "eavesdrop") return eavesdrop(std::stoi(args[1]), args[2], std::stod(args[3]));
   if (args.size() >= 4 && args[0] == "ros_graph") {

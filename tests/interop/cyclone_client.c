@@ -28,6 +28,7 @@ static void fill_request(momentum_msgs_msg_dds__PlanRequest_* r) {
   r->request_id = "cyclone-1";
   r->client_id = "cyclone-client";
   r->target_daemon_id = "";
+  r->model_hash = ""; /* any model */
   momentum_msgs_msg_dds__TaskSpec_* t = &r->task;
   t->name = "reach_single";
   t->intervals = 40;

@@ -7,7 +7,7 @@ set -u
 daemon_bin=$1 client=$2 config=$3 domain=$4
 work=$(mktemp -d)
 sed -e "s#^model: .*#model: \"$config/ballbot/model.pbtxt\"#" -e 's#^fastdds_profile: .*#fastdds_profile: ""#' \
-    -e "s#^default_time_budget: .*#default_time_budget: 600#" "$config/momentumd.pbtxt" > "$work/momentumd.pbtxt"
+    -e "s#^default_time_budget: .*#default_time_budget: 600#" -e "s#^max_time_budget: .*#max_time_budget: 3600#" "$config/momentumd.pbtxt" > "$work/momentumd.pbtxt"
 "$daemon_bin" --config "$work/momentumd.pbtxt" --domain "$domain" --daemon-id interop > "$work/daemon.log" 2>&1 &
 daemon=$!
 trap 'kill -KILL $daemon 2>/dev/null; rm -rf "$work"' EXIT

@@ -143,6 +143,37 @@ TEST(JobBoard, WorkersPreferTheirOwnFamilyThenTheOldestJob) {
   EXPECT_EQ(board.take(0, "base", &cancelled)->request_id, "a");
 }
 
+TEST(JobBoard, ARequesterWithFewerRunningJobsGoesFirst) {
+  // Client A's burst of three came first; B's one job must not wait for all of them.
+  Board board(2, 8, 8);
+  HeldJob held;
+  bool cancelled = false;
+  for (const char* id : {"a1", "a2", "a3"}) ASSERT_EQ(board.admit(job(id, "reach", 0, "A"), &held), Admission::kQueued);
+  ASSERT_EQ(board.admit(job("b1", "base", 0, "B"), &held), Admission::kQueued);
+  EXPECT_EQ(board.take(0, "reach", &cancelled)->request_id, "a1");
+  EXPECT_EQ(board.take(1, "reach", &cancelled)->request_id, "b1") << "A runs one, B none: B's, even of another family";
+  // Both run one: the worker's own family, then the oldest.
+  board.finish(jobKey("B", "b1"), 7, nullptr);
+  EXPECT_EQ(board.take(1, "base", &cancelled)->request_id, "a2");
+}
+
+TEST(JobBoard, FairnessCountsTheRequesterNotTheClientIdItClaims) {
+  // One participant under many client ids is one requester.
+  Board board(2, 8, 8);
+  HeldJob held;
+  bool cancelled = false;
+  auto owned = [](const std::string& id, const std::string& client, const std::string& owner) {
+    auto j = job(id, "reach", 0, client);
+    j.owner = owner;
+    return j;
+  };
+  ASSERT_EQ(board.admit(owned("x1", "x", "participant-1"), &held), Admission::kQueued);
+  ASSERT_EQ(board.admit(owned("y1", "y", "participant-1"), &held), Admission::kQueued);
+  ASSERT_EQ(board.admit(owned("z1", "z", "participant-2"), &held), Admission::kQueued);
+  EXPECT_EQ(board.take(0, "reach", &cancelled)->request_id, "x1");
+  EXPECT_EQ(board.take(1, "reach", &cancelled)->request_id, "z1");
+}
+
 TEST(JobBoard, ShutdownHandsBackTheQueuedJobsAndCancelsTheRunningOnes) {
   Board board(2, 4, 8);
   HeldJob held;

@@ -33,7 +33,7 @@ check_not() {
 
 daemon_config() {
   sed -e "s#^model: .*#model: \"$1/ballbot/model.pbtxt\"#" -e "s#^fastdds_profile: .*#fastdds_profile: \"$2\"#" \
-      -e "s#^default_time_budget: .*#default_time_budget: 600#" "$1/momentumd.pbtxt" > "$3"
+      -e "s#^default_time_budget: .*#default_time_budget: 600#" -e "s#^max_time_budget: .*#max_time_budget: 3600#" "$1/momentumd.pbtxt" > "$3"
 }
 
 start_daemon() {

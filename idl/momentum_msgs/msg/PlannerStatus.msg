@@ -1,6 +1,7 @@
 string daemon_id
 string version
-string model_hash
+string model_hash                        # momentum::modelIdentity: of the model config and URDF served
+string model_name                        # the URDF's robot name
 uint32 workers
 uint32 workers_busy
 uint32 queue_depth

@@ -6,12 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
 #include "momentum/algorithms/centroidal.hpp"
 #include "momentum/algorithms/collision.hpp"
 #include "momentum/algorithms/kinematics.hpp"
+#include "momentum/common/stable_hash.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/model/mass_properties.hpp"
 
@@ -432,6 +435,18 @@ Model loadModel(const std::string& config_path) {
   } catch (const ModelError& e) {
     throw ModelError(urdf_path.string() + ": " + e.what());
   }
+}
+
+ModelIdentity modelIdentity(const std::string& config_path) {
+  const std::string config_text = readFile(config_path);
+  const std::string urdf_text = readFile(modelUrdfPath(config_path));
+  // The boundary between the two files counts.
+  const std::uint64_t h = stableHash(urdf_text, stableHash(std::string_view("\0", 1), stableHash(config_text)));
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(urdf_text);
+  if (!urdf) throw ModelError("malformed URDF '" + modelUrdfPath(config_path) + "' (urdfdom could not parse it)");
+  return {urdf->getName(), hex};
 }
 
 std::string defaultModelConfigPath() { return configDir() + "/ballbot/model.pbtxt"; }

@@ -28,11 +28,13 @@ namespace momentum::client {
 struct DaemonInfo {
   std::string daemon_id;
   std::string version;
+  std::string model_name, model_hash;  // the robot model it serves (momentum::modelIdentity)
   unsigned workers = 0, workers_busy = 0, queue_depth = 0, queue_limit = 0;
   unsigned long long jobs_done = 0, jobs_failed = 0;
   double uptime = 0.0;
   bool accepting = false;
   std::chrono::steady_clock::time_point last_seen;
+  std::string participant;  // its DDS participant's GUID prefix (opaque bytes)
 };
 
 struct JobProgress {
@@ -55,6 +57,13 @@ struct Submission {
 struct ClientOptions {
   // Re-send a request after this long without a word about it (result or progress).
   std::chrono::milliseconds resend_after{2000};
+  // A daemon that has not acknowledged a request (its first progress report) this long after it
+  // was sent is avoided, and the request goes to another daemon: a heartbeat alone does not make
+  // a daemon (any participant can publish one).
+  std::chrono::milliseconds ack_deadline{1000};
+  // Only daemons serving this model (momentum::modelIdentity's hash) plan this client's requests
+  // (the request carries it; a daemon of another model refuses it). "" = any model.
+  std::string model_hash;
   // A daemon not heard from for this long is taken as gone; its requests move to another.
   std::chrono::milliseconds daemon_timeout{3000};
   // A job handed back by a stopping daemon (SHUTTING_DOWN) waits this long for another daemon to
@@ -71,6 +80,18 @@ struct ClientOptions {
 };
 
 class Client : public eprosima::fastdds::dds::DataReaderListener {
+  // Which participants have a reader matched to the request writer: only those can be daemons.
+  class RequestReaders : public eprosima::fastdds::dds::DataWriterListener {
+   public:
+    void on_publication_matched(eprosima::fastdds::dds::DataWriter* writer,
+                                const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
+    bool has(const std::string& participant) const;
+
+   private:
+    mutable std::mutex mutex_;
+    std::map<std::string, int> readers_;  // GUID prefix → matched readers
+  };
+
  public:
   using ProgressCallback = std::function<void(const JobProgress&)>;
 
@@ -93,7 +114,8 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
 
   // Daemons heard from within daemon_timeout (heartbeats come every second).
   std::vector<DaemonInfo> daemons() const;
-  // Until a daemon that accepts jobs is heard from and the request and result topics are matched.
+  // Until a daemon that accepts jobs (of this client's model) is heard from and the request and
+  // result topics are matched.
   bool waitForDaemon(std::chrono::milliseconds timeout) const;
   bool anyAcceptingDaemon() const;
   const std::string& clientId() const { return client_id_; }
@@ -108,6 +130,7 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
     std::promise<plan::Plan> promise;
     ProgressCallback on_progress;
     std::chrono::steady_clock::time_point last_sent, last_heard;
+    bool acknowledged = false;  // by its target daemon since it was last sent there
     // Set while a stopping daemon's SHUTTING_DOWN answer waits for another daemon to take the job.
     std::optional<plan::Plan> handed_back;
     std::chrono::steady_clock::time_point handed_back_at;
@@ -116,8 +139,12 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
   void onStatus(eprosima::fastdds::dds::DataReader* reader);
   void onProgress(eprosima::fastdds::dds::DataReader* reader);
   void onResult(eprosima::fastdds::dds::DataReader* reader);
-  // The least-loaded accepting daemon ("" if none); caller holds mutex_.
+  // The least-loaded accepting daemon of this client's model ("" if none), of those whose request
+  // reader has matched and that have not left a request unacknowledged, else of any; caller holds
+  // mutex_.
   std::string pickDaemon() const;
+  // A word from a daemon about one of our requests: it is not one to avoid. Caller holds mutex_.
+  void heardFrom(const std::string& daemon_id, Pending& pending);
   bool alive(const std::string& daemon_id, std::chrono::steady_clock::time_point now) const;
   bool awaitingFailover(const std::string& request_id) const;
   void resendLoop();
@@ -134,6 +161,10 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
   mutable std::mutex mutex_;
   std::map<std::string, Pending> pending_;
   std::map<std::string, DaemonInfo> daemons_;
+  // Daemon ids that left a request unacknowledged, and since when (forgiven after a while: a real
+  // daemon may have been slow once).
+  std::map<std::string, std::chrono::steady_clock::time_point> unresponsive_;
+  RequestReaders request_readers_;
   unsigned long long next_id_ = 1;
   unsigned long long resends_ = 0;
   mutable std::mt19937 rng_;  // tie-breaks between equally loaded daemons (under mutex_)

@@ -6,6 +6,7 @@
 // Joint states: reliable, last sample only (a reader wants the newest state, not a backlog).
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -73,7 +74,9 @@ class DdsNode {
   DdsNode(const DdsNode&) = delete;
   DdsNode& operator=(const DdsNode&) = delete;
 
-  eprosima::fastdds::dds::DataWriter* writer(Channel channel);
+  // listener (optional): told of the readers that match and unmatch the writer.
+  eprosima::fastdds::dds::DataWriter* writer(Channel channel,
+                                             eprosima::fastdds::dds::DataWriterListener* listener = nullptr);
   eprosima::fastdds::dds::DataReader* reader(Channel channel, eprosima::fastdds::dds::DataReaderListener* listener);
   std::string guid() const;
   // Samples on this channel that could not be deserialized (garbage, truncated) and were dropped.

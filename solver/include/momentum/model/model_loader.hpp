@@ -25,6 +25,15 @@ Model loadModel(const std::string& config_path);
 // The path of the URDF that the model config at `config_path` names.
 std::string modelUrdfPath(const std::string& config_path);
 
+// Which robot model a daemon serves and a client asks for: the URDF's robot name, and a hash of the
+// model config's and the URDF's bytes (FNV-1a, 64 bits, as 16 hex digits: the same files give the
+// same hash on every machine and build).
+struct ModelIdentity {
+  std::string name;
+  std::string hash;
+};
+ModelIdentity modelIdentity(const std::string& config_path);
+
 // The built-in default: the CMU ballbot config shipped in config/ballbot/.
 std::string defaultModelConfigPath();
 
