@@ -60,6 +60,7 @@ add_library(momentum_planner ${MOMENTUM_TERM_SOURCES}
   src/nlp/solution_shift.cpp
   src/planner/task_validation.cpp
   src/planner/plan_report.cpp
+  src/planner/plan_warnings.cpp
   src/planner/planner.cpp
 )
 target_link_libraries(momentum_planner PUBLIC momentum_model momentum_kkt_solver PkgConfig::IPOPT Threads::Threads)

@@ -14,9 +14,13 @@ std::string planSummary(const plan::Plan& plan) {
   out.precision(3);
   out << plan.task_name() << ": " << plan::Status_Name(s.status());
   // No trajectory (refused, busy, handed back, timed out before a solve): the reason is all there is.
+  auto warnings = [&] {
+    for (const auto& w : plan.warnings()) out << "; warning: " << w;
+    return out.str();
+  };
   if (s.status() == plan::INVALID_REQUEST || plan.knots_size() == 0) {
     out << " (" << s.message() << ")";
-    return out.str();
+    return warnings();
   }
   out << " (" << s.ipopt_status() << "), " << s.iterations() << " iterations, " << s.wall_time() * 1e3 << " ms";
   if (s.warm_started()) out << " warm";
@@ -33,7 +37,7 @@ std::string planSummary(const plan::Plan& plan) {
       << " on the tracked reference), final max |qd| " << g.final_max_velocity() << ", max |u|/limit "
       << plan.actuator_check().max_ratio() << ", min self-collision distance "
       << 100.0 * plan.collision_check().min_distance() << " cm (" << plan.collision_check().closest_pair() << ")";
-  return out.str();
+  return warnings();
 }
 
 std::string planSummaryJson(const plan::Plan& plan) {

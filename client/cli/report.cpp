@@ -130,6 +130,7 @@ std::vector<std::string> planWarnings(const Model& model, const plan::Plan& plan
     w.str("");
   };
   const auto& s = plan.statistics();
+  for (const auto& warning : plan.warnings()) out.push_back("The planner warns: " + warning + ".");
   if (s.status() != plan::OK) {
     w << "The plan's status is " << plan::Status_Name(s.status()) << (s.message().empty() ? "" : ": ") << s.message();
     add();

@@ -159,6 +159,7 @@ wire::PlanResult_ toWire(const plan::Plan& p) {
   wire::PlanResult_ r;
   r.status(static_cast<uint8_t>(p.statistics().status()));
   r.message(p.statistics().message());
+  r.warnings({p.warnings().begin(), p.warnings().end()});
   r.task_name(p.task_name());
   r.request_id(p.request_id());
   r.start_time(p.start_time());
@@ -229,6 +230,7 @@ wire::PlanResult_ toWire(const plan::Plan& p) {
 plan::Plan fromWire(const wire::PlanResult_& r) {
   plan::Plan p;
   p.set_task_name(r.task_name());
+  for (const auto& w : r.warnings()) p.add_warnings(w);
   p.set_request_id(r.request_id());
   p.set_start_time(r.start_time());
   p.set_daemon_id(r.daemon_id());

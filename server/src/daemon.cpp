@@ -126,7 +126,15 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
   for (int i = 0; i < options_.workers; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
   cancel_reader_ = node_->reader(transport::Channel::kCancel, this);
   joint_state_reader_ = node_->reader(transport::Channel::kJointStates, this);
-  status_reader_ = node_->reader(transport::Channel::kStatus, this);
+  try {
+    status_reader_ = node_->reader(transport::Channel::kStatus, this);
+  } catch (const transport::TransportError& e) {
+    // Permissions written before the daemon read heartbeats: it still plans, alone.
+    spdlog::warn(
+        "{}: other daemons unseen, so a duplicate of this daemon's id goes unnoticed and every daemon plans "
+        "a request that names none",
+        e.what());
+  }
   request_reader_ = node_->reader(transport::Channel::kRequest, this);
   publishStatus(true);
   spdlog::info("momentumd {} ready: domain {}, {} workers, queue limit {}", options_.daemon_id, options_.domain,
@@ -135,7 +143,7 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
 
 Daemon::~Daemon() {
   request_reader_->set_listener(nullptr);
-  status_reader_->set_listener(nullptr);
+  if (status_reader_ != nullptr) status_reader_->set_listener(nullptr);
   cancel_reader_->set_listener(nullptr);
   joint_state_reader_->set_listener(nullptr);
   board_.shutdown();

@@ -76,6 +76,11 @@ printf 'name: "too_short"\nintervals: 1\ndt: 0.1\n' > "$work/short.pbtxt"
 exit_is "a plan that is not OK" 3 $momentum plan "$work/short.pbtxt" --json
 python3 -c 'import json,sys; p=json.load(open(sys.argv[1])); assert p["statistics"]["status"]=="INVALID_REQUEST", p; assert p["task_name"]=="too_short"; assert not p.get("knots")' "$work/out" \
   && echo "ok   plan --json: one JSON object with the status" || { echo "FAIL plan --json"; cat "$work/out"; failures=$((failures + 1)); }
+# A plan that is OK but misses its goal says so in its summary.
+{ grep -v "position {" "$config/tasks/reach_single.pbtxt"; echo "actuator_limits: IGNORE_LIMITS"; echo "self_collision: ALLOW_COLLISION"; } |
+  sed -e 's/^  name: "right"/  name: "right"\n  position { x: 10 y: 1 z: 1 }/' > "$work/far.pbtxt"
+exit_is "a goal out of reach" 0 $momentum plan "$work/far.pbtxt" --time-budget 600
+check "a goal out of reach: the summary warns" "$work/out" "^reach_single: OK .*; warning: the right end effector ends [0-9.]+ cm from its goal"
 exit_is "model inspect --json" 0 $momentum model inspect --json
 python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); assert len(m["joint_names"])==19' "$work/out" \
   && echo "ok   model inspect --json parses" || { echo "FAIL model inspect --json"; failures=$((failures + 1)); }

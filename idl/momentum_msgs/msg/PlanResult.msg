@@ -13,6 +13,7 @@ string client_id
 string daemon_id
 uint8 status
 string message
+string[] warnings                        # a goal not reached, a dt below the controller's tick, ...
 string task_name
 string[] joint_names
 string[] end_effector_names

@@ -1,4 +1,5 @@
 #include "momentum/planner/planner.hpp"
+#include "momentum/planner/plan_warnings.hpp"
 
 #include <IpIpoptData.hpp>
 #include <IpTimingStatistics.hpp>
@@ -331,21 +332,20 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   if (status == Ipopt::User_Requested_Stop && nlp_->ranOutOfTime()) final_status = plan::TIMEOUT;
   stats->set_status(final_status);
   stats->set_ipopt_status(ipoptStatusName(status));
-  std::string warnings;
+  std::string detail;
   if (final_status == plan::INFEASIBLE && solution.valid) {
     // What could not be met, for the one who reads the status: the row of the largest violation.
     std::ostringstream worst;
     worst << "; largest violation " << std::setprecision(3) << nlp_->constraintViolation() << " in "
           << nlp_->worstViolation();
-    warnings += worst.str();
+    detail += worst.str();
   }
-  for (const auto& w : problem.warnings) warnings += "; warning: " + w;
   stats->set_message(fallback +
                      (!error.empty() ? error
                       : final_status == plan::TIMEOUT && nlp_->ranOutOfTime()
                           ? "CPU-time budget of " + std::to_string(problem.time_budget) + " s used up"
                           : ipoptStatusName(status)) +
-                     warnings);
+                     detail);
   stats->set_iterations(nlp_->iterations());
   stats->set_wall_time(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
   stats->set_cpu_time(threadCpuSeconds() - thread_cpu_start + nlp_->problem().evaluatorWorkerCpuSeconds() -
@@ -363,6 +363,7 @@ plan::Plan Planner::plan(const PlanningProblem& problem, const std::atomic<bool>
   stats->set_hessian(problem.hessian == HessianMode::kLimitedMemory ? "limited-memory"
                      : problem.hessian == HessianMode::kGaussNewton ? "gauss-newton"
                                                                     : "exact");
+  for (auto& w : planWarnings(problem, out)) out.add_warnings(std::move(w));
   return out;
 }
 
