@@ -1,7 +1,8 @@
 // `momentum load [--clients K] [--jobs M] [--seed S] [--max-offset M] [--domain D] [--profile XML]
-// [--timeout S] [--ignore-limits] [--allow-collision]`: K concurrent clients, each with its own DDS participant, submit
-// M jobs one after another (the paper's experiments in turn, goals moved by a random offset); prints throughput,
-// latency percentiles, counts per status and lost requests (no reply within the timeout).
+// [--timeout S] [--ignore-limits] [--allow-collision] [--burst]`: K concurrent clients, each with its own DDS
+// participant, submit M jobs one after another (the paper's experiments in turn, goals moved by a random offset), or
+// with --burst all M at once (a flood: most are answered BUSY); prints throughput, latency percentiles, counts per
+// status and lost requests (no reply within the timeout).
 #include <atomic>
 #include <iomanip>
 #include <iostream>
@@ -28,6 +29,7 @@ struct LoadOptions {
   double max_offset = 0.05;
   bool ignore_limits = false;    // the tasks with actuator_limits: IGNORE_LIMITS (cheaper solves)
   bool allow_collision = false;  // and self_collision: ALLOW_COLLISION
+  bool burst = false;            // each client sends all its jobs at once, then waits for them
   LoadOptions() { c.timeout = 120.0; }
 };
 
@@ -66,14 +68,30 @@ int load(const LoadOptions& o) {
       }
       std::mt19937 rng(seed * 7919u + static_cast<unsigned>(k));
       std::uniform_real_distribution<double> offset(-max_offset, max_offset);
-      for (int j = 0; j < jobs; ++j) {
-        task::Task task = experiments[static_cast<size_t>((k + j) % 3)];
+      int made = 0;
+      auto next = [&] {
+        task::Task task = experiments[static_cast<size_t>((k + made++) % 3)];
         shiftGoals(task, offset(rng), offset(rng), offset(rng));
         task.mutable_solver()->set_warm_start(true);
-        const auto start = std::chrono::steady_clock::now();
-        auto submission = client.submit(task);
+        return task;
+      };
+      // Sent one after another, or (--burst) all before the first answer is awaited.
+      std::vector<client::Submission> sent;
+      std::vector<std::chrono::steady_clock::time_point> sent_at;
+      for (int j = 0; o.burst && j < jobs; ++j) {
+        sent_at.push_back(std::chrono::steady_clock::now());
+        sent.push_back(client.submit(next()));
+      }
+      for (int j = 0; j < jobs; ++j) {
+        if (!o.burst) {
+          sent_at.push_back(std::chrono::steady_clock::now());
+          sent.push_back(client.submit(next()));
+        }
+        auto& submission = sent[static_cast<size_t>(j)];
         const plan::Plan plan = client.wait(submission, timeout);
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                                    sent_at[static_cast<size_t>(j)])
+                              .count();
         const bool answered = !plan.request_id().empty();
         std::lock_guard<std::mutex> lock(mutex);
         if (!answered) {
@@ -128,6 +146,7 @@ void addLoadCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--ignore-limits", o->ignore_limits, "plan without the actuator limits (cheaper solves)");
   cmd->add_flag("--allow-collision", o->allow_collision, "plan without the self-collision rows");
+  cmd->add_flag("--burst", o->burst, "each client sends all its jobs at once (a flood), then waits for each");
   addConnectionOptions(*cmd, o->c);
   setExamples(*cmd, {"momentum load --clients 4 --jobs 25 --domain 7"});
   cmd->callback([o, &exit_code] { exit_code = load(*o); });

@@ -108,6 +108,7 @@ void Client::heardFrom(const std::string& daemon_id, Pending& pending) {
   pending.last_heard = Clock::now();
   if (daemon_id == pending.request.target_daemon_id()) pending.acknowledged = true;
   unresponsive_.erase(daemon_id);
+  if (daemons_.count(daemon_id) > 0) last_word_[daemon_id] = pending.last_heard;
 }
 
 bool Client::alive(const std::string& daemon_id, Clock::time_point now) const {
@@ -146,7 +147,10 @@ void Client::resendLoop() {
       Pending& p = it->second;
       const std::string& target = p.request.target_daemon_id();
       const auto avoided = unresponsive_.find(target);
-      if (!target.empty() && alive(target, now) && !p.acknowledged && now - p.last_sent >= options_.ack_deadline &&
+      const auto word = last_word_.find(target);
+      const bool heard_lately = word != last_word_.end() && now - word->second < kAvoidFor;
+      if (!target.empty() && alive(target, now) && !p.acknowledged && !heard_lately &&
+          now - p.last_sent >= options_.ack_deadline &&
           (avoided == unresponsive_.end() || now - avoided->second > kAvoidFor)) {
         unresponsive_[target] = now;
         // It took the request and said nothing: avoided from now on (until it acknowledges one),
@@ -325,6 +329,9 @@ void Client::onStatus(DataReader* reader) {
       }
       for (auto it = unresponsive_.begin(); it != unresponsive_.end();) {
         it = daemons_.count(it->first) == 0 ? unresponsive_.erase(it) : std::next(it);
+      }
+      for (auto it = last_word_.begin(); it != last_word_.end();) {
+        it = daemons_.count(it->first) == 0 ? last_word_.erase(it) : std::next(it);
       }
       if (daemons_.size() >= kMaxDaemons) return;
     }

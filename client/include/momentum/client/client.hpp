@@ -58,8 +58,8 @@ struct ClientOptions {
   // Re-send a request after this long without a word about it (result or progress).
   std::chrono::milliseconds resend_after{2000};
   // A daemon that has not acknowledged a request (its first progress report) this long after it
-  // was sent is avoided, and the request goes to another daemon: a heartbeat alone does not make
-  // a daemon (any participant can publish one).
+  // was sent, and has said nothing about any other of ours lately, is avoided, and the request goes
+  // to another daemon: a heartbeat alone does not make a daemon (any participant can publish one).
   std::chrono::milliseconds ack_deadline{1000};
   // Only daemons serving this model (momentum::modelIdentity's hash) plan this client's requests
   // (the request carries it; a daemon of another model refuses it). "" = any model.
@@ -164,6 +164,9 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
   // Daemon ids that left a request unacknowledged, and since when (forgiven after a while: a real
   // daemon may have been slow once).
   std::map<std::string, std::chrono::steady_clock::time_point> unresponsive_;
+  // When each daemon last said a word about one of our requests: one that did recently is slow
+  // (a flood), not fake, and its requests are not moved for want of an acknowledgement.
+  std::map<std::string, std::chrono::steady_clock::time_point> last_word_;
   RequestReaders request_readers_;
   unsigned long long next_id_ = 1;
   unsigned long long resends_ = 0;
