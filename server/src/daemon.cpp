@@ -257,19 +257,22 @@ void Daemon::onStatus(DataReader* reader) {
       if (peers_.size() >= kMaxPeers) return;
       it = peers_.emplace(s.daemon_id(), Peer{}).first;
     }
-    it->second = {s.model_hash(), s.accepting(), now};
+    it->second = {s.model_hash(), s.accepting(), now, s.uptime()};
   });
 }
 
-bool Daemon::electedFor(const std::string& key, const std::string& model_hash) {
+bool Daemon::electedFor(const std::string& key, const std::string& model_hash, double min_uptime) {
   // The heartbeats' timeout as the clients have it (ClientOptions::daemon_timeout).
   constexpr auto kAlive = std::chrono::seconds(3);
+  if (millisecondsSince(started_) / 1e3 < min_uptime) return false;
   auto score = [&](const std::string& id) { return stableHash(key, stableHash(id + '\n')); };
   const std::uint64_t own = score(options_.daemon_id);
   const auto now = std::chrono::steady_clock::now();
   std::lock_guard<std::mutex> lock(peers_mutex_);
   for (const auto& [id, peer] : peers_) {
     if (!peer.accepting || now - peer.last_seen > kAlive) continue;
+    const double uptime = peer.uptime + std::chrono::duration<double>(now - peer.last_seen).count();
+    if (uptime < min_uptime) continue;
     if (!model_hash.empty() && peer.model_hash != model_hash) continue;
     const std::uint64_t theirs = score(id);
     if (theirs > own || (theirs == own && id < options_.daemon_id)) return false;
@@ -277,10 +280,29 @@ bool Daemon::electedFor(const std::string& key, const std::string& model_hash) {
   return true;
 }
 
+bool Daemon::neverHeard(const std::string& daemon_id) const {
+  std::lock_guard<std::mutex> lock(peers_mutex_);
+  return peers_.size() < kMaxPeers && peers_.count(daemon_id) == 0;
+}
+
 void Daemon::onRequest(const wire::PlanRequest_& request, const SampleInfo& info) {
+  // A daemon knows its peers once it has heard a few heartbeats (one a second): only daemons up
+  // this long answer for a target nobody has heard.
+  constexpr double kKnowsPeersAfter = 5.0;  // s
   const bool untargeted = request.target_daemon_id().empty();
-  if (!untargeted && request.target_daemon_id() != options_.daemon_id) return;
   const Requester from{request.client_id(), request.request_id(), request.task().name(), info.sample_identity};
+  if (!untargeted && request.target_daemon_id() != options_.daemon_id) {
+    // For another daemon; but if none with that id has been heard, one daemon says so (the request
+    // would go unanswered). Not cached: sent to a daemon that exists, the same id is planned.
+    const std::string key = jobKey(request.client_id(), request.request_id());
+    if (!neverHeard(request.target_daemon_id()) || !electedFor(key, request.model_hash(), kKnowsPeersAfter)) return;
+    const std::string reason =
+        "target_daemon_id '" + logSafe(request.target_daemon_id()) + "' names no daemon heard on this domain";
+    spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"", logSafe(request.client_id()),
+                 logSafe(request.request_id()), reason);
+    replyStatus(from, plan::INVALID_REQUEST, reason);
+    return;
+  }
   if (!request.model_hash().empty() && request.model_hash() != options_.model_hash) {
     if (untargeted) return;  // for a daemon of another model
     const std::string reason = "this daemon serves the model '" + options_.model_name + "' (hash " +

@@ -94,7 +94,11 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   // Whether this daemon plans a request that names no daemon: each daemon computes the same
   // winner among the live, accepting daemons (those serving model_hash, when given) from their
   // heartbeats, by rendezvous hashing of the job key, so that one of them plans it.
-  bool electedFor(const std::string& key, const std::string& model_hash);
+  // min_uptime: only daemons up that long take part (this one included).
+  bool electedFor(const std::string& key, const std::string& model_hash, double min_uptime = 0.0);
+  // Whether no daemon with this id has been heard since this daemon started, with its table of
+  // peers not full: a request for it would go unanswered.
+  bool neverHeard(const std::string& daemon_id) const;
   void workerLoop(int index);
   void releaseFreedMemory();  // after each job
   // Publishes a cached result again, to a new requester.
@@ -132,6 +136,7 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
     std::string model_hash;
     bool accepting = false;
     std::chrono::steady_clock::time_point last_seen;
+    double uptime = 0.0;  // s, as its last heartbeat said
   };
   static constexpr size_t kMaxPeers = 256;
   mutable std::mutex peers_mutex_;

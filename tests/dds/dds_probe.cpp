@@ -19,8 +19,9 @@
 //                                                  heartbeats of N made-up daemons (idle, accepting,
 //                                                  serving MODEL_HASH) that never plan; with reads,
 //                                                  the participant also reads the request topic
-//   dds_probe untargeted DOMAIN PROFILE N SECONDS   N requests that name no daemon; counts the answers
-//                                                  per request
+//   dds_probe untargeted DOMAIN PROFILE N SECONDS [TARGET]
+//                                                  N requests that name no daemon (or TARGET);
+//                                                  counts the answers per request
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -494,7 +495,7 @@ int fakeDaemons(int domain, const std::string& profile, int count, double second
 
 // Requests that name no daemon, as a client that has heard no heartbeat sends them: each should be
 // planned by one daemon and answered once.
-int untargeted(int domain, const std::string& profile, int count, double seconds) {
+int untargeted(int domain, const std::string& profile, int count, double seconds, const std::string& target) {
   DomainParticipant* p = participant(domain, profile);
   TypeSupport request_type(new m::PlanRequest_PubSubType());
   TypeSupport result_type(new m::PlanResult_PubSubType());
@@ -519,6 +520,7 @@ int untargeted(int domain, const std::string& profile, int count, double seconds
   for (int i = 1; i <= count; ++i) {
     m::PlanRequest_ request;
     request.client_id("untargeted");
+    request.target_daemon_id(target);
     request.request_id("u-" + std::to_string(i));
     request.task().name("hold");
     request.task().intervals(10);
@@ -568,7 +570,8 @@ int main(int argc, char** argv) {
                        args.size() >= 7 && args[6] == "reads");
   }
   if (args.size() >= 5 && args[0] == "untargeted") {
-    return untargeted(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]));
+    return untargeted(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]),
+                      args.size() >= 6 ? args[5] : "");
   }
   if (args.size() >= 4 && args[0] == "eavesdrop") return eavesdrop(std::stoi(args[1]), args[2], std::stod(args[3]));
   if (args.size() >= 4 && args[0] == "ros_graph") {

@@ -2,7 +2,8 @@
 # Several daemons on one domain, and participants that pretend to be daemons:
 # 1. two daemons with one id: the younger stops (exit 1, the reason named), the older serves on;
 # 2. a request that names no daemon is planned by one of two daemons and answered once (each
-#    daemon planned it, and the client got two answers, until 2026-12-24);
+#    daemon planned it, and the client got two answers, until 2026-12-24); one for a daemon that
+#    nobody has heard is answered INVALID_REQUEST by one of them (it went unanswered);
 # 3. a daemon of another robot model gets none of this model's jobs (a client asks for its own
 #    model; 2 of 10 jobs went to the other daemon and failed "unknown end effector"), and one that
 #    asks for that model gets it;
@@ -37,12 +38,19 @@ check "the first one still serves" "$work/after_dup.out" "^base_goal: OK"
 # 2. Untargeted requests, two daemons.
 run_daemon second "$work/b.log"
 wait_ready "$work/b.log"
-"$probe" untargeted "$domain" "$profile" 8 60 > "$work/untargeted.out" 2>&1
+"$probe" untargeted "$domain" "$profile" 8 20 > "$work/untargeted.out" 2>&1
 check "8 untargeted requests: each answered once" "$work/untargeted.out" \
   "^requests: 8, answered: 8, answers: 8, most for one request: 1"
 planned=$(cat "$work/a.log" "$work/b.log" | grep -c "client=untargeted started on worker")
 echo "untargeted jobs planned: $planned"
 [ "$planned" = 8 ] && echo "ok   each planned by one daemon" || { echo "FAIL planned $planned times, not 8"; failures=$((failures + 1)); }
+
+"$probe" untargeted "$domain" "$profile" 4 30 nobody > "$work/nobody.out" 2>&1
+check "4 requests for a daemon nobody has heard: each answered once" "$work/nobody.out" \
+  "^requests: 4, answered: 4, answers: 4, most for one request: 1"
+check_count "INVALID_REQUEST (status 3)" "$work/nobody.out" "^answer: u-[0-9] from (shared|second) status 3$" 4
+cat "$work/a.log" "$work/b.log" > "$work/both.log"
+check "the target named" "$work/both.log" "target_daemon_id 'nobody' names no daemon heard on this domain"
 
 # 3. A daemon of another model (the same robot, its config changed: another hash) beside them.
 mkdir -p "$work/other"
