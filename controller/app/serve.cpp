@@ -109,7 +109,8 @@ class StatePublisher {
   StatePublisher(transport::DdsNode& node, const Model& model, double rate)
       : model_(model),
         names_(model.jointNames()),
-        states_(node.writer(transport::Channel::kJointStates)),
+        robot_states_(node.writer(transport::Channel::kRobotState)),
+        joint_states_(node.writer(transport::Channel::kJointStates)),
         tf_(node.writer(transport::Channel::kTf)),
         reports_(node.writer(transport::Channel::kTrackingReport)),
         period_(1.0 / rate),
@@ -147,9 +148,12 @@ class StatePublisher {
 
  private:
   void loop() {
-    sensor_msgs::msg::dds_::JointState_ state;
+    // The planner's 19 coordinates for momentumd, and the URDF's joints (the arms; the base is the
+    // tf from world to the body) as robot_state_publisher and RViz take them.
+    sensor_msgs::msg::dds_::JointState_ state, joints;
     state.name(names_);
     state.header().frame_id("world");
+    joints.name({names_.begin() + kBaseDofs, names_.end()});
     tf2_msgs::msg::dds_::TFMessage_ transforms;
     momentum_msgs::msg::dds_::TrackingReport_ report;
     for (const auto& e : model_.end_effectors) report.end_effector_names().push_back(e.name);
@@ -166,6 +170,10 @@ class StatePublisher {
       const transport::RosStamp stamp = rosNow();
       state.header().stamp().sec(stamp.sec);
       state.header().stamp().nanosec(stamp.nanosec);
+      joints.header().stamp(state.header().stamp());
+      joints.position({state.position().begin() + kBaseDofs, state.position().end()});
+      joints.velocity({state.velocity().begin() + kBaseDofs, state.velocity().end()});
+      joints.effort({state.effort().begin() + kBaseDofs, state.effort().end()});
       forwardKinematics(model_, kinematics_, q_);
       transport::fillTransforms(model_, kinematics_, false, stamp, &transforms);
       report.t(sample_.t);
@@ -179,7 +187,8 @@ class StatePublisher {
       report.angular_momentum(sample_.angular_momentum);
       const bool tracking = tracking_;
       lock.unlock();
-      states_->write(&state);
+      robot_states_->write(&state);
+      joint_states_->write(&joints);
       tf_->write(&transforms);
       if (tracking) reports_->write(&report);
       lock.lock();
@@ -188,7 +197,8 @@ class StatePublisher {
 
   const Model& model_;
   std::vector<std::string> names_;
-  eprosima::fastdds::dds::DataWriter* states_;
+  eprosima::fastdds::dds::DataWriter* robot_states_;
+  eprosima::fastdds::dds::DataWriter* joint_states_;
   eprosima::fastdds::dds::DataWriter* tf_;
   std::optional<transport::LatchedWriter<tf2_msgs::msg::dds_::TFMessage_>> static_tf_;
   eprosima::fastdds::dds::DataWriter* reports_;

@@ -37,9 +37,10 @@ grant_xml() {  # grant_xml NAME ROLE
     daemon)
       pub=(ros_discovery_info rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/joint_trajectory
            rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/robot_description)
-      sub=(rt/momentum/plan_request rt/momentum/cancel rt/joint_states rt/momentum/planner_status) ;;
+      sub=(rt/momentum/plan_request rt/momentum/cancel rt/momentum/robot_state rt/momentum/planner_status) ;;
     controller)
-      pub=(ros_discovery_info rt/joint_states rt/tf rt/tf_static rt/momentum/tracking_report rt/momentum/tracking_summary)
+      pub=(ros_discovery_info rt/joint_states rt/momentum/robot_state rt/tf rt/tf_static rt/momentum/tracking_report
+           rt/momentum/tracking_summary)
       sub=(rt/momentum/joint_trajectory) ;;
     client)
       pub=(ros_discovery_info rt/momentum/plan_request rt/momentum/cancel)

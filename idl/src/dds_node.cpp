@@ -76,6 +76,9 @@ ChannelSpec spec(Channel channel) {
       return {"rt/robot_description", true, true, 1, 1};
     case Channel::kLoopGoal:
       return {"rt/momentum/loop_goal", false, false, 16, 16};
+    case Channel::kRobotState:
+      // As the joint states: the newest one only (planned from, never replayed).
+      return {"rt/momentum/robot_state", true, false, 1, 1};
   }
   throw TransportError("unknown channel");
 }
@@ -133,6 +136,8 @@ TopicDataType* newType(Channel channel, std::atomic<uint64_t>* dropped) {
       return new CheckedType<std_msgs::msg::dds_::String_PubSubType>(dropped);
     case Channel::kLoopGoal:
       return new CheckedType<m::LoopGoal_PubSubType>(dropped);
+    case Channel::kRobotState:
+      return new CheckedType<sensor_msgs::msg::dds_::JointState_PubSubType>(dropped);
   }
   throw TransportError("unknown channel");
 }

@@ -125,7 +125,7 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
   for (int i = 0; i < options_.workers; ++i) progress_.push_back(std::make_unique<SolveProgress>());
   for (int i = 0; i < options_.workers; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
   cancel_reader_ = node_->reader(transport::Channel::kCancel, this);
-  joint_state_reader_ = node_->reader(transport::Channel::kJointStates, this);
+  joint_state_reader_ = node_->reader(transport::Channel::kRobotState, this);
   try {
     status_reader_ = node_->reader(transport::Channel::kStatus, this);
   } catch (const transport::TransportError& e) {
@@ -424,7 +424,7 @@ void Daemon::onJointStates(DataReader* reader) {
 std::string Daemon::fillRobotState(task::Task& task) {
   std::lock_guard<std::mutex> lock(robot_mutex_);
   if (robot_q_.empty() || std::chrono::steady_clock::now() - robot_seen_ > std::chrono::seconds(1)) {
-    return "initial_state.from_robot: no robot state on rt/joint_states in the last second";
+    return "initial_state.from_robot: no robot state on rt/momentum/robot_state in the last second";
   }
   auto* init = task.mutable_initial_state();
   init->clear_q();

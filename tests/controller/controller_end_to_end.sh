@@ -52,9 +52,9 @@ check "tf: world to the body, the ball and the arms" "$work/tf.out" "^tf: 16 tra
 # The ROS 2 graph (ros2 node list / node info): each process one node, its endpoints listed.
 "$probe" ros_nodes "$domain" "$profile" 2 60 > "$work/nodes.out" 2>&1
 check "ROS 2 node of the daemon" "$work/nodes.out" \
-  "^ros node /e2e_plan: participant gid ok, user data enclave=/;, writers rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/momentum/joint_trajectory rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/robot_description, readers rt/joint_states rt/momentum/cancel rt/momentum/plan_request rt/momentum/planner_status$"
+  "^ros node /e2e_plan: participant gid ok, user data enclave=/;, writers rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/momentum/joint_trajectory rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/robot_description, readers rt/momentum/cancel rt/momentum/plan_request rt/momentum/planner_status rt/momentum/robot_state$"
 check "ROS 2 node of the controller" "$work/nodes.out" \
-  "^ros node /momentum_controller: participant gid ok, user data enclave=/;, writers rt/joint_states rt/momentum/tracking_report rt/momentum/tracking_summary rt/tf rt/tf_static, readers rt/momentum/joint_trajectory$"
+  "^ros node /momentum_controller: participant gid ok, user data enclave=/;, writers rt/joint_states rt/momentum/robot_state rt/momentum/tracking_report rt/momentum/tracking_summary rt/tf rt/tf_static, readers rt/momentum/joint_trajectory$"
 check "the ball went where the second plan said" "$work/second_summary" "ball 0\.(2[5-9]|3[0-4])[0-9]* 0\.(4[5-9]|5[0-4])"
 
 # 3. The controller stops; the daemon is unaffected.
@@ -64,7 +64,7 @@ check "controller exits 0 on SIGTERM" "$work/controller_rc" "^controller exit 0$
 sleep 1.5
 submit "$work/from_robot.pbtxt" "$work/third.out"
 check "without a controller, from_robot is refused with the reason" "$work/third.out" \
-  "INVALID_REQUEST \(initial_state.from_robot: no robot state on rt/joint_states in the last second\)"
+  "INVALID_REQUEST \(initial_state.from_robot: no robot state on rt/momentum/robot_state in the last second\)"
 submit "$config/tasks/base_goal.pbtxt" "$work/fourth.out"
 check "the daemon still plans" "$work/fourth.out" "^base_goal: OK"
 
@@ -90,7 +90,7 @@ start_controller "$work/controller3.log" 4
 # refusal names the reason), from_robot is refused.
 for _ in $(seq 10); do
   submit "$work/from_robot.pbtxt" "$work/seventh.out"
-  grep -q "no robot state on rt/joint_states" "$work/seventh.out" || break
+  grep -q "no robot state on rt/momentum/robot_state" "$work/seventh.out" || break
   sleep 1
 done
 check "from_robot planned from the restarted controller's state" "$work/seventh.out" "^from_robot: OK"

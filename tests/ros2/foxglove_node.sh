@@ -45,7 +45,7 @@ check "the whole-body plan" "$work/listener.out" \
 check "the arms' plan" "$work/listener.out" \
   "^arm_controller/joint_trajectory: 14 joints, first JLA1, 41 points, 14 velocities$"
 check "the base's plan" "$work/listener.out" "^momentum/base_trajectory: joint Link_Body, 41 points, frame world$"
-check "joint states" "$work/listener.out" "^joint_states: 19 joints, first ball_x, 19 positions$"
+check "joint states: the URDF's arm joints" "$work/listener.out" "^joint_states: 14 joints, first JLA1, 14 positions$"
 check "tf" "$work/listener.out" "^tf: 16 transforms, world -> Link_Body$"
 if [ "$failures" -ne 0 ]; then
   for f in daemon.log controller.log; do echo "--- $f"; tail -20 "$work/$f"; done

@@ -41,15 +41,16 @@ enum class Channel {
   kJointTrajectory,  // the whole-body reference momentum-controller tracks (19 coordinates)
   kArmTrajectory,    // the arms, for a ros2_control joint_trajectory_controller named arm_controller
   kBaseTrajectory,   // the body's pose, twist and acceleration (MultiDOFJointTrajectory)
-  kJointStates,      // the robot's state from the controller (sensor_msgs/JointState on rt/joint_states)
+  kJointStates,      // the arms' URDF joints from the controller (sensor_msgs/JointState on rt/joint_states)
   kTrackingReport,
   kTrackingSummary,
   kTf,                // tf2_msgs/TFMessage: the robot's moving transforms (ros_tf.hpp)
   kTfStatic,          // tf2_msgs/TFMessage: the transforms across fixed joints, once
   kRobotDescription,  // std_msgs/String: the URDF the planner's model was built from
   kLoopGoal,          // new goals or a cancel for a running re-planning loop (LoopGoal.msg)
+  kRobotState,        // all 19 planner coordinates from the controller (sensor_msgs/JointState), for momentumd
 };
-inline constexpr size_t kChannelCount = 15;
+inline constexpr size_t kChannelCount = 16;
 
 // The DDS topic name of a channel ("rt/momentum/plan_request", ...).
 const char* topicName(Channel channel);
