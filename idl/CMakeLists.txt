@@ -33,7 +33,7 @@ set(MOMENTUM_MSGS_IDL ${momentum_idl} PARENT_SCOPE)  # for the Cyclone DDS inter
 # The ROS 2 standard messages Momentum publishes (trajectories, joint states, tf) and ROS 2's graph
 # type, written after ros2/common_interfaces, rcl_interfaces and rmw_dds_common.
 set(idl_files ${momentum_idl} ros2/builtin_interfaces.idl ros2/std_msgs.idl ros2/geometry_msgs.idl
-  ros2/trajectory_msgs.idl ros2/sensor_msgs.idl ros2/tf2_msgs.idl ros2/rmw_dds_common.idl)
+  ros2/trajectory_msgs.idl ros2/sensor_msgs.idl ros2/tf2_msgs.idl ros2/rmw_dds_common.idl ros2/visualization_msgs.idl)
 set(generated)
 set(generated_sources)
 foreach(file ${idl_files})
@@ -47,17 +47,17 @@ add_custom_command(OUTPUT ${generated}
   COMMAND ${FASTDDSGEN} -cs -replace -I ${CMAKE_CURRENT_SOURCE_DIR}/ros2 -d ${gen}
     ${momentum_idl} ${CMAKE_CURRENT_SOURCE_DIR}/ros2/trajectory_msgs.idl
     ${CMAKE_CURRENT_SOURCE_DIR}/ros2/sensor_msgs.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/tf2_msgs.idl
-    ${CMAKE_CURRENT_SOURCE_DIR}/ros2/rmw_dds_common.idl
+    ${CMAKE_CURRENT_SOURCE_DIR}/ros2/rmw_dds_common.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/visualization_msgs.idl
   DEPENDS ${idl_files}
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  COMMENT "fastddsgen: momentum_msgs, trajectory_msgs, geometry_msgs, sensor_msgs, tf2_msgs, std_msgs, builtin_interfaces, rmw_dds_common")
+  COMMENT "fastddsgen: momentum_msgs, trajectory_msgs, geometry_msgs, sensor_msgs, tf2_msgs, std_msgs, builtin_interfaces, rmw_dds_common, visualization_msgs")
 
 add_library(momentum_dds_types STATIC ${generated_sources})
 target_include_directories(momentum_dds_types SYSTEM PUBLIC ${gen})
 target_link_libraries(momentum_dds_types PUBLIC fastrtps fastcdr)
 
 add_library(momentum_transport STATIC src/convert.cpp src/dds_node.cpp src/ros_trajectories.cpp src/ros_tf.cpp
-  src/ros_graph.cpp)
+  src/ros_graph.cpp src/ros_markers.cpp)
 target_include_directories(momentum_transport PUBLIC include)
 target_link_libraries(momentum_transport PUBLIC momentum_dds_types momentum_proto momentum_model PRIVATE tinyxml2)
 momentum_target_defaults(momentum_transport)

@@ -36,7 +36,7 @@ grant_xml() {  # grant_xml NAME ROLE
   case $role in
     daemon)
       pub=(ros_discovery_info rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/joint_trajectory
-           rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/robot_description)
+           rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/momentum/plan_markers rt/robot_description)
       sub=(rt/momentum/plan_request rt/momentum/cancel rt/momentum/robot_state rt/momentum/planner_status) ;;
     controller)
       pub=(ros_discovery_info rt/joint_states rt/momentum/robot_state rt/tf rt/tf_static rt/momentum/tracking_report

@@ -19,6 +19,7 @@
 #include "std_msgsPubSubTypes.h"
 #include "tf2_msgsPubSubTypes.h"
 #include "trajectory_msgsPubSubTypes.h"
+#include "visualization_msgsPubSubTypes.h"
 
 namespace momentum::transport {
 
@@ -79,6 +80,10 @@ ChannelSpec spec(Channel channel) {
     case Channel::kRobotState:
       // As the joint states: the newest one only (planned from, never replayed).
       return {"rt/momentum/robot_state", true, false, 1, 1};
+    case Channel::kPlanMarkers:
+      // The newest plan's, for a viewer that opens later (RViz's and Foxglove's readers are
+      // transient-local).
+      return {"rt/momentum/plan_markers", true, true, 1, 1};
   }
   throw TransportError("unknown channel");
 }
@@ -138,6 +143,8 @@ TopicDataType* newType(Channel channel, std::atomic<uint64_t>* dropped) {
       return new CheckedType<m::LoopGoal_PubSubType>(dropped);
     case Channel::kRobotState:
       return new CheckedType<sensor_msgs::msg::dds_::JointState_PubSubType>(dropped);
+    case Channel::kPlanMarkers:
+      return new CheckedType<visualization_msgs::msg::dds_::MarkerArray_PubSubType>(dropped);
   }
   throw TransportError("unknown channel");
 }

@@ -1,6 +1,7 @@
 #include "momentum/transport/ros_trajectories.hpp"
 
 #include "momentum/transport/ros_tf.hpp"
+#include "ros_plan_support.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -12,55 +13,6 @@ namespace {
 
 namespace tm = trajectory_msgs::msg::dds_;
 namespace gm = geometry_msgs::msg::dds_;
-
-void requireModelsPlan(const plan::Plan& p, const Model& model) {
-  const auto names = model.jointNames();
-  if (p.joint_names_size() != model.nq()) {
-    throw std::invalid_argument("the plan has " + std::to_string(p.joint_names_size()) + " coordinates, the model " +
-                                std::to_string(model.nq()));
-  }
-  for (int i = 0; i < model.nq(); ++i) {
-    if (p.joint_names(i) != names[static_cast<size_t>(i)]) {
-      throw std::invalid_argument("the plan's coordinate " + std::to_string(i) + " is '" + p.joint_names(i) +
-                                  "', the model's '" + names[static_cast<size_t>(i)] + "'");
-    }
-  }
-  for (const auto& k : p.knots()) {
-    if (k.q_size() != model.nq() || k.qd_size() != model.nq() || k.qdd_size() != model.nq()) {
-      throw std::invalid_argument("a knot of the plan does not have " + std::to_string(model.nq()) +
-                                  " positions, velocities and accelerations");
-    }
-  }
-}
-
-// Whole seconds and nanoseconds, as ROS's Time and Duration carry them. Apart, not as nanoseconds in
-// one double: since the epoch a double keeps only ~256 ns.
-std::pair<int32_t, uint32_t> secondsAndNanoseconds(double t) {
-  double sec = std::floor(t);
-  long long ns = std::llround((t - sec) * 1e9);
-  if (ns >= 1000000000LL) {
-    sec += 1.0;
-    ns -= 1000000000LL;
-  }
-  return {static_cast<int32_t>(sec), static_cast<uint32_t>(ns)};
-}
-
-builtin_interfaces::msg::dds_::Duration_ durationOf(double seconds) {
-  const auto [sec, nanosec] = secondsAndNanoseconds(seconds);
-  builtin_interfaces::msg::dds_::Duration_ d;
-  d.sec(sec);
-  d.nanosec(nanosec);
-  return d;
-}
-
-// The plan's start (the task's start_time; 0: none, executed on receipt) as a header stamp.
-builtin_interfaces::msg::dds_::Time_ stampOf(const plan::Plan& p) {
-  const auto [sec, nanosec] = secondsAndNanoseconds(p.task().start_time());
-  builtin_interfaces::msg::dds_::Time_ stamp;
-  stamp.sec(sec);
-  stamp.nanosec(nanosec);
-  return stamp;
-}
 
 template <class Repeated>
 std::vector<double> slice(const Repeated& r, int begin, int end) {

@@ -114,6 +114,7 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
   trajectory_writer_ = node_->writer(transport::Channel::kJointTrajectory);
   arm_trajectory_writer_ = node_->writer(transport::Channel::kArmTrajectory);
   base_trajectory_writer_ = node_->writer(transport::Channel::kBaseTrajectory);
+  plan_markers_writer_ = node_->writer(transport::Channel::kPlanMarkers);
   if (!options_.robot_description.empty()) {
     // The writer keeps it for every reader that joins later (transient-local), as
     // robot_state_publisher does; rewritten for new readers from the heartbeat loop.
@@ -507,10 +508,12 @@ void Daemon::workerLoop(int index) {
       auto trajectory = transport::toJointTrajectory(result, model_);
       auto arms = transport::toArmTrajectory(result, model_, options_.arm_trajectory_effort);
       auto base = transport::toBaseTrajectory(result, model_);
+      auto markers = transport::toPlanMarkers(result, model_);
       std::lock_guard<std::mutex> write(write_mutex_);
       trajectory_writer_->write(&trajectory);
       arm_trajectory_writer_->write(&arms);
       base_trajectory_writer_->write(&base);
+      plan_markers_writer_->write(&markers);
     }
     // After reply(): a retry from here on is answered from the cache.
     board_.finish(job->key, job->fingerprint, &sent);

@@ -23,6 +23,7 @@
 #include "momentum/transport/convert.hpp"
 #include "momentum/transport/dds_node.hpp"
 #include "momentum/transport/latched_writer.hpp"
+#include "momentum/transport/ros_markers.hpp"
 #include "momentum/transport/ros_trajectories.hpp"
 #include "std_msgs.h"
 
@@ -124,6 +125,7 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataWriter* trajectory_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* arm_trajectory_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* base_trajectory_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* plan_markers_writer_ = nullptr;
   std::unique_ptr<transport::LatchedWriter<std_msgs::msg::dds_::String_>> robot_description_;
   eprosima::fastdds::dds::DataReader* request_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* cancel_reader_ = nullptr;

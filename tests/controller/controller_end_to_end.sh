@@ -52,7 +52,7 @@ check "tf: world to the body, the ball and the arms" "$work/tf.out" "^tf: 16 tra
 # The ROS 2 graph (ros2 node list / node info): each process one node, its endpoints listed.
 "$probe" ros_nodes "$domain" "$profile" 2 60 > "$work/nodes.out" 2>&1
 check "ROS 2 node of the daemon" "$work/nodes.out" \
-  "^ros node /e2e_plan: participant gid ok, user data enclave=/;, writers rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/momentum/joint_trajectory rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/robot_description, readers rt/momentum/cancel rt/momentum/plan_request rt/momentum/planner_status rt/momentum/robot_state$"
+  "^ros node /e2e_plan: participant gid ok, user data enclave=/;, writers rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/momentum/joint_trajectory rt/momentum/plan_markers rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/robot_description, readers rt/momentum/cancel rt/momentum/plan_request rt/momentum/planner_status rt/momentum/robot_state$"
 check "ROS 2 node of the controller" "$work/nodes.out" \
   "^ros node /momentum_controller: participant gid ok, user data enclave=/;, writers rt/joint_states rt/momentum/robot_state rt/momentum/tracking_report rt/momentum/tracking_summary rt/tf rt/tf_static, readers rt/momentum/joint_trajectory$"
 check "the ball went where the second plan said" "$work/second_summary" "ball 0\.(2[5-9]|3[0-4])[0-9]* 0\.(4[5-9]|5[0-4])"

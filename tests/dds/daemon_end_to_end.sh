@@ -53,6 +53,8 @@ check "arm trajectory for a joint_trajectory_controller" "$work/ros_trajectories
   "^arm_trajectory: 14 joints, 41 points, first joint JLA1, last joint JRA7, 14 positions, 14 velocities, 14 accelerations, 0 efforts"
 check "base trajectory of the body link" "$work/ros_trajectories.out" \
   "^base_trajectory: joint Link_Body, 41 points, frame world, last z 0.1[0-9]* m, last rotation norm 1$"
+check "the plan's markers for RViz (a late transient-local reader)" "$work/ros_trajectories.out" \
+  "^plan_markers: [5-9] markers, frame world, first action 3, path of 41 points$"
 "$probe" ros_graph "$domain" "$profile" 60 > "$work/ros_graph.out" 2>&1
 check "robot_description for late readers" "$work/ros_graph.out" "^robot_description: [0-9]+ bytes, a URDF"
 check "progress reported while it ran" "$work/reach_double.out" "^running on e2e-a: iteration"

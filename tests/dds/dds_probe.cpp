@@ -44,6 +44,7 @@
 #include "std_msgsPubSubTypes.h"
 #include "tf2_msgsPubSubTypes.h"
 #include "trajectory_msgsPubSubTypes.h"
+#include "visualization_msgsPubSubTypes.h"
 
 using namespace eprosima::fastdds::dds;
 namespace m = momentum_msgs::msg::dds_;
@@ -283,6 +284,16 @@ int rosTrajectories(int domain, const std::string& profile, double timeout) {
               << last.accelerations().size() << " accelerations, " << last.effort().size() << " efforts\n";
   } else {
     std::cout << "no arm trajectory within " << timeout << " s\n";
+    rc = 1;
+  }
+  visualization_msgs::msg::dds_::MarkerArray_ markers;
+  if (lastSample<visualization_msgs::msg::dds_::MarkerArray_PubSubType>(p, "rt/momentum/plan_markers", timeout,
+                                                                        &markers)) {
+    std::cout << "plan_markers: " << markers.markers().size() << " markers, frame "
+              << markers.markers().back().header().frame_id() << ", first action " << markers.markers().front().action()
+              << ", path of " << markers.markers()[1].points().size() << " points\n";
+  } else {
+    std::cout << "no plan markers within " << timeout << " s\n";
     rc = 1;
   }
   if (lastSample<tm::MultiDOFJointTrajectory_PubSubType>(p, "rt/momentum/base_trajectory", timeout, &base)) {

@@ -45,6 +45,8 @@ check "the whole-body plan" "$work/listener.out" \
 check "the arms' plan" "$work/listener.out" \
   "^arm_controller/joint_trajectory: 14 joints, first JLA1, 41 points, 14 velocities$"
 check "the base's plan" "$work/listener.out" "^momentum/base_trajectory: joint Link_Body, 41 points, frame world$"
+check "the plan's markers (paths and goals), decoded by another implementation" "$work/listener.out" \
+  "^momentum/plan_markers: 6 markers, first action 3, frame world, path of 41 points, last ok$"
 check "joint states: the URDF's arm joints" "$work/listener.out" "^joint_states: 14 joints, first JLA1, 14 positions$"
 check "tf" "$work/listener.out" "^tf: 16 transforms, world -> Link_Body$"
 if [ "$failures" -ne 0 ]; then

@@ -11,6 +11,19 @@ const fields = {
   "geometry_msgs/Vector3": "float64 x\nfloat64 y\nfloat64 z",
   "geometry_msgs/Quaternion": "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1",
   "geometry_msgs/Transform": "geometry_msgs/Vector3 translation\ngeometry_msgs/Quaternion rotation",
+  "geometry_msgs/Point": "float64 x\nfloat64 y\nfloat64 z",
+  "geometry_msgs/Pose": "geometry_msgs/Point position\ngeometry_msgs/Quaternion orientation",
+  "std_msgs/ColorRGBA": "float32 r\nfloat32 g\nfloat32 b\nfloat32 a",
+  "sensor_msgs/CompressedImage": "std_msgs/Header header\nstring format\nuint8[] data",
+  "visualization_msgs/UVCoordinate": "float32 u\nfloat32 v",
+  "visualization_msgs/MeshFile": "string filename\nuint8[] data",
+  "visualization_msgs/Marker":
+    "std_msgs/Header header\nstring ns\nint32 id\nint32 type\nint32 action\ngeometry_msgs/Pose pose\n" +
+    "geometry_msgs/Vector3 scale\nstd_msgs/ColorRGBA color\nbuiltin_interfaces/Duration lifetime\n" +
+    "bool frame_locked\ngeometry_msgs/Point[] points\nstd_msgs/ColorRGBA[] colors\nstring texture_resource\n" +
+    "sensor_msgs/CompressedImage texture\nvisualization_msgs/UVCoordinate[] uv_coordinates\nstring text\n" +
+    "string mesh_resource\nvisualization_msgs/MeshFile mesh_file\nbool mesh_use_embedded_materials",
+  "visualization_msgs/MarkerArray": "visualization_msgs/Marker[] markers",
   "geometry_msgs/Twist": "geometry_msgs/Vector3 linear\ngeometry_msgs/Vector3 angular",
   "geometry_msgs/TransformStamped":
     "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/Transform transform",

@@ -36,6 +36,9 @@ const describe = {
     `${m.points.length > 0 ? m.points[m.points.length - 1].velocities.length : 0} velocities`,
   "/momentum/base_trajectory": (m) =>
     `joint ${first(m.joint_names)}, ${m.points.length} points, frame ${m.header.frame_id}`,
+  "/momentum/plan_markers": (m) =>
+    `${m.markers.length} markers, first action ${m.markers[0].action}, frame ${m.markers[m.markers.length - 1].header.frame_id}, ` +
+    `path of ${m.markers[1].points.length} points, last ${m.markers[m.markers.length - 1].mesh_use_embedded_materials ? "bad" : "ok"}`,
   "/joint_states": (m) => `${m.name.length} joints, first ${first(m.name)}, ${m.position.length} positions`,
   "/tf": (m) => `${m.transforms.length} transforms, ${m.transforms.filter((t) => t.header.frame_id === "world").map((t) => "world -> " + t.child_frame_id).join(", ")}`,
   "/tf_static": (m) => `${m.transforms.length} transforms`,
@@ -45,6 +48,7 @@ const types = {
   "/momentum/joint_trajectory": "trajectory_msgs/msg/JointTrajectory",
   "/arm_controller/joint_trajectory": "trajectory_msgs/msg/JointTrajectory",
   "/momentum/base_trajectory": "trajectory_msgs/msg/MultiDOFJointTrajectory",
+  "/momentum/plan_markers": "visualization_msgs/msg/MarkerArray",
   "/joint_states": "sensor_msgs/msg/JointState",
   "/tf": "tf2_msgs/msg/TFMessage",
   "/tf_static": "tf2_msgs/msg/TFMessage",

@@ -49,8 +49,9 @@ enum class Channel {
   kRobotDescription,  // std_msgs/String: the URDF the planner's model was built from
   kLoopGoal,          // new goals or a cancel for a running re-planning loop (LoopGoal.msg)
   kRobotState,        // all 19 planner coordinates from the controller (sensor_msgs/JointState), for momentumd
+  kPlanMarkers,       // visualization_msgs/MarkerArray: each plan's paths and goals (ros_markers.hpp)
 };
-inline constexpr size_t kChannelCount = 16;
+inline constexpr size_t kChannelCount = 17;
 
 // The DDS topic name of a channel ("rt/momentum/plan_request", ...).
 const char* topicName(Channel channel);
