@@ -153,8 +153,8 @@ void Client::resendLoop() {
           now - p.last_sent >= options_.ack_deadline &&
           (avoided == unresponsive_.end() || now - avoided->second > kAvoidFor)) {
         unresponsive_[target] = now;
-        // It took the request and said nothing: avoided from now on (until it acknowledges one),
-        // and the request goes to another daemon if there is one.
+        // It took the request and said nothing: avoided for kAvoidFor (or until it acknowledges
+        // one), and the request goes to another daemon if there is one.
         const std::string other = pickDaemon();
         if (!other.empty() && other != target) {
           p.request.target_daemon_id(other);

@@ -235,17 +235,22 @@ void Daemon::onStatus(DataReader* reader) {
     const auto now = std::chrono::steady_clock::now();
     std::lock_guard<std::mutex> lock(peers_mutex_);
     if (s.daemon_id() == options_.daemon_id) {
-      // Two daemons with one id would both plan the jobs sent to it. The younger one goes.
+      // Two daemons with one id would both plan the jobs sent to it. The younger one goes, while
+      // it is starting: any participant can publish a heartbeat, and one with a running daemon's
+      // id must not stop it (it is logged).
+      constexpr double kStartingFor = 5.0;  // s
       const double own_uptime = millisecondsSince(started_) / 1e3;
-      if (s.uptime() > own_uptime) {
+      if (s.uptime() > own_uptime && own_uptime < kStartingFor) {
         duplicate_of_ = "daemon id '" + logSafe(s.daemon_id()) + "' is already used by another momentumd on domain " +
                         std::to_string(options_.domain) + " (up " + std::to_string(s.uptime()) +
                         " s): give each daemon its own --daemon-id";
         duplicate_ = true;
       } else if (now - duplicate_warned_ > std::chrono::seconds(10)) {
         duplicate_warned_ = now;
-        spdlog::error("another participant sends heartbeats under this daemon's id '{}' (up {:.1f} s): it should stop",
-                      logSafe(s.daemon_id()), s.uptime());
+        spdlog::error(
+            "another participant sends heartbeats under this daemon's id '{}' (says up {:.1f} s): jobs sent to the "
+            "id may be planned twice",
+            logSafe(s.daemon_id()), s.uptime());
       }
       return;
     }

@@ -110,17 +110,20 @@ check "running job answered SHUTTING_DOWN or OK" "$work/term.out" "^reach_double
 check "shutdown logged" "$work/daemon.log" "stopped: [0-9]+ jobs done"
 check "one log line per job" "$work/daemon.log" "job id=.* status=OK iterations=[0-9]+ solve_ms=[0-9.]+ queue_ms="
 
-# 4. A queue limit below the offered load: BUSY, never silence.
+# 4. A queue limit below the offered load: BUSY, never silence. In order, not by racing four
+# clients (whose start-up times decided whether the queue overflowed): a job that runs out its 8 s
+# budget holds the one worker, a second waits in the queue of one, a third is answered BUSY.
 sed -e 's/^queue_limit: .*/queue_limit: 1/' "$work/momentumd.pbtxt" > "$work/busy.pbtxt"
 start_daemon "$work/busy.pbtxt" "$work/busy.log" --workers 1 --daemon-id e2e-busy
-"$cli" status --domain "$domain" > /dev/null 2>&1
-clients=()
-for i in 1 2 3 4; do submit "$work/tasks/reach_single.pbtxt" "$work/busy_$i.out" & clients+=($!); done
+submit "$work/long.pbtxt" "$work/busy_1.out" & clients=($!)
+for _ in $(seq 600); do grep -q "started on worker" "$work/busy.log" && break; sleep 0.1; done
+submit "$work/tasks/reach_single.pbtxt" "$work/busy_2.out" & clients+=($!)
+for _ in $(seq 600); do grep -q "^queued on e2e-busy" "$work/busy_2.out" && break; sleep 0.1; done
+submit "$work/tasks/reach_single.pbtxt" "$work/busy_3.out"
 wait "${clients[@]}"
-cat "$work"/busy_*.out > "$work/busy_all"
-check "overflow answered BUSY" "$work/busy_all" "BUSY"
-check "accepted jobs still planned" "$work/busy_all" "reach_single: OK"
-check_count "every request answered" "$work/busy_all" "^reach_single: (OK|BUSY)" 4
+check "overflow answered BUSY, the reason named" "$work/busy_3.out" "^reach_single: BUSY \(queue full \(1 jobs waiting\)\)"
+check "the queued job still planned" "$work/busy_2.out" "^reach_single: OK"
+check "the running one ran out its budget" "$work/busy_1.out" "^reach_double: TIMEOUT"
 kill -TERM "$daemon_pid"; wait "$daemon_pid"
 
 # 5. Two daemons share the load: each job planned by exactly one of them.

@@ -15,10 +15,11 @@
 //   dds_probe summaries DOMAIN PROFILE N TIMEOUT_S  prints N tracking summaries of the controller
 //   dds_probe cancel_all DOMAIN PROFILE SECONDS     cancels every job it sees on the progress topic
 //                                                  (from a participant that requested none of them)
-//   dds_probe fake_daemons DOMAIN PROFILE N SECONDS MODEL_HASH [reads]
+//   dds_probe fake_daemons DOMAIN PROFILE N SECONDS MODEL_HASH ID [reads]
 //                                                  heartbeats of N made-up daemons (idle, accepting,
-//                                                  serving MODEL_HASH) that never plan; with reads,
-//                                                  the participant also reads the request topic
+//                                                  up 1,000 s, serving MODEL_HASH) that never plan,
+//                                                  ids ID0, ID1, ... (N = 1: ID); with reads, the
+//                                                  participant also reads the request topic
 //   dds_probe untargeted DOMAIN PROFILE N SECONDS [TARGET]
 //                                                  N requests that name no daemon (or TARGET);
 //                                                  counts the answers per request
@@ -452,7 +453,7 @@ int summaries(int domain, const std::string& profile, int count, double timeout)
 
 // Made-up daemons: what any participant can publish on the heartbeat topic.
 int fakeDaemons(int domain, const std::string& profile, int count, double seconds, const std::string& model_hash,
-                bool reads) {
+                const std::string& id, bool reads) {
   DomainParticipant* p = participant(domain, profile);
   TypeSupport status_type(new m::PlannerStatus_PubSubType());
   TypeSupport request_type(new m::PlanRequest_PubSubType());
@@ -484,7 +485,7 @@ int fakeDaemons(int domain, const std::string& profile, int count, double second
   while (std::chrono::steady_clock::now() < deadline) {
     for (int i = 0; i < count; ++i) {
       m::PlannerStatus_ s;
-      s.daemon_id("fake-" + std::to_string(i));
+      s.daemon_id(count == 1 ? id : id + std::to_string(i));
       s.version("0.1.0");
       s.model_hash(model_hash);
       s.model_name("cmu_ballbot");
@@ -576,9 +577,9 @@ int main(int argc, char** argv) {
   if (args.size() >= 5 && args[0] == "summaries") {
     return summaries(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]));
   }
-  if (args.size() >= 6 && args[0] == "fake_daemons") {
-    return fakeDaemons(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]), args[5],
-                       args.size() >= 7 && args[6] == "reads");
+  if (args.size() >= 7 && args[0] == "fake_daemons") {
+    return fakeDaemons(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]), args[5], args[6],
+                       args.size() >= 8 && args[7] == "reads");
   }
   if (args.size() >= 5 && args[0] == "untargeted") {
     return untargeted(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]),

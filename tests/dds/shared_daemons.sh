@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Several daemons on one domain, and participants that pretend to be daemons:
-# 1. two daemons with one id: the younger stops (exit 1, the reason named), the older serves on;
+# 1. two daemons with one id: the younger stops (exit 1, the reason named), the older serves on, and
+#    made-up heartbeats under a running daemon's id do not stop it;
 # 2. a request that names no daemon is planned by one of two daemons and answered once (each
 #    daemon planned it, and the client got two answers, until 2026-12-24); one for a daemon that
 #    nobody has heard is answered INVALID_REQUEST by one of them (it went unanswered);
@@ -34,6 +35,13 @@ check "and says why" "$work/dup.log" "daemon id 'shared' is already used by anot
 check "the first one logs the duplicate" "$work/a.log" "another participant sends heartbeats under this daemon's id 'shared'"
 submit "$work/tasks/base_goal.pbtxt" > "$work/after_dup.out" 2>&1
 check "the first one still serves" "$work/after_dup.out" "^base_goal: OK"
+# A heartbeat under a running daemon's id, claiming to be older, does not stop it (any participant
+# can publish one): only a daemon that is starting gives way.
+sleep 4  # the daemon is past its start
+"$probe" fake_daemons "$domain" "$profile" 1 4 "" shared > "$work/impostor.out" 2>&1
+submit "$work/tasks/base_goal.pbtxt" > "$work/after_impostor.out" 2>&1
+check "an impostor's heartbeats do not stop a running daemon" "$work/after_impostor.out" "^base_goal: OK"
+check "and are logged" "$work/a.log" "jobs sent to the id may be planned twice"
 
 # 2. Untargeted requests, two daemons.
 run_daemon second "$work/b.log"
@@ -70,9 +78,9 @@ check "and is planned" "$work/other_model.out" "^base_goal: OK"
 
 # 4. Fake daemons.
 hash=$(sed -n 's/^shared v.*model cmu_ballbot (\([0-9a-f]*\)).*/\1/p' "$work/status.out")
-"$probe" fake_daemons "$domain" "$profile" 20 600 "$hash" > "$work/fakes.out" 2>&1 &
+"$probe" fake_daemons "$domain" "$profile" 20 600 "$hash" fake- > "$work/fakes.out" 2>&1 &
 pids+=($!)
-"$probe" fake_daemons "$domain" "$profile" 5 600 "$hash" reads > "$work/fakes_reading.out" 2>&1 &
+"$probe" fake_daemons "$domain" "$profile" 5 600 "$hash" reading- reads > "$work/fakes_reading.out" 2>&1 &
 pids+=($!)
 sleep 2
 start=$(date +%s.%N)
