@@ -149,7 +149,11 @@ void Client::resendLoop() {
       const auto avoided = unresponsive_.find(target);
       const auto word = last_word_.find(target);
       const bool heard_lately = word != last_word_.end() && now - word->second < kAvoidFor;
-      if (!target.empty() && alive(target, now) && !p.acknowledged && !heard_lately &&
+      // A daemon whose heartbeat shows work waiting is slow for a reason (a flood ahead of our
+      // request in its listener), not to be avoided.
+      const auto info = daemons_.find(target);
+      const bool working = info != daemons_.end() && info->second.queue_depth + info->second.workers_busy > 0;
+      if (!target.empty() && alive(target, now) && !p.acknowledged && !heard_lately && !working &&
           now - p.last_sent >= options_.ack_deadline &&
           (avoided == unresponsive_.end() || now - avoided->second > kAvoidFor)) {
         unresponsive_[target] = now;

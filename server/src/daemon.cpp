@@ -354,6 +354,9 @@ void Daemon::onRequest(const wire::PlanRequest_& request, const SampleInfo& info
     case Arrival::kShuttingDown:
       replyStatus(from, plan::SHUTTING_DOWN, "the daemon is stopping");
       return;
+    case Arrival::kBusyAgain:
+      replyStatus(from, plan::BUSY, busyReason());
+      return;
     case Arrival::kNew:
       break;
   }
@@ -402,7 +405,7 @@ void Daemon::onRequest(const wire::PlanRequest_& request, const SampleInfo& info
     case Admission::kBusy:
       spdlog::info("job id={} client={} status=BUSY queue={}", request.request_id(), request.client_id(),
                    board_.queueLimit());
-      replyStatus(from, plan::BUSY, "queue full (" + std::to_string(board_.queueLimit()) + " jobs waiting)");
+      replyStatus(from, plan::BUSY, busyReason());
       break;
     case Admission::kHeld:
       break;
@@ -410,6 +413,10 @@ void Daemon::onRequest(const wire::PlanRequest_& request, const SampleInfo& info
       replyStatus(from, plan::SHUTTING_DOWN, "the daemon is stopping");
       break;
   }
+}
+
+std::string Daemon::busyReason() const {
+  return "queue full (" + std::to_string(board_.queueLimit()) + " jobs waiting)";
 }
 
 void Daemon::onJointStates(DataReader* reader) {

@@ -86,6 +86,7 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   // One request, on loan from the reader (transport::takeEach).
   void onRequest(const transport::wire::PlanRequest_& request, const eprosima::fastdds::dds::SampleInfo& info);
   void onJointStates(eprosima::fastdds::dds::DataReader* reader);
+  std::string busyReason() const;  // what a BUSY answer says
   // For a request that starts from the robot: its initial state from the newest joint state.
   // Returns the reason when there is none to use.
   std::string fillRobotState(task::Task& task);

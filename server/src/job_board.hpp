@@ -59,7 +59,9 @@ struct HeldJob {
 };
 
 // kConflict: the id was used before (held or cached) for a different task.
-enum class Arrival { kNew, kCached, kHeld, kConflict, kShuttingDown };
+// kBusyAgain: a copy of a request answered BUSY moments ago (a client's re-send, sent before the
+// BUSY reached it): answered BUSY again, not planned for a client that has its answer.
+enum class Arrival { kNew, kCached, kHeld, kConflict, kShuttingDown, kBusyAgain };
 enum class Admission { kQueued, kBusy, kHeld, kShuttingDown };
 // kNotOwner: the job is held, but the cancel came from someone other than its requester.
 enum class Cancellation { kNotHeld, kNotOwner, kRunning, kRemovedFromQueue, kBeforeStart };
@@ -93,6 +95,10 @@ class JobBoard {
       *held = it->second;
       return Arrival::kHeld;
     }
+    const auto busy = busy_answered_.find(key);
+    if (busy != busy_answered_.end() && std::chrono::steady_clock::now() - busy->second < kBusyMemory) {
+      return Arrival::kBusyAgain;
+    }
     return accepting_ ? Arrival::kNew : Arrival::kShuttingDown;
   }
 
@@ -103,7 +109,10 @@ class JobBoard {
     if (held_.count(job.key)) return Admission::kHeld;
     const std::string key = job.key;
     HeldJob entry{job.client_id, job.request_id, job.fingerprint, -1, false, job.received, job.owner};
-    if (!queue_.push(std::move(job))) return Admission::kBusy;
+    if (!queue_.push(std::move(job))) {
+      rememberBusy(key);
+      return Admission::kBusy;
+    }
     held_[key] = entry;
     *held = entry;
     return Admission::kQueued;
@@ -236,6 +245,21 @@ class JobBoard {
   }
 
  private:
+  // Copies of a request that come within this long of its BUSY answer are answered BUSY again (the
+  // client library re-sends after 2 s without a word; under a flood the BUSY itself takes longer).
+  static constexpr auto kBusyMemory = std::chrono::seconds(10);
+  static constexpr size_t kBusyMemoryKeys = 4096;
+  // Caller holds held_mutex_. Bounded: the oldest keys go first.
+  void rememberBusy(const std::string& key) {
+    const auto now = std::chrono::steady_clock::now();
+    if (busy_answered_.emplace(key, now).second) busy_order_.push_back(key);
+    while (busy_order_.size() > kBusyMemoryKeys ||
+           (!busy_order_.empty() && now - busy_answered_[busy_order_.front()] >= kBusyMemory)) {
+      busy_answered_.erase(busy_order_.front());
+      busy_order_.pop_front();
+    }
+  }
+
   // Running jobs per requester (for take's fairness). Its own lock, taken inside the queue's and
   // the held jobs' locks, and never around another.
   int runningOf(const std::string& requester) const {
@@ -257,6 +281,8 @@ class JobBoard {
 
   mutable std::mutex held_mutex_;
   std::unordered_map<std::string, HeldJob> held_;
+  std::unordered_map<std::string, std::chrono::steady_clock::time_point> busy_answered_;  // under held_mutex_
+  std::deque<std::string> busy_order_;
 
   struct Cached {
     Result result;

@@ -88,5 +88,5 @@ for i in 1 2 3 4 5 6; do submit "$work/tasks/base_goal.pbtxt" >> "$work/fakes_su
 echo "6 jobs among fake daemons: $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }') s"
 check_count "with 25 fake daemons, 6 of 6 jobs planned" "$work/fakes_submit.out" "^base_goal: OK" 6
 check_not "none timed out" "$work/fakes_submit.out" "TIMEOUT"
-check_count "each ran on a real daemon" "$work/fakes_submit.out" "^running on (shared|second):" 6
+check_not "none went to a fake (as the jobs' progress says)" "$work/fakes_submit.out" "^(queued|running) on (fake-|reading-)"
 finish

@@ -37,6 +37,20 @@ TEST(JobBoard, QueuesUntilTheLimitThenAnswersBusy) {
   EXPECT_EQ(board.held(), 2u) << "a BUSY job is not held";
 }
 
+TEST(JobBoard, ACopyOfARequestAnsweredBusyIsBusyAgainNotPlanned) {
+  // A client re-sends a request it has heard nothing about for 2 s; under a flood its BUSY answer
+  // comes later than that, and the copy found room in the queue: planned for nobody.
+  Board board(1, 1, 8);
+  HeldJob held;
+  std::string cached;
+  ASSERT_EQ(board.admit(job("a"), &held), Admission::kQueued);
+  ASSERT_EQ(board.admit(job("b"), &held), Admission::kBusy);
+  bool cancelled = false;
+  ASSERT_TRUE(board.take(0, "", &cancelled));  // the queue has room again
+  EXPECT_EQ(board.arrive(jobKey("client", "b"), 7, &cached, &held), Arrival::kBusyAgain);
+  EXPECT_EQ(board.arrive(jobKey("client", "c"), 7, &cached, &held), Arrival::kNew);
+}
+
 TEST(JobBoard, ARepeatOfAHeldJobIsNotPlannedTwice) {
   Board board(1, 4, 8);
   HeldJob held;

@@ -58,8 +58,9 @@ struct ClientOptions {
   // Re-send a request after this long without a word about it (result or progress).
   std::chrono::milliseconds resend_after{2000};
   // A daemon that has not acknowledged a request (its first progress report) this long after it
-  // was sent, and has said nothing about any other of ours lately, is avoided, and the request goes
-  // to another daemon: a heartbeat alone does not make a daemon (any participant can publish one).
+  // was sent, has said nothing about any other of ours lately and whose heartbeat shows no work,
+  // is avoided, and the request goes to another daemon: a heartbeat alone does not make a daemon
+  // (any participant can publish one).
   std::chrono::milliseconds ack_deadline{1000};
   // Only daemons serving this model (momentum::modelIdentity's hash) plan this client's requests
   // (the request carries it; a daemon of another model refuses it). "" = any model.
