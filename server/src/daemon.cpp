@@ -258,7 +258,7 @@ void Daemon::onStatus(DataReader* reader) {
     auto it = peers_.find(s.daemon_id());
     if (it == peers_.end()) {
       for (auto p = peers_.begin(); peers_.size() >= kMaxPeers && p != peers_.end();) {
-        p = now - p->second.last_seen > std::chrono::seconds(3) ? peers_.erase(p) : std::next(p);
+        p = now - p->second.last_seen > kPeerAlive ? peers_.erase(p) : std::next(p);
       }
       if (peers_.size() >= kMaxPeers) return;
       it = peers_.emplace(s.daemon_id(), Peer{}).first;
@@ -268,15 +268,13 @@ void Daemon::onStatus(DataReader* reader) {
 }
 
 bool Daemon::electedFor(const std::string& key, const std::string& model_hash, double min_uptime) {
-  // The heartbeats' timeout as the clients have it (ClientOptions::daemon_timeout).
-  constexpr auto kAlive = std::chrono::seconds(3);
   if (millisecondsSince(started_) / 1e3 < min_uptime) return false;
   auto score = [&](const std::string& id) { return stableHash(key, stableHash(id + '\n')); };
   const std::uint64_t own = score(options_.daemon_id);
   const auto now = std::chrono::steady_clock::now();
   std::lock_guard<std::mutex> lock(peers_mutex_);
   for (const auto& [id, peer] : peers_) {
-    if (!peer.accepting || now - peer.last_seen > kAlive) continue;
+    if (!peer.accepting || now - peer.last_seen > kPeerAlive) continue;
     const double uptime = peer.uptime + std::chrono::duration<double>(now - peer.last_seen).count();
     if (uptime < min_uptime) continue;
     if (!model_hash.empty() && peer.model_hash != model_hash) continue;

@@ -142,6 +142,8 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
     double uptime = 0.0;  // s, as its last heartbeat said
   };
   static constexpr size_t kMaxPeers = 256;
+  // A daemon not heard from for this long is gone (ClientOptions::daemon_timeout, the clients').
+  static constexpr auto kPeerAlive = std::chrono::seconds(3);
   mutable std::mutex peers_mutex_;
   std::unordered_map<std::string, Peer> peers_;
   std::string duplicate_of_;  // under peers_mutex_

@@ -97,6 +97,12 @@ bool waitMatched(DataWriter* writer, int seconds) {
   return false;
 }
 
+DataReaderQos reliableReader() {
+  DataReaderQos q = DATAREADER_QOS_DEFAULT;
+  q.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  return q;
+}
+
 DataWriterQos reliableWriter() {
   DataWriterQos q = DATAWRITER_QOS_DEFAULT;
   q.reliability().kind = RELIABLE_RELIABILITY_QOS;
@@ -117,8 +123,7 @@ int cancelAll(int domain, const std::string& profile, double seconds) {
       p->create_publisher(PUBLISHER_QOS_DEFAULT)
           ->create_datawriter(p->create_topic("rt/momentum/cancel", cancel_type.get_type_name(), TOPIC_QOS_DEFAULT),
                               reliableWriter());
-  DataReaderQos reliable = DATAREADER_QOS_DEFAULT;
-  reliable.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  DataReaderQos reliable = reliableReader();
   DataReader* reader =
       p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)
           ->create_datareader(p->create_topic("rt/momentum/progress", progress_type.get_type_name(), TOPIC_QOS_DEFAULT),
@@ -368,8 +373,7 @@ int eavesdrop(int domain, const std::string& profile, double seconds) {
   for (TypeSupport* t : {&request_type, &result_type, &trajectory_type}) t->register_type(p);
   auto* publisher = p->create_publisher(PUBLISHER_QOS_DEFAULT);
   auto* subscriber = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
-  DataReaderQos reliable = DATAREADER_QOS_DEFAULT;
-  reliable.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  DataReaderQos reliable = reliableReader();
   auto open_reader = [&](const char* topic, TypeSupport& type) -> DataReader* {
     DataReader* r =
         subscriber->create_datareader(p->create_topic(topic, type.get_type_name(), TOPIC_QOS_DEFAULT), reliable);
@@ -469,8 +473,7 @@ int fakeDaemons(int domain, const std::string& profile, int count, double second
               p->create_topic("rt/momentum/planner_status", status_type.get_type_name(), TOPIC_QOS_DEFAULT), qos);
   DataReader* requests = nullptr;
   if (reads) {
-    DataReaderQos reliable = DATAREADER_QOS_DEFAULT;
-    reliable.reliability().kind = RELIABLE_RELIABILITY_QOS;
+    DataReaderQos reliable = reliableReader();
     requests =
         p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)
             ->create_datareader(
@@ -517,8 +520,7 @@ int untargeted(int domain, const std::string& profile, int count, double seconds
                            ->create_datawriter(p->create_topic("rt/momentum/plan_request", request_type.get_type_name(),
                                                                TOPIC_QOS_DEFAULT),
                                                reliableWriter());
-  DataReaderQos reliable = DATAREADER_QOS_DEFAULT;
-  reliable.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  DataReaderQos reliable = reliableReader();
   reliable.history().kind = KEEP_ALL_HISTORY_QOS;
   DataReader* results =
       p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)
