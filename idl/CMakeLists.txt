@@ -12,6 +12,7 @@ set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_program(ROSIDL rosidl REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 file(GLOB momentum_msg_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs/msg/*.msg)
+file(GLOB momentum_action_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs/action/*.action)
 set(momentum_idl ${gen}/momentum_msgs.idl)
 set(adapter_idl)
 set(msg_paths)
@@ -20,19 +21,24 @@ foreach(file ${momentum_msg_files})
   list(APPEND adapter_idl ${CMAKE_CURRENT_BINARY_DIR}/rosidl/msg/${stem}.idl)
   list(APPEND msg_paths msg/${stem}.msg)
 endforeach()
+foreach(file ${momentum_action_files})
+  get_filename_component(stem ${file} NAME_WE)
+  list(APPEND adapter_idl ${CMAKE_CURRENT_BINARY_DIR}/rosidl/action/${stem}.idl)
+  list(APPEND msg_paths action/${stem}.action)
+endforeach()
 add_custom_command(OUTPUT ${momentum_idl}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
   COMMAND ${ROSIDL} translate --to idl -o ${CMAKE_CURRENT_BINARY_DIR}/rosidl momentum_msgs ${msg_paths} > /dev/null
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ros_idl_to_dds.py momentum_msgs ${momentum_idl} ${adapter_idl}
-  DEPENDS ${momentum_msg_files} ${CMAKE_CURRENT_SOURCE_DIR}/ros_idl_to_dds.py
+  DEPENDS ${momentum_msg_files} ${momentum_action_files} ${CMAKE_CURRENT_SOURCE_DIR}/ros_idl_to_dds.py
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs
-  COMMENT "rosidl: momentum_msgs/msg/*.msg to the DDS IDL")
+  COMMENT "rosidl: momentum_msgs/msg/*.msg and action/*.action to the DDS IDL")
 add_custom_target(momentum_msgs_idl DEPENDS ${momentum_idl})
 set(MOMENTUM_MSGS_IDL ${momentum_idl} PARENT_SCOPE)  # for the Cyclone DDS interop client
 
 # The ROS 2 standard messages Momentum publishes (trajectories, joint states, tf) and ROS 2's graph
 # type, written after ros2/common_interfaces, rcl_interfaces and rmw_dds_common.
-set(idl_files ${momentum_idl} ros2/builtin_interfaces.idl ros2/std_msgs.idl ros2/geometry_msgs.idl
+set(idl_files ${momentum_idl} ros2/builtin_interfaces.idl ros2/unique_identifier_msgs.idl ros2/action_msgs.idl ros2/std_msgs.idl ros2/geometry_msgs.idl
   ros2/trajectory_msgs.idl ros2/sensor_msgs.idl ros2/tf2_msgs.idl ros2/rmw_dds_common.idl ros2/visualization_msgs.idl)
 set(generated)
 set(generated_sources)
@@ -48,9 +54,10 @@ add_custom_command(OUTPUT ${generated}
     ${momentum_idl} ${CMAKE_CURRENT_SOURCE_DIR}/ros2/trajectory_msgs.idl
     ${CMAKE_CURRENT_SOURCE_DIR}/ros2/sensor_msgs.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/tf2_msgs.idl
     ${CMAKE_CURRENT_SOURCE_DIR}/ros2/rmw_dds_common.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/visualization_msgs.idl
+    ${CMAKE_CURRENT_SOURCE_DIR}/ros2/action_msgs.idl
   DEPENDS ${idl_files}
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  COMMENT "fastddsgen: momentum_msgs, trajectory_msgs, geometry_msgs, sensor_msgs, tf2_msgs, std_msgs, builtin_interfaces, rmw_dds_common, visualization_msgs")
+  COMMENT "fastddsgen: momentum_msgs, trajectory_msgs, geometry_msgs, sensor_msgs, tf2_msgs, std_msgs, builtin_interfaces, rmw_dds_common, visualization_msgs, action_msgs, unique_identifier_msgs")
 
 add_library(momentum_dds_types STATIC ${generated_sources})
 target_include_directories(momentum_dds_types SYSTEM PUBLIC ${gen})

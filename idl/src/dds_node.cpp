@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "momentum/transport/ros_graph.hpp"
+#include "action_msgsPubSubTypes.h"
 #include "momentum_msgsPubSubTypes.h"
 #include "sensor_msgsPubSubTypes.h"
 #include "std_msgsPubSubTypes.h"
@@ -84,6 +85,25 @@ ChannelSpec spec(Channel channel) {
       // The newest plan's, for a viewer that opens later (RViz's and Foxglove's readers are
       // transient-local).
       return {"rt/momentum/plan_markers", true, true, 1, 1};
+    // The Plan action with rcl_action's QoS: its services reliable and volatile (ROS 2's services
+    // default, depth 10; our request readers hold more), feedback as a topic's default, status
+    // transient-local with the newest array only (a client that joins learns every goal's state).
+    case Channel::kActionSendGoal:
+      return {"rq/momentum/plan/_action/send_goalRequest", false, false, 10, 64};
+    case Channel::kActionSendGoalReply:
+      return {"rr/momentum/plan/_action/send_goalReply", false, false, 16, 10};
+    case Channel::kActionGetResult:
+      return {"rq/momentum/plan/_action/get_resultRequest", false, false, 10, 64};
+    case Channel::kActionGetResultReply:
+      return {"rr/momentum/plan/_action/get_resultReply", false, false, 16, 10};
+    case Channel::kActionCancelGoal:
+      return {"rq/momentum/plan/_action/cancel_goalRequest", false, false, 10, 64};
+    case Channel::kActionCancelGoalReply:
+      return {"rr/momentum/plan/_action/cancel_goalReply", false, false, 16, 10};
+    case Channel::kActionFeedback:
+      return {"rt/momentum/plan/_action/feedback", false, false, 10, 10};
+    case Channel::kActionStatus:
+      return {"rt/momentum/plan/_action/status", true, true, 1, 1};
   }
   throw TransportError("unknown channel");
 }
@@ -111,6 +131,7 @@ class CheckedType : public Generated {
 
 TopicDataType* newType(Channel channel, std::atomic<uint64_t>* dropped) {
   namespace m = momentum_msgs::msg::dds_;
+  namespace a = momentum_msgs::action::dds_;
   switch (channel) {
     case Channel::kRequest:
       return new CheckedType<m::PlanRequest_PubSubType>(dropped);
@@ -145,6 +166,22 @@ TopicDataType* newType(Channel channel, std::atomic<uint64_t>* dropped) {
       return new CheckedType<sensor_msgs::msg::dds_::JointState_PubSubType>(dropped);
     case Channel::kPlanMarkers:
       return new CheckedType<visualization_msgs::msg::dds_::MarkerArray_PubSubType>(dropped);
+    case Channel::kActionSendGoal:
+      return new CheckedType<a::Plan_SendGoal_Request_PubSubType>(dropped);
+    case Channel::kActionSendGoalReply:
+      return new CheckedType<a::Plan_SendGoal_Response_PubSubType>(dropped);
+    case Channel::kActionGetResult:
+      return new CheckedType<a::Plan_GetResult_Request_PubSubType>(dropped);
+    case Channel::kActionGetResultReply:
+      return new CheckedType<a::Plan_GetResult_Response_PubSubType>(dropped);
+    case Channel::kActionCancelGoal:
+      return new CheckedType<action_msgs::srv::dds_::CancelGoal_Request_PubSubType>(dropped);
+    case Channel::kActionCancelGoalReply:
+      return new CheckedType<action_msgs::srv::dds_::CancelGoal_Response_PubSubType>(dropped);
+    case Channel::kActionFeedback:
+      return new CheckedType<a::Plan_FeedbackMessage_PubSubType>(dropped);
+    case Channel::kActionStatus:
+      return new CheckedType<action_msgs::msg::dds_::GoalStatusArray_PubSubType>(dropped);
   }
   throw TransportError("unknown channel");
 }

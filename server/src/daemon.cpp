@@ -137,6 +137,29 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
         e.what());
   }
   request_reader_ = node_->reader(transport::Channel::kRequest, this);
+  try {
+    PlanActionHandlers handlers;
+    handlers.submit = [this](const GoalId& id, const momentum_msgs::action::dds_::Plan_Goal_& goal,
+                             const std::string& owner) {
+      const std::string request_id = goalHex(id);
+      const std::string client_id = kActionClientId, no_model;
+      return submit({client_id, request_id, goal.target_daemon_id(), no_model, goal.task(),
+                     ReplyTo{SampleIdentity::unknown(), id}, owner});
+    };
+    handlers.cancel = [this](const GoalId& id, const std::string& owner) {
+      cancelJob(jobKey(kActionClientId, goalHex(id)), owner, kActionClientId, goalHex(id));
+    };
+    handlers.requester_gone = [this](const eprosima::fastrtps::rtps::GUID_t& writer) { requesterGone(writer); };
+    handlers.has_peers = [this] {
+      const auto now = std::chrono::steady_clock::now();
+      std::lock_guard<std::mutex> lock(peers_mutex_);
+      return std::any_of(peers_.begin(), peers_.end(),
+                         [&](const auto& peer) { return now - peer.second.last_seen <= kPeerAlive; });
+    };
+    action_ = std::make_unique<PlanActionServer>(*node_, std::move(handlers));
+  } catch (const transport::TransportError& e) {
+    spdlog::warn("{}: the ROS 2 action /momentum/plan is not served (plan requests on topics still are)", e.what());
+  }
   publishStatus(true);
   spdlog::info("momentumd {} ready: domain {}, {} workers, queue limit {}", options_.daemon_id, options_.domain,
                options_.workers, options_.queue_limit);
@@ -147,10 +170,12 @@ Daemon::~Daemon() {
   if (status_reader_ != nullptr) status_reader_->set_listener(nullptr);
   cancel_reader_->set_listener(nullptr);
   joint_state_reader_->set_listener(nullptr);
+  if (action_) action_->detach();
   board_.shutdown();
   for (auto& w : workers_) {
     if (w.joinable()) w.join();
   }
+  action_.reset();
   node_.reset();
 }
 
@@ -166,6 +191,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
       if (robot_description_) robot_description_->poll();
       next_heartbeat += std::chrono::seconds(1);
     }
+    if (action_) action_->poll();
     if (now >= next_progress) {
       publishRunningProgress();
       next_progress = now + std::chrono::milliseconds(100);  // ≤ 10 Hz per job
@@ -211,10 +237,12 @@ void Daemon::on_subscription_matched(DataReader* reader,
   if (reader != request_reader_ || info.current_count_change >= 0) return;
   eprosima::fastrtps::rtps::GUID_t writer;
   eprosima::fastrtps::rtps::iHandle2GUID(writer, info.last_publication_handle);
-  eprosima::fastrtps::rtps::SampleIdentity of_writer;
-  of_writer.writer_guid(writer);
+  requesterGone(writer);
+}
+
+void Daemon::requesterGone(const eprosima::fastrtps::rtps::GUID_t& writer) {
   std::vector<DaemonJob> removed;
-  const int running = board_.cancelOwnedBy(participantOf(of_writer), &removed);
+  const int running = board_.cancelOwnedBy(participantOf(writer), &removed);
   for (const auto& job : removed) {
     spdlog::info("job id={} client={} status=CANCELLED while queued: its requester is gone", job.request_id,
                  job.client_id);
@@ -290,71 +318,82 @@ bool Daemon::neverHeard(const std::string& daemon_id) const {
 }
 
 void Daemon::onRequest(const wire::PlanRequest_& request, const SampleInfo& info) {
+  const ReplyTo to{info.sample_identity, std::nullopt};
+  if (request.client_id() == kActionClientId) {
+    const std::string reason = std::string("client_id '") + kActionClientId + "' is reserved for the Plan action's goals";
+    replyStatus({request.client_id(), request.request_id(), request.task().name(), to}, plan::INVALID_REQUEST, reason);
+    return;
+  }
+  submit({request.client_id(), request.request_id(), request.target_daemon_id(), request.model_hash(),
+          request.task(), to, participantOf(info.sample_identity.writer_guid())});
+}
+
+GoalOutcome Daemon::submit(const Submission& request) {
   // A daemon knows its peers once it has heard a few heartbeats (one a second): only daemons up
   // this long answer for a target nobody has heard.
   constexpr double kKnowsPeersAfter = 5.0;  // s
-  const bool untargeted = request.target_daemon_id().empty();
-  const Requester from{request.client_id(), request.request_id(), request.task().name(), info.sample_identity};
-  if (!untargeted && request.target_daemon_id() != options_.daemon_id) {
+  const bool untargeted = request.target_daemon_id.empty();
+  const Requester from{request.client_id, request.request_id, request.task.name(), request.to};
+  if (!untargeted && request.target_daemon_id != options_.daemon_id) {
     // For another daemon; but if none with that id has been heard, one daemon says so (the request
     // would go unanswered). Not cached: sent to a daemon that exists, the same id is planned.
-    const std::string key = jobKey(request.client_id(), request.request_id());
-    if (!neverHeard(request.target_daemon_id()) || !electedFor(key, request.model_hash(), kKnowsPeersAfter)) return;
+    const std::string key = jobKey(request.client_id, request.request_id);
+    if (!neverHeard(request.target_daemon_id) || !electedFor(key, request.model_hash, kKnowsPeersAfter)) return GoalOutcome::kIgnored;
     const std::string reason =
-        "target_daemon_id '" + logSafe(request.target_daemon_id()) + "' names no daemon heard on this domain";
-    spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"", logSafe(request.client_id()),
-                 logSafe(request.request_id()), reason);
+        "target_daemon_id '" + logSafe(request.target_daemon_id) + "' names no daemon heard on this domain";
+    spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"", logSafe(request.client_id),
+                 logSafe(request.request_id), reason);
     replyStatus(from, plan::INVALID_REQUEST, reason);
-    return;
+    return GoalOutcome::kAccepted;
   }
-  if (!request.model_hash().empty() && request.model_hash() != options_.model_hash) {
-    if (untargeted) return;  // for a daemon of another model
+  if (!request.model_hash.empty() && request.model_hash != options_.model_hash) {
+    if (untargeted) return GoalOutcome::kIgnored;  // for a daemon of another model
     const std::string reason = "this daemon serves the model '" + options_.model_name + "' (hash " +
-                               options_.model_hash + "), not the requested hash '" + logSafe(request.model_hash()) +
+                               options_.model_hash + "), not the requested hash '" + logSafe(request.model_hash) +
                                "'";
-    spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"", logSafe(request.client_id()),
-                 logSafe(request.request_id()), reason);
+    spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"", logSafe(request.client_id),
+                 logSafe(request.request_id), reason);
     replyStatus(from, plan::INVALID_REQUEST, reason);
-    return;
+    return GoalOutcome::kAccepted;
   }
   // One daemon plans a request that names none (each would, and the client get two answers).
-  if (untargeted && !electedFor(jobKey(request.client_id(), request.request_id()), request.model_hash())) return;
-  std::string bad_id = idProblem(request.client_id(), "client_id");
-  if (bad_id.empty()) bad_id = idProblem(request.request_id(), "request_id");
+  if (untargeted && !electedFor(jobKey(request.client_id, request.request_id), request.model_hash)) return GoalOutcome::kIgnored;
+  std::string bad_id = idProblem(request.client_id, "client_id");
+  if (bad_id.empty()) bad_id = idProblem(request.request_id, "request_id");
   if (!bad_id.empty()) {
     // Not planned, not cached (an invalid id identifies nothing): answered, so the client learns why.
-    spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"", logSafe(request.client_id()),
-                 logSafe(request.request_id()), bad_id);
+    spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"", logSafe(request.client_id),
+                 logSafe(request.request_id), bad_id);
     replyStatus(from, plan::INVALID_REQUEST, bad_id);
-    return;
+    return GoalOutcome::kAccepted;
   }
-  const std::string key = jobKey(request.client_id(), request.request_id());
+  const std::string key = jobKey(request.client_id, request.request_id);
   // Converted once: the job plans this task (with the daemon's budget and robot state filled in).
-  task::Task task = transport::fromWire(request.task());
+  task::Task task = transport::fromWire(request.task);
   const size_t fingerprint = fingerprintOf(task);
   wire::PlanResult_ cached;
   HeldJob held;
   switch (board_.arrive(key, fingerprint, &cached, &held)) {
     case Arrival::kCached:
-      spdlog::info("job id={} client={} answered from the result cache", request.request_id(), request.client_id());
-      answerFromCache(std::move(cached), info.sample_identity);
-      return;
+      spdlog::info("job id={} client={} answered from the result cache", request.request_id, request.client_id);
+      answerFromCache(std::move(cached), request.to);
+      return GoalOutcome::kAccepted;
     case Arrival::kHeld:  // a retry of a job this daemon holds: say so, and plan it once
       publishProgress(held);
-      return;
+      return GoalOutcome::kAccepted;
     case Arrival::kConflict: {
-      const std::string reason = "request_id '" + request.request_id() + "' was used before for a different task";
-      spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
-                   request.client_id(), reason);
+      const std::string reason = "request_id '" + request.request_id + "' was used before for a different task";
+      spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id,
+                   request.client_id, reason);
       replyStatus(from, plan::INVALID_REQUEST, reason);
-      return;
+      return GoalOutcome::kAccepted;
     }
     case Arrival::kShuttingDown:
       replyStatus(from, plan::SHUTTING_DOWN, "the daemon is stopping");
-      return;
+      return GoalOutcome::kRejected;
     case Arrival::kBusyAgain:
       replyStatus(from, plan::BUSY, busyReason());
-      return;
+      return GoalOutcome::kRejected;
     case Arrival::kNew:
       break;
   }
@@ -365,52 +404,53 @@ void Daemon::onRequest(const wire::PlanRequest_& request, const SampleInfo& info
     const std::string reason = "solver.time_budget " + std::to_string(task.solver().time_budget()) +
                                " s is above this daemon's max_time_budget of " +
                                std::to_string(options_.max_time_budget) + " s";
-    spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(), request.client_id(),
+    spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id, request.client_id,
                  reason);
     answerFinally(key, fingerprint, from, plan::INVALID_REQUEST, reason);
-    return;
+    return GoalOutcome::kAccepted;
   }
   if (task.initial_state().from_robot()) {
     const std::string reason = fillRobotState(task);
     if (!reason.empty()) {
-      spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(),
-                   request.client_id(), logSafe(reason));
+      spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id,
+                   request.client_id, logSafe(reason));
       answerFinally(key, fingerprint, from, plan::INVALID_REQUEST, reason);
-      return;
+      return GoalOutcome::kAccepted;
     }
   }
   auto validated = validateTask(model_, task);
   if (const auto* reason = std::get_if<std::string>(&validated)) {
-    spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id(), request.client_id(),
+    spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id, request.client_id,
                  logSafe(*reason));
     answerFinally(key, fingerprint, from, plan::INVALID_REQUEST, *reason);
-    return;
+    return GoalOutcome::kAccepted;
   }
   DaemonJob job{key,
-                request.client_id(),
-                request.request_id(),
+                request.client_id,
+                request.request_id,
                 fingerprint,
                 std::move(std::get<PlanningProblem>(validated)),
                 std::move(task),
-                info.sample_identity,
-                participantOf(info.sample_identity),
+                request.to,
+                request.owner,
                 std::chrono::steady_clock::now()};
   switch (board_.admit(std::move(job), &held)) {
     case Admission::kQueued:
       publishProgress(held);
       publishStatus(true);  // a fresh load figure for the clients choosing a daemon
-      break;
+      return GoalOutcome::kAccepted;
     case Admission::kBusy:
-      spdlog::info("job id={} client={} status=BUSY queue={}", request.request_id(), request.client_id(),
+      spdlog::info("job id={} client={} status=BUSY queue={}", request.request_id, request.client_id,
                    board_.queueLimit());
       replyStatus(from, plan::BUSY, busyReason());
-      break;
+      return GoalOutcome::kRejected;
     case Admission::kHeld:
-      break;
+      return GoalOutcome::kAccepted;
     case Admission::kShuttingDown:
       replyStatus(from, plan::SHUTTING_DOWN, "the daemon is stopping");
-      break;
+      return GoalOutcome::kRejected;
   }
+  return GoalOutcome::kRejected;
 }
 
 std::string Daemon::busyReason() const {
@@ -449,30 +489,33 @@ std::string Daemon::fillRobotState(task::Task& task) {
 
 void Daemon::onCancels(DataReader* reader) {
   transport::takeEach<wire::Cancel_>(reader, [&](const wire::Cancel_& cancel, const SampleInfo& info) {
-    std::optional<DaemonJob> waiting;
-    switch (
-        board_.cancel(jobKey(cancel.client_id(), cancel.request_id()), participantOf(info.sample_identity), &waiting)) {
-      case Cancellation::kNotOwner:
-        // Job keys can be read on the progress topic: only the participant that sent the request
-        // may cancel it.
-        spdlog::warn("job id={} client={} cancel refused: sent by another participant than the request",
-                     logSafe(cancel.request_id()), logSafe(cancel.client_id()));
-        break;
-      case Cancellation::kRunning:
-        spdlog::info("job id={} client={} cancel requested while running", logSafe(cancel.request_id()),
-                     logSafe(cancel.client_id()));
-        break;
-      case Cancellation::kRemovedFromQueue:
-        spdlog::info("job id={} client={} status=CANCELLED while queued", logSafe(cancel.request_id()),
-                     logSafe(cancel.client_id()));
-        answerFinally(waiting->key, waiting->fingerprint, requesterOf(*waiting), plan::CANCELLED,
-                      "cancelled before it started");
-        break;
-      case Cancellation::kBeforeStart:  // the worker that took it answers CANCELLED
-      case Cancellation::kNotHeld:      // not ours, or finished (its result is on its way)
-        break;
-    }
+    cancelJob(jobKey(cancel.client_id(), cancel.request_id()), participantOf(info.sample_identity.writer_guid()),
+              cancel.client_id(), cancel.request_id());
   });
+}
+
+void Daemon::cancelJob(const std::string& key, const std::string& owner, const std::string& client_id,
+                       const std::string& request_id) {
+  std::optional<DaemonJob> waiting;
+  switch (board_.cancel(key, owner, &waiting)) {
+    case Cancellation::kNotOwner:
+      // Job keys can be read on the progress topic: only the participant that sent the request
+      // may cancel it.
+      spdlog::warn("job id={} client={} cancel refused: sent by another participant than the request",
+                   logSafe(request_id), logSafe(client_id));
+      break;
+    case Cancellation::kRunning:
+      spdlog::info("job id={} client={} cancel requested while running", logSafe(request_id), logSafe(client_id));
+      break;
+    case Cancellation::kRemovedFromQueue:
+      spdlog::info("job id={} client={} status=CANCELLED while queued", logSafe(request_id), logSafe(client_id));
+      answerFinally(waiting->key, waiting->fingerprint, requesterOf(*waiting), plan::CANCELLED,
+                    "cancelled before it started");
+      break;
+    case Cancellation::kBeforeStart:  // the worker that took it answers CANCELLED
+    case Cancellation::kNotHeld:      // not ours, or finished (its result is on its way)
+      break;
+  }
 }
 
 void Daemon::workerLoop(int index) {
@@ -488,6 +531,7 @@ void Daemon::workerLoop(int index) {
       continue;
     }
     family = job->task.name();
+    if (action_ && job->reply.goal) action_->executing(*job->reply.goal);
     progress_[slot]->reset();
     publishStatus(board_.accepting());
     const double queue_ms = millisecondsSince(job->received);
@@ -540,10 +584,14 @@ void Daemon::releaseFreedMemory() {
   malloc_trim(0);
 }
 
-void Daemon::answerFromCache(wire::PlanResult_ cached, const SampleIdentity& identity) {
+void Daemon::answerFromCache(wire::PlanResult_ cached, const ReplyTo& to) {
+  if (to.goal) {
+    if (action_) action_->finished(*to.goal, cached);
+    return;
+  }
   std::lock_guard<std::mutex> write(write_mutex_);
   WriteParams params;
-  params.related_sample_identity(identity);
+  params.related_sample_identity(to.identity);
   result_writer_->write(&cached, params);
 }
 
@@ -552,9 +600,13 @@ wire::PlanResult_ Daemon::reply(const Requester& to, const plan::Plan& plan) {
   result.request_id(to.request_id);
   result.client_id(to.client_id);
   result.daemon_id(options_.daemon_id);
+  if (to.to.goal) {
+    if (action_) action_->finished(*to.to.goal, result);
+    return result;
+  }
   std::lock_guard<std::mutex> write(write_mutex_);
   WriteParams params;
-  params.related_sample_identity(to.identity);
+  params.related_sample_identity(to.to.identity);
   result_writer_->write(&result, params);
   return result;
 }
@@ -586,6 +638,10 @@ void Daemon::publishProgress(const HeldJob& job) {
     p.infeasibility(s.infeasibility.load(std::memory_order_relaxed));
   }
   p.elapsed(millisecondsSince(job.received) / 1e3);
+  if (job.client_id == kActionClientId) {
+    if (const auto goal = goalFromHex(job.request_id); goal && action_) action_->feedback(*goal, p);
+    return;
+  }
   std::lock_guard<std::mutex> write(write_mutex_);
   progress_writer_->write(&p);
 }

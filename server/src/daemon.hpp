@@ -10,12 +10,14 @@
 #include <list>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <unordered_map>
 #include <vector>
 
 #include "job_board.hpp"
+#include "plan_action.hpp"
 #include "momentum/daemon_config.pb.h"
 #include "momentum/model/model.hpp"
 #include "momentum/nlp/problem.hpp"
@@ -65,17 +67,33 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
 
  private:
+  // Where a job's answer goes: a PlanResult to the request's sample identity, or, for a goal of
+  // the Plan action, to the action server.
+  struct ReplyTo {
+    eprosima::fastrtps::rtps::SampleIdentity identity;
+    std::optional<GoalId> goal;
+  };
   // Who asked, and where the answer goes.
   struct Requester {
     std::string client_id, request_id, task_name;
-    eprosima::fastrtps::rtps::SampleIdentity identity;
+    ReplyTo to;
   };
-  using Board = JobBoard<eprosima::fastrtps::rtps::SampleIdentity, transport::wire::PlanResult_>;
+  // A request to plan, from rt/momentum/plan_request or the Plan action.
+  struct Submission {
+    const std::string& client_id;
+    const std::string& request_id;
+    const std::string& target_daemon_id;
+    const std::string& model_hash;
+    const transport::wire::TaskSpec_& task;
+    ReplyTo to;
+    std::string owner;  // the requester's participant (participantOf)
+  };
+  using Board = JobBoard<ReplyTo, transport::wire::PlanResult_>;
   using DaemonJob = Board::JobT;
   // The identity that owns a job (JobBoard's Job::owner): the DDS participant of the writer of
   // `sample` (the GUID prefix its request writer and cancel writer share).
-  static std::string participantOf(const eprosima::fastrtps::rtps::SampleIdentity& sample) {
-    const auto& prefix = sample.writer_guid().guidPrefix.value;
+  static std::string participantOf(const eprosima::fastrtps::rtps::GUID_t& writer) {
+    const auto& prefix = writer.guidPrefix.value;
     return {reinterpret_cast<const char*>(prefix), sizeof(prefix)};
   }
   static Requester requesterOf(const DaemonJob& job) {
@@ -85,6 +103,13 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   void onRequests(eprosima::fastdds::dds::DataReader* reader);
   // One request, on loan from the reader (transport::takeEach).
   void onRequest(const transport::wire::PlanRequest_& request, const eprosima::fastdds::dds::SampleInfo& info);
+  // Plans it, or answers why not, or leaves it to another daemon.
+  GoalOutcome submit(const Submission& s);
+  // Cancels a job for its owner (a cancel message, or the Plan action's cancel service).
+  void cancelJob(const std::string& key, const std::string& owner, const std::string& client_id,
+                 const std::string& request_id);
+  // The requester that wrote with `writer` is gone: its jobs are cancelled.
+  void requesterGone(const eprosima::fastrtps::rtps::GUID_t& writer);
   void onJointStates(eprosima::fastdds::dds::DataReader* reader);
   std::string busyReason() const;  // what a BUSY answer says
   // For a request that starts from the robot: its initial state from the newest joint state.
@@ -104,7 +129,7 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   void workerLoop(int index);
   void releaseFreedMemory();  // after each job
   // Publishes a cached result again, to a new requester.
-  void answerFromCache(transport::wire::PlanResult_ cached, const eprosima::fastrtps::rtps::SampleIdentity& identity);
+  void answerFromCache(transport::wire::PlanResult_ cached, const ReplyTo& to);
   // Sends `plan` to the requester; returns what was sent (the result a retry is answered with).
   transport::wire::PlanResult_ reply(const Requester& to, const plan::Plan& plan);
   transport::wire::PlanResult_ replyStatus(const Requester& to, plan::Status status, const std::string& message);
@@ -132,6 +157,7 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* cancel_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* joint_state_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
+  std::unique_ptr<PlanActionServer> action_;  // null when DDS-Security permissions do not grant it
 
   // The other daemons on the domain, by id, from their heartbeats. Bounded: made-up heartbeats
   // cannot grow it (the stale are dropped first, then new ids are not taken).

@@ -7,24 +7,8 @@ const { parse } = require("@foxglove/rosmsg");
 const { RosNode } = require("@foxglove/ros2");
 const { getNetworkInterfaces, UdpSocketNode } = require("@foxglove/ros2/nodejs");
 const { definitionOf } = require("./message_definitions.cjs");
-const path = require("path");
 
-// @foxglove/rtps 1.6.0 fills a reply to an ACKNACK with DATA up to 1,400 bytes, then appends a
-// HEARTBEAT without checking its room: with the 1,400-byte buffer of a SubMessageGroup that throws
-// a RangeError and the node dies (seen in CI, answering the many resends our participant asked for
-// under ASan). Its groups get the room a datagram has on a 1,500-byte MTU, 1,472 bytes, which the
-// 32-byte HEARTBEAT fits in after any 1,400 bytes of DATA. Loaded by absolute path: the package's
-// "exports" hide the module, and Participant.js looks the class up on it at each use.
-{
-  const rtps = path.dirname(require.resolve("@foxglove/rtps"));
-  const groups = require(path.join(rtps, "messaging", "SubMessageGroup.js"));
-  const Base = groups.SubMessageGroup;
-  groups.SubMessageGroup = class extends Base {
-    constructor(options = {}) {
-      super({ maxSize: 1472, ...options });
-    }
-  };
-}
+require("./rtps_patches.cjs"); // before the stack is used
 
 const first = (list) => (list.length > 0 ? list[0] : "none");
 const describe = {

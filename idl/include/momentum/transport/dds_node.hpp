@@ -50,8 +50,18 @@ enum class Channel {
   kLoopGoal,          // new goals or a cancel for a running re-planning loop (LoopGoal.msg)
   kRobotState,        // all 19 planner coordinates from the controller (sensor_msgs/JointState), for momentumd
   kPlanMarkers,       // visualization_msgs/MarkerArray: each plan's paths and goals (ros_markers.hpp)
+  // The ROS 2 action momentum_msgs/action/Plan on /momentum/plan, as rmw_fastrtps lays an action
+  // out: three services (a request and a reply topic each) and two topics.
+  kActionSendGoal,         // rq/momentum/plan/_action/send_goalRequest
+  kActionSendGoalReply,    // rr/momentum/plan/_action/send_goalReply
+  kActionGetResult,        // rq/momentum/plan/_action/get_resultRequest
+  kActionGetResultReply,   // rr/momentum/plan/_action/get_resultReply
+  kActionCancelGoal,       // rq/momentum/plan/_action/cancel_goalRequest (action_msgs/srv/CancelGoal)
+  kActionCancelGoalReply,  // rr/momentum/plan/_action/cancel_goalReply
+  kActionFeedback,         // rt/momentum/plan/_action/feedback
+  kActionStatus,           // rt/momentum/plan/_action/status (action_msgs/msg/GoalStatusArray)
 };
-inline constexpr size_t kChannelCount = 17;
+inline constexpr size_t kChannelCount = 25;
 
 // The DDS topic name of a channel ("rt/momentum/plan_request", ...).
 const char* topicName(Channel channel);
