@@ -30,22 +30,31 @@ days=3650
 
 topics_xml() { for t in "$@"; do printf '            <topic>%s</topic>\n' "$t"; done; }
 
+# The Plan action (/momentum/plan) as rmw_fastrtps lays it out: what its server writes and reads.
+action_server_pub=(rr/momentum/plan/_action/send_goalReply rr/momentum/plan/_action/get_resultReply
+                   rr/momentum/plan/_action/cancel_goalReply rt/momentum/plan/_action/feedback
+                   rt/momentum/plan/_action/status)
+action_server_sub=(rq/momentum/plan/_action/send_goalRequest rq/momentum/plan/_action/get_resultRequest
+                   rq/momentum/plan/_action/cancel_goalRequest)
+
 grant_xml() {  # grant_xml NAME ROLE
   local name=$1 role=$2 pub=() sub=()
   # Every role: the ROS 2 graph (ros_discovery_info, as sros2 grants it), then its own topics.
   case $role in
     daemon)
       pub=(ros_discovery_info rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/joint_trajectory
-           rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/momentum/plan_markers rt/robot_description)
-      sub=(rt/momentum/plan_request rt/momentum/cancel rt/momentum/robot_state rt/momentum/planner_status) ;;
+           rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/momentum/plan_markers rt/robot_description
+           "${action_server_pub[@]}")
+      sub=(rt/momentum/plan_request rt/momentum/cancel rt/momentum/robot_state rt/momentum/planner_status
+           "${action_server_sub[@]}") ;;
     controller)
       pub=(ros_discovery_info rt/joint_states rt/momentum/robot_state rt/tf rt/tf_static rt/momentum/tracking_report
            rt/momentum/tracking_summary)
       sub=(rt/momentum/joint_trajectory) ;;
     client)
-      pub=(ros_discovery_info rt/momentum/plan_request rt/momentum/cancel)
+      pub=(ros_discovery_info rt/momentum/plan_request rt/momentum/cancel "${action_server_sub[@]}")
       sub=(rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/tracking_report
-           rt/momentum/tracking_summary) ;;
+           rt/momentum/tracking_summary "${action_server_pub[@]}") ;;
     monitor)
       pub=(ros_discovery_info)
       sub=(rt/momentum/planner_status rt/momentum/tracking_summary) ;;

@@ -17,7 +17,7 @@ enable_language(C)
 
 set(idl_dir ${PROJECT_SOURCE_DIR}/idl)
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/cyclone)
-set(stems momentum_msgs trajectory_msgs geometry_msgs builtin_interfaces std_msgs)
+set(stems momentum_msgs trajectory_msgs geometry_msgs builtin_interfaces std_msgs unique_identifier_msgs)
 set(sources)
 foreach(stem ${stems})
   list(APPEND sources ${gen}/${stem}.c)
@@ -29,8 +29,9 @@ add_custom_command(OUTPUT ${sources}
   COMMAND ${CYCLONE_IDLC} -x final -l c -I ${idl_dir}/ros2 -o ${gen} ${idl_dir}/ros2/builtin_interfaces.idl
   COMMAND ${CYCLONE_IDLC} -x final -l c -I ${idl_dir}/ros2 -o ${gen} ${idl_dir}/ros2/std_msgs.idl
   COMMAND ${CYCLONE_IDLC} -x final -l c -I ${idl_dir}/ros2 -o ${gen} ${idl_dir}/ros2/geometry_msgs.idl
+  COMMAND ${CYCLONE_IDLC} -x final -l c -I ${idl_dir}/ros2 -o ${gen} ${idl_dir}/ros2/unique_identifier_msgs.idl
   DEPENDS ${MOMENTUM_MSGS_IDL} momentum_msgs_idl ${idl_dir}/ros2/trajectory_msgs.idl ${idl_dir}/ros2/builtin_interfaces.idl
-    ${idl_dir}/ros2/std_msgs.idl ${idl_dir}/ros2/geometry_msgs.idl
+    ${idl_dir}/ros2/std_msgs.idl ${idl_dir}/ros2/geometry_msgs.idl ${idl_dir}/ros2/unique_identifier_msgs.idl
   COMMENT "idlc (Cyclone DDS): the Momentum and ROS 2 message types in C")
 
 add_executable(cyclone_client cyclone_client.c ${sources})
