@@ -39,7 +39,7 @@ set(MOMENTUM_MSGS_IDL ${momentum_idl} PARENT_SCOPE)  # for the Cyclone DDS inter
 # The ROS 2 standard messages Momentum publishes (trajectories, joint states, tf) and ROS 2's graph
 # type, written after ros2/common_interfaces, rcl_interfaces and rmw_dds_common.
 set(idl_files ${momentum_idl} ros2/builtin_interfaces.idl ros2/unique_identifier_msgs.idl ros2/action_msgs.idl ros2/std_msgs.idl ros2/geometry_msgs.idl
-  ros2/trajectory_msgs.idl ros2/sensor_msgs.idl ros2/tf2_msgs.idl ros2/rmw_dds_common.idl ros2/visualization_msgs.idl)
+  ros2/trajectory_msgs.idl ros2/sensor_msgs.idl ros2/tf2_msgs.idl ros2/rmw_dds_common.idl ros2/rmw_dds_common_humble.idl ros2/visualization_msgs.idl)
 set(generated)
 set(generated_sources)
 foreach(file ${idl_files})
@@ -54,7 +54,7 @@ add_custom_command(OUTPUT ${generated}
     ${momentum_idl} ${CMAKE_CURRENT_SOURCE_DIR}/ros2/trajectory_msgs.idl
     ${CMAKE_CURRENT_SOURCE_DIR}/ros2/sensor_msgs.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/tf2_msgs.idl
     ${CMAKE_CURRENT_SOURCE_DIR}/ros2/rmw_dds_common.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/visualization_msgs.idl
-    ${CMAKE_CURRENT_SOURCE_DIR}/ros2/action_msgs.idl
+    ${CMAKE_CURRENT_SOURCE_DIR}/ros2/action_msgs.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/rmw_dds_common_humble.idl
   DEPENDS ${idl_files}
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
   COMMENT "fastddsgen: momentum_msgs, trajectory_msgs, geometry_msgs, sensor_msgs, tf2_msgs, std_msgs, builtin_interfaces, rmw_dds_common, visualization_msgs, action_msgs, unique_identifier_msgs")

@@ -8,6 +8,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <chrono>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -355,7 +356,7 @@ DdsNode::DdsNode(int domain, const std::string& profile_file, const std::string&
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw TransportError("cannot create the DDS publisher and subscriber");
-  ros_graph_ = std::make_unique<RosGraph>(participant_, publisher_, ros_node_name);
+  ros_graph_ = std::make_unique<RosGraph>(participant_, publisher_, ros_node_name, rosGidLayout(std::getenv("ROS_DISTRO")));
 }
 
 bool DdsNode::inRosGraph() const { return ros_graph_->present(); }

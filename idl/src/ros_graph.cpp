@@ -9,6 +9,7 @@
 
 #include "momentum/transport/latched_writer.hpp"
 #include "rmw_dds_commonPubSubTypes.h"
+#include "rmw_dds_common_humblePubSubTypes.h"
 
 namespace momentum::transport {
 
@@ -25,7 +26,42 @@ rmw_dds_common::msg::dds_::Gid_ gidOf(const eprosima::fastrtps::rtps::GUID_t& gu
   return gid;
 }
 
+namespace humble = rmw_dds_common_humble::msg::dds_;
+
+humble::Gid_ humbleGid(const rmw_dds_common::msg::dds_::Gid_& gid) {
+  humble::Gid_ out;  // zeros after the GUID, as rmw_fastrtps fills rmw_gid_t in Humble
+  std::copy(gid.data().begin(), gid.data().end(), out.data().begin());
+  return out;
+}
+
+humble::ParticipantEntitiesInfo_ humbleInfo(const rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_& info) {
+  humble::ParticipantEntitiesInfo_ out;
+  out.gid(humbleGid(info.gid()));
+  for (const auto& node : info.node_entities_info_seq()) {
+    humble::NodeEntitiesInfo_ n;
+    n.node_namespace(node.node_namespace());
+    n.node_name(node.node_name());
+    for (const auto& g : node.reader_gid_seq()) n.reader_gid_seq().push_back(humbleGid(g));
+    for (const auto& g : node.writer_gid_seq()) n.writer_gid_seq().push_back(humbleGid(g));
+    out.node_entities_info_seq().push_back(std::move(n));
+  }
+  return out;
+}
+
+// The Humble layout under ROS 2's type name: a reader of either distribution matches by name.
+class HumbleEntitiesInfoType : public humble::ParticipantEntitiesInfo_PubSubType {
+ public:
+  HumbleEntitiesInfoType() { setName("rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_"); }
+};
+
 }  // namespace
+
+RosGidLayout rosGidLayout(const char* ros_distro) {
+  if (ros_distro == nullptr) return RosGidLayout::k16Bytes;
+  const std::string distro = ros_distro;
+  return distro == "humble" || distro == "galactic" || distro == "foxy" ? RosGidLayout::k24Bytes
+                                                                        : RosGidLayout::k16Bytes;
+}
 
 std::string rosNodeName(const std::string& text) {
   std::string name;
@@ -40,12 +76,16 @@ std::string rosNodeName(const std::string& text) {
   return name;
 }
 
-RosGraph::RosGraph(DomainParticipant* participant, Publisher* publisher, const std::string& node_name) {
+RosGraph::RosGraph(DomainParticipant* participant, Publisher* publisher, const std::string& node_name,
+                   RosGidLayout layout)
+    : layout_(layout) {
   info_.gid(gidOf(participant->guid()));
   info_.node_entities_info_seq().emplace_back();
   info_.node_entities_info_seq().back().node_namespace("/");
   info_.node_entities_info_seq().back().node_name(rosNodeName(node_name));
-  TypeSupport type(new rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_PubSubType());
+  TypeSupport type(layout == RosGidLayout::k24Bytes
+                       ? static_cast<TopicDataType*>(new HumbleEntitiesInfoType())
+                       : static_cast<TopicDataType*>(new rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_PubSubType()));
   type.register_type(participant);
   Topic* topic = participant->create_topic(kRosDiscoveryTopic, type.get_type_name(), TOPIC_QOS_DEFAULT);
   if (topic == nullptr) return;
@@ -95,7 +135,13 @@ void RosGraph::addReader(const eprosima::fastrtps::rtps::GUID_t& guid) {
 }
 
 void RosGraph::publish() {
-  if (writer_ != nullptr) writer_->write(&info_);
+  if (writer_ == nullptr) return;
+  if (layout_ == RosGidLayout::k24Bytes) {
+    auto humble = humbleInfo(info_);
+    writer_->write(&humble);
+  } else {
+    writer_->write(&info_);
+  }
 }
 
 }  // namespace momentum::transport

@@ -26,6 +26,13 @@ namespace momentum::transport {
 inline constexpr const char* kRosDiscoveryTopic = "ros_discovery_info";
 inline constexpr const char* kRosParticipantUserData = "enclave=/;";
 
+// How ROS 2 distributions lay out ros_discovery_info's gids: 16 bytes (the DDS GUID) from Iron on,
+// 24 in Humble and before. Which one a process speaks follows ROS_DISTRO, as in a sourced ROS 2
+// environment (rosGidLayout(std::getenv("ROS_DISTRO"))): "humble", "galactic" or "foxy" → 24 bytes;
+// anything else, or unset → 16.
+enum class RosGidLayout { k16Bytes, k24Bytes };
+RosGidLayout rosGidLayout(const char* ros_distro);
+
 // A valid ROS node name from any text: characters other than [A-Za-z0-9_] become '_', a leading
 // digit gets a '_' before it, at most 255 characters; "" gives "momentum".
 std::string rosNodeName(const std::string& text);
@@ -35,7 +42,7 @@ class RosGraph {
   // Creates the ros_discovery_info writer. When it cannot be created (DDS-Security permissions
   // issued before the topic was granted) the node stays out of the ROS graph: present() is false.
   RosGraph(eprosima::fastdds::dds::DomainParticipant* participant, eprosima::fastdds::dds::Publisher* publisher,
-           const std::string& node_name);
+           const std::string& node_name, RosGidLayout layout = RosGidLayout::k16Bytes);
   ~RosGraph();
   RosGraph(const RosGraph&) = delete;
   RosGraph& operator=(const RosGraph&) = delete;
@@ -53,7 +60,8 @@ class RosGraph {
   int32_t matched_total_ = 0;
   std::thread thread_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
-  rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_ info_;
+  RosGidLayout layout_;
+  rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_ info_;  // in the 16-byte layout; converted to write
 };
 
 }  // namespace momentum::transport
