@@ -5,7 +5,7 @@ target_link_libraries(momentum_client PUBLIC momentum_transport momentum_proto)
 momentum_target_defaults(momentum_client)
 
 add_executable(momentum cli/main.cpp cli/model_inspect.cpp cli/plan.cpp cli/plan_summary.cpp cli/solve_progress_line.cpp
-  cli/demo.cpp cli/bench.cpp cli/submit.cpp cli/load.cpp cli/bench_daemon.cpp cli/report.cpp cli/report_scene.cpp
+  cli/demo.cpp cli/bench.cpp cli/submit.cpp cli/load.cpp cli/bench_daemon.cpp cli/report.cpp cli/report_mcap.cpp cli/report_scene.cpp
   cli/loop.cpp cli/mpc.cpp)
 target_link_libraries(momentum PRIVATE momentum_planner momentum_client momentum_command_line urdfdom::urdfdom_model)
 # The build tree's report viewer and template, where an uninstalled binary finds them.

@@ -22,6 +22,7 @@
 #include "momentum/plan.pb.h"
 #include "momentum/planner/task_validation.hpp"
 #include "momentum/tracking_log.pb.h"
+#include "report_mcap.hpp"
 #include "report_scene.hpp"
 
 namespace momentum::cli {
@@ -398,6 +399,7 @@ std::string reportData(const Model& model, const std::string& urdf_xml, const pl
   } else {
     j.raw("null");
   }
+  j.raw(",").key("mcap").raw(mcapRecordsJson(plan, log));
   j.raw("}");
   return j.text();
 }

@@ -14,8 +14,8 @@
 #include <sstream>
 #include <vector>
 
-#include "momentum/transport/ros_graph.hpp"
 #include "action_msgsPubSubTypes.h"
+#include "momentum/transport/ros_graph.hpp"
 #include "momentum_msgsPubSubTypes.h"
 #include "sensor_msgsPubSubTypes.h"
 #include "std_msgsPubSubTypes.h"
@@ -356,7 +356,8 @@ DdsNode::DdsNode(int domain, const std::string& profile_file, const std::string&
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw TransportError("cannot create the DDS publisher and subscriber");
-  ros_graph_ = std::make_unique<RosGraph>(participant_, publisher_, ros_node_name, rosGidLayout(std::getenv("ROS_DISTRO")));
+  ros_graph_ =
+      std::make_unique<RosGraph>(participant_, publisher_, ros_node_name, rosGidLayout(std::getenv("ROS_DISTRO")));
 }
 
 bool DdsNode::inRosGraph() const { return ros_graph_->present(); }

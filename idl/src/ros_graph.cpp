@@ -83,9 +83,10 @@ RosGraph::RosGraph(DomainParticipant* participant, Publisher* publisher, const s
   info_.node_entities_info_seq().emplace_back();
   info_.node_entities_info_seq().back().node_namespace("/");
   info_.node_entities_info_seq().back().node_name(rosNodeName(node_name));
-  TypeSupport type(layout == RosGidLayout::k24Bytes
-                       ? static_cast<TopicDataType*>(new HumbleEntitiesInfoType())
-                       : static_cast<TopicDataType*>(new rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_PubSubType()));
+  TypeSupport type(
+      layout == RosGidLayout::k24Bytes
+          ? static_cast<TopicDataType*>(new HumbleEntitiesInfoType())
+          : static_cast<TopicDataType*>(new rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_PubSubType()));
   type.register_type(participant);
   Topic* topic = participant->create_topic(kRosDiscoveryTopic, type.get_type_name(), TOPIC_QOS_DEFAULT);
   if (topic == nullptr) return;

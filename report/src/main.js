@@ -2,6 +2,7 @@
 // builds the warnings, the plots (the paper's Fig. 5-7 and more), the solve statistics, the 3D
 // replay and its filmstrip.
 import { COLORS, describePlots, linePlot } from './plots.js';
+import { addSaveButton } from './mcap.js';
 import { createScene } from './scene.js';
 
 const data = JSON.parse(document.getElementById('plan-data').textContent);
@@ -147,6 +148,7 @@ for (let i = 0; i < 6; ++i) {
   strip.appendChild(figure);
 }
 show(0);
+addSaveButton(document.getElementById('save-mcap'), data.mcap, data.task);
 window.momentumReport = {
   show, time: () => now, duration, plots: describePlots, scene: replay.describe, visualPosition: replay.visualPosition,
 };

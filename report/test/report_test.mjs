@@ -2,10 +2,16 @@
 // cut off and checks what a reader sees: the warnings box; the plots, with labelled axes, one time
 // range, paired colours, values on hover and a zoom that all plots follow; the 3D replay drawing
 // the robot's links, moving them with the slider and when playing, orbiting with the mouse, with
-// the task's goal markers only; the filmstrip of snapshots; no console errors. Keeps screenshots.
+// the task's goal markers only; the filmstrip of snapshots; "Save as MCAP" downloading a file that
+// an MCAP reader opens and whose protobuf messages decode as Foxglove decodes them (from the schema's
+// FileDescriptorSet); no console errors. Keeps screenshots.
 // With --replans (the report of a re-planned run), also that the sequence of plans is drawn.
 // usage: node report_test.mjs REPORT.html SCREENSHOT.png [--replans]
+import { McapIndexedReader, TempBuffer } from '@mcap/core';
 import { chromium } from 'playwright-core';
+import protobuf from 'protobufjs';
+import descriptor from 'protobufjs/ext/descriptor/index.js';
+import { readFileSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 
 const [report, screenshot] = process.argv.slice(2);
@@ -147,6 +153,37 @@ try {
   check(stills.length === 6 && stills.every((w) => w === 300), `${stills.length} snapshots in the filmstrip`);
   const still = await drawn('#filmstrip figure:nth-child(4) img');
   check(still > 0.02, `a snapshot shows the robot (${(100 * still).toFixed(1)} % non-background pixels)`);
+
+  // Save as MCAP: the plan and its execution, read back as Foxglove would.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#save-mcap')]);
+  check(download.suggestedFilename().endsWith('.mcap'), `the download is ${download.suggestedFilename()}`);
+  const mcap = await McapIndexedReader.Initialize({ readable: new TempBuffer(readFileSync(await download.path())) });
+  const topics = [...mcap.channelsById.values()].map((c) => `${c.topic} (${c.messageEncoding}, ${mcap.schemasById.get(c.schemaId).name})`);
+  check(topics.join(', ') === '/momentum/plan (protobuf, momentum.plan.Plan), /momentum/plan/knots (protobuf, momentum.plan.Knot), ' +
+    '/momentum/execution (protobuf, momentum.controller.TrackingLogSample)', `MCAP channels: ${topics.join(', ')}`);
+  const types = new Map();
+  for (const schema of mcap.schemasById.values()) {
+    check(schema.encoding === 'protobuf', `schema ${schema.name} is protobuf`);
+    types.set(schema.id, protobuf.Root.fromDescriptor(descriptor.FileDescriptorSet.decode(schema.data)).lookupType(schema.name));
+  }
+  const byTopic = new Map();
+  for await (const m of mcap.readMessages()) {
+    const channel = mcap.channelsById.get(m.channelId);
+    if (!byTopic.has(channel.topic)) byTopic.set(channel.topic, []);
+    byTopic.get(channel.topic).push({ time: m.logTime, message: types.get(channel.schemaId).decode(m.data) });
+  }
+  const planned = (byTopic.get('/momentum/plan') ?? []).map((x) => x.message);
+  const knots = byTopic.get('/momentum/plan/knots') ?? [];
+  const executed = byTopic.get('/momentum/execution') ?? [];
+  check(planned.length === 1 && (planned[0].task_name ?? planned[0].taskName) === 'base_goal' && planned[0].knots.length === knots.length,
+    `the MCAP's plan: ${planned.length} message, task ${planned[0]?.task_name ?? planned[0]?.taskName}, ${planned[0]?.knots.length} knots`);
+  const t0 = knots.length > 0 ? knots[0].time : 0n;
+  check(knots.length >= 21 && knots.every((k) => k.message.q.length === 19) &&
+    knots.every((k) => Math.abs(Number(k.time - t0) / 1e9 - k.message.t) < 1e-6),
+  `${knots.length} knots, each at its time with its 19 coordinates`);
+  check(executed.length > 10 && executed.every((e, i) => i === 0 || e.time >= executed[i - 1].time) &&
+    Math.abs(Number(executed[executed.length - 1].time - t0) / 1e9 - duration) < 0.1,
+  `${executed.length} executed samples, in time order, to the end of the run`);
 
   check(requests.length === 0, `no network requests (${requests.join(', ') || 'none'})`);
   check(errors.length === 0, `no console errors (${errors.join(' | ') || 'none'})`);

@@ -320,12 +320,13 @@ bool Daemon::neverHeard(const std::string& daemon_id) const {
 void Daemon::onRequest(const wire::PlanRequest_& request, const SampleInfo& info) {
   const ReplyTo to{info.sample_identity, std::nullopt};
   if (request.client_id() == kActionClientId) {
-    const std::string reason = std::string("client_id '") + kActionClientId + "' is reserved for the Plan action's goals";
+    const std::string reason =
+        std::string("client_id '") + kActionClientId + "' is reserved for the Plan action's goals";
     replyStatus({request.client_id(), request.request_id(), request.task().name(), to}, plan::INVALID_REQUEST, reason);
     return;
   }
-  submit({request.client_id(), request.request_id(), request.target_daemon_id(), request.model_hash(),
-          request.task(), to, participantOf(info.sample_identity.writer_guid())});
+  submit({request.client_id(), request.request_id(), request.target_daemon_id(), request.model_hash(), request.task(),
+          to, participantOf(info.sample_identity.writer_guid())});
 }
 
 GoalOutcome Daemon::submit(const Submission& request) {
@@ -338,7 +339,8 @@ GoalOutcome Daemon::submit(const Submission& request) {
     // For another daemon; but if none with that id has been heard, one daemon says so (the request
     // would go unanswered). Not cached: sent to a daemon that exists, the same id is planned.
     const std::string key = jobKey(request.client_id, request.request_id);
-    if (!neverHeard(request.target_daemon_id) || !electedFor(key, request.model_hash, kKnowsPeersAfter)) return GoalOutcome::kIgnored;
+    if (!neverHeard(request.target_daemon_id) || !electedFor(key, request.model_hash, kKnowsPeersAfter))
+      return GoalOutcome::kIgnored;
     const std::string reason =
         "target_daemon_id '" + logSafe(request.target_daemon_id) + "' names no daemon heard on this domain";
     spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"", logSafe(request.client_id),
@@ -349,15 +351,15 @@ GoalOutcome Daemon::submit(const Submission& request) {
   if (!request.model_hash.empty() && request.model_hash != options_.model_hash) {
     if (untargeted) return GoalOutcome::kIgnored;  // for a daemon of another model
     const std::string reason = "this daemon serves the model '" + options_.model_name + "' (hash " +
-                               options_.model_hash + "), not the requested hash '" + logSafe(request.model_hash) +
-                               "'";
+                               options_.model_hash + "), not the requested hash '" + logSafe(request.model_hash) + "'";
     spdlog::info("request from client '{}' id '{}' status=INVALID_REQUEST reason=\"{}\"", logSafe(request.client_id),
                  logSafe(request.request_id), reason);
     replyStatus(from, plan::INVALID_REQUEST, reason);
     return GoalOutcome::kAccepted;
   }
   // One daemon plans a request that names none (each would, and the client get two answers).
-  if (untargeted && !electedFor(jobKey(request.client_id, request.request_id), request.model_hash)) return GoalOutcome::kIgnored;
+  if (untargeted && !electedFor(jobKey(request.client_id, request.request_id), request.model_hash))
+    return GoalOutcome::kIgnored;
   std::string bad_id = idProblem(request.client_id, "client_id");
   if (bad_id.empty()) bad_id = idProblem(request.request_id, "request_id");
   if (!bad_id.empty()) {
@@ -383,8 +385,8 @@ GoalOutcome Daemon::submit(const Submission& request) {
       return GoalOutcome::kAccepted;
     case Arrival::kConflict: {
       const std::string reason = "request_id '" + request.request_id + "' was used before for a different task";
-      spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id,
-                   request.client_id, reason);
+      spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id, request.client_id,
+                   reason);
       replyStatus(from, plan::INVALID_REQUEST, reason);
       return GoalOutcome::kAccepted;
     }
@@ -412,8 +414,8 @@ GoalOutcome Daemon::submit(const Submission& request) {
   if (task.initial_state().from_robot()) {
     const std::string reason = fillRobotState(task);
     if (!reason.empty()) {
-      spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id,
-                   request.client_id, logSafe(reason));
+      spdlog::info("job id={} client={} status=INVALID_REQUEST reason=\"{}\"", request.request_id, request.client_id,
+                   logSafe(reason));
       answerFinally(key, fingerprint, from, plan::INVALID_REQUEST, reason);
       return GoalOutcome::kAccepted;
     }

@@ -17,7 +17,6 @@
 #include <vector>
 
 #include "job_board.hpp"
-#include "plan_action.hpp"
 #include "momentum/daemon_config.pb.h"
 #include "momentum/model/model.hpp"
 #include "momentum/nlp/problem.hpp"
@@ -27,6 +26,7 @@
 #include "momentum/transport/latched_writer.hpp"
 #include "momentum/transport/ros_markers.hpp"
 #include "momentum/transport/ros_trajectories.hpp"
+#include "plan_action.hpp"
 #include "std_msgs.h"
 
 namespace momentum::server {

@@ -1,8 +1,8 @@
 #include "plan_action.hpp"
 
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/rtps/common/WriteParams.h>
 #include <spdlog/spdlog.h>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <algorithm>
 
@@ -44,9 +44,8 @@ std::string ownerOf(const SampleInfo& info) {
 }
 
 builtin_interfaces::msg::dds_::Time_ now() {
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::system_clock::now().time_since_epoch())
-                      .count();
+  const auto ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
   builtin_interfaces::msg::dds_::Time_ t;
   t.sec(static_cast<int32_t>(ns / 1000000000));
   t.nanosec(static_cast<uint32_t>(ns % 1000000000));
@@ -274,7 +273,8 @@ void PlanActionServer::onCancelGoal() {
           for (auto& [gid, goal] : goals_) {
             if (!goal.accepted) continue;
             const bool named = by_id && gid == id;
-            const bool chosen = named || (!by_id && isZero(before)) || (!isZero(before) && notAfter(goal.stamp, before));
+            const bool chosen =
+                named || (!by_id && isZero(before)) || (!isZero(before) && notAfter(goal.stamp, before));
             if (!chosen) continue;
             if (named) found = true;
             if (goal.owner != owner) {

@@ -12,11 +12,11 @@
 // daemons elect for it (as an untargeted PlanRequest); a get_result or cancel for a goal a daemon
 // does not hold is left to the one that does, and answered "unknown" only by a daemon that hears no
 // other.
+#include <fastdds/rtps/common/SampleIdentity.h>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/rtps/common/SampleIdentity.h>
 
 #include <array>
 #include <chrono>
@@ -130,10 +130,10 @@ class PlanActionServer : public eprosima::fastdds::dds::DataReaderListener {
   void onCancelGoal();
   template <class Sample>
   void sendReply(eprosima::fastdds::dds::DataWriter* writer, const Sample& sample,
-                 const eprosima::fastrtps::rtps::SampleIdentity& to);  // under mutex_
+                 const eprosima::fastrtps::rtps::SampleIdentity& to);                       // under mutex_
   void answerResult(const Goal& goal, const eprosima::fastrtps::rtps::SampleIdentity& to);  // under mutex_
-  void publishStatus();  // under mutex_
-  void forgetOldest();   // under mutex_
+  void publishStatus();                                                                     // under mutex_
+  void forgetOldest();                                                                      // under mutex_
 
   PlanActionHandlers handlers_;
   std::array<MatchedReaders, 3> matched_;  // send_goal, get_result, cancel_goal replies
