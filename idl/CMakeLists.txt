@@ -12,6 +12,7 @@ set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_program(ROSIDL rosidl REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 file(GLOB momentum_msg_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs/msg/*.msg)
+file(GLOB momentum_srv_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs/srv/*.srv)
 file(GLOB momentum_action_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs/action/*.action)
 set(momentum_idl ${gen}/momentum_msgs.idl)
 set(adapter_idl)
@@ -20,6 +21,11 @@ foreach(file ${momentum_msg_files})
   get_filename_component(stem ${file} NAME_WE)
   list(APPEND adapter_idl ${CMAKE_CURRENT_BINARY_DIR}/rosidl/msg/${stem}.idl)
   list(APPEND msg_paths msg/${stem}.msg)
+endforeach()
+foreach(file ${momentum_srv_files})
+  get_filename_component(stem ${file} NAME_WE)
+  list(APPEND adapter_idl ${CMAKE_CURRENT_BINARY_DIR}/rosidl/srv/${stem}.idl)
+  list(APPEND msg_paths srv/${stem}.srv)
 endforeach()
 foreach(file ${momentum_action_files})
   get_filename_component(stem ${file} NAME_WE)
@@ -30,9 +36,9 @@ add_custom_command(OUTPUT ${momentum_idl}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
   COMMAND ${ROSIDL} translate --to idl -o ${CMAKE_CURRENT_BINARY_DIR}/rosidl momentum_msgs ${msg_paths} > /dev/null
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ros_idl_to_dds.py momentum_msgs ${momentum_idl} ${adapter_idl}
-  DEPENDS ${momentum_msg_files} ${momentum_action_files} ${CMAKE_CURRENT_SOURCE_DIR}/ros_idl_to_dds.py
+  DEPENDS ${momentum_msg_files} ${momentum_srv_files} ${momentum_action_files} ${CMAKE_CURRENT_SOURCE_DIR}/ros_idl_to_dds.py
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/momentum_msgs
-  COMMENT "rosidl: momentum_msgs/msg/*.msg and action/*.action to the DDS IDL")
+  COMMENT "rosidl: momentum_msgs/msg/*.msg, srv/*.srv and action/*.action to the DDS IDL")
 add_custom_target(momentum_msgs_idl DEPENDS ${momentum_idl})
 set(MOMENTUM_MSGS_IDL ${momentum_idl} PARENT_SCOPE)  # for the Cyclone DDS interop client
 

@@ -30,12 +30,13 @@ days=3650
 
 topics_xml() { for t in "$@"; do printf '            <topic>%s</topic>\n' "$t"; done; }
 
-# The Plan action (/momentum/plan) as rmw_fastrtps lays it out: what its server writes and reads.
+# The Plan action (/momentum/plan) and the GetPlan service (/momentum/get_plan) as rmw_fastrtps lays
+# them out: what their server writes and reads.
 action_server_pub=(rr/momentum/plan/_action/send_goalReply rr/momentum/plan/_action/get_resultReply
                    rr/momentum/plan/_action/cancel_goalReply rt/momentum/plan/_action/feedback
-                   rt/momentum/plan/_action/status)
+                   rt/momentum/plan/_action/status rr/momentum/get_planReply)
 action_server_sub=(rq/momentum/plan/_action/send_goalRequest rq/momentum/plan/_action/get_resultRequest
-                   rq/momentum/plan/_action/cancel_goalRequest)
+                   rq/momentum/plan/_action/cancel_goalRequest rq/momentum/get_planRequest)
 
 grant_xml() {  # grant_xml NAME ROLE
   local name=$1 role=$2 pub=() sub=()

@@ -105,6 +105,10 @@ ChannelSpec spec(Channel channel) {
       return {"rt/momentum/plan/_action/feedback", false, false, 10, 10};
     case Channel::kActionStatus:
       return {"rt/momentum/plan/_action/status", true, true, 1, 1};
+    case Channel::kPlanService:
+      return {"rq/momentum/get_planRequest", false, false, 10, 64};
+    case Channel::kPlanServiceReply:
+      return {"rr/momentum/get_planReply", false, false, 16, 10};
   }
   throw TransportError("unknown channel");
 }
@@ -183,6 +187,10 @@ TopicDataType* newType(Channel channel, std::atomic<uint64_t>* dropped) {
       return new CheckedType<a::Plan_FeedbackMessage_PubSubType>(dropped);
     case Channel::kActionStatus:
       return new CheckedType<action_msgs::msg::dds_::GoalStatusArray_PubSubType>(dropped);
+    case Channel::kPlanService:
+      return new CheckedType<momentum_msgs::srv::dds_::GetPlan_Request_PubSubType>(dropped);
+    case Channel::kPlanServiceReply:
+      return new CheckedType<momentum_msgs::srv::dds_::GetPlan_Response_PubSubType>(dropped);
   }
   throw TransportError("unknown channel");
 }

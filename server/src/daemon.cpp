@@ -137,6 +137,13 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
         e.what());
   }
   request_reader_ = node_->reader(transport::Channel::kRequest, this);
+  serveRosInterfaces();
+  publishStatus(true);
+  spdlog::info("momentumd {} ready: domain {}, {} workers, queue limit {}", options_.daemon_id, options_.domain,
+               options_.workers, options_.queue_limit);
+}
+
+void Daemon::serveRosInterfaces() {
   try {
     PlanActionHandlers handlers;
     handlers.submit = [this](const GoalId& id, const momentum_msgs::action::dds_::Plan_Goal_& goal,
@@ -160,9 +167,14 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
   } catch (const transport::TransportError& e) {
     spdlog::warn("{}: the ROS 2 action /momentum/plan is not served (plan requests on topics still are)", e.what());
   }
-  publishStatus(true);
-  spdlog::info("momentumd {} ready: domain {}, {} workers, queue limit {}", options_.daemon_id, options_.domain,
-               options_.workers, options_.queue_limit);
+  try {
+    plan_service_replies_ = std::make_unique<ServiceReplyWriter>(*node_, transport::Channel::kPlanServiceReply);
+    plan_service_reader_ = node_->reader(transport::Channel::kPlanService, this);
+  } catch (const transport::TransportError& e) {
+    plan_service_replies_.reset();
+    spdlog::warn("{}: the ROS 2 service /momentum/get_plan is not served (plan requests on topics still are)",
+                 e.what());
+  }
 }
 
 Daemon::~Daemon() {
@@ -170,12 +182,14 @@ Daemon::~Daemon() {
   if (status_reader_ != nullptr) status_reader_->set_listener(nullptr);
   cancel_reader_->set_listener(nullptr);
   joint_state_reader_->set_listener(nullptr);
+  if (plan_service_reader_ != nullptr) plan_service_reader_->set_listener(nullptr);
   if (action_) action_->detach();
   board_.shutdown();
   for (auto& w : workers_) {
     if (w.joinable()) w.join();
   }
   action_.reset();
+  plan_service_replies_.reset();
   node_.reset();
 }
 
@@ -192,6 +206,11 @@ void Daemon::run(const std::atomic<bool>& stop) {
       next_heartbeat += std::chrono::seconds(1);
     }
     if (action_) action_->poll();
+    if (plan_service_replies_) {
+      if (const size_t dropped = plan_service_replies_->poll(); dropped > 0) {
+        spdlog::warn("GetPlan service: dropped {} repl(ies) whose client reader never matched", dropped);
+      }
+    }
     if (now >= next_progress) {
       publishRunningProgress();
       next_progress = now + std::chrono::milliseconds(100);  // ≤ 10 Hz per job
@@ -227,6 +246,8 @@ void Daemon::on_data_available(DataReader* reader) {
     onCancels(reader);
   } else if (reader == joint_state_reader_) {
     onJointStates(reader);
+  } else if (reader == plan_service_reader_) {
+    onPlanService(reader);
   } else {
     onRequests(reader);
   }
@@ -234,7 +255,7 @@ void Daemon::on_data_available(DataReader* reader) {
 
 void Daemon::on_subscription_matched(DataReader* reader,
                                      const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) {
-  if (reader != request_reader_ || info.current_count_change >= 0) return;
+  if ((reader != request_reader_ && reader != plan_service_reader_) || info.current_count_change >= 0) return;
   eprosima::fastrtps::rtps::GUID_t writer;
   eprosima::fastrtps::rtps::iHandle2GUID(writer, info.last_publication_handle);
   requesterGone(writer);
@@ -319,14 +340,31 @@ bool Daemon::neverHeard(const std::string& daemon_id) const {
 
 void Daemon::onRequest(const wire::PlanRequest_& request, const SampleInfo& info) {
   const ReplyTo to{info.sample_identity, std::nullopt};
-  if (request.client_id() == kActionClientId) {
+  if (request.client_id() == kActionClientId || request.client_id() == kServiceClientId) {
     const std::string reason =
-        std::string("client_id '") + kActionClientId + "' is reserved for the Plan action's goals";
+        "client_id '" + request.client_id() + "' is reserved for the jobs of the ROS 2 action and service";
     replyStatus({request.client_id(), request.request_id(), request.task().name(), to}, plan::INVALID_REQUEST, reason);
     return;
   }
   submit({request.client_id(), request.request_id(), request.target_daemon_id(), request.model_hash(), request.task(),
           to, participantOf(info.sample_identity.writer_guid())});
+}
+
+void Daemon::onPlanService(DataReader* reader) {
+  transport::takeEach<momentum_msgs::srv::dds_::GetPlan_Request_>(
+      reader, [&](const momentum_msgs::srv::dds_::GetPlan_Request_& call, const SampleInfo& info) {
+        // Each call a job of its own: its request id is the call's sample identity (writer GUID and
+        // sequence number), unique per call.
+        const auto& writer = info.sample_identity.writer_guid();
+        GoalId guid{};
+        std::copy(std::begin(writer.guidPrefix.value), std::end(writer.guidPrefix.value), guid.begin());
+        std::copy(std::begin(writer.entityId.value), std::end(writer.entityId.value), guid.begin() + 12);
+        const std::string request_id =
+            goalHex(guid) + "-" + std::to_string(info.sample_identity.sequence_number().to64long());
+        const std::string client_id = kServiceClientId, no_model;
+        submit({client_id, request_id, call.target_daemon_id(), no_model, call.task(),
+                ReplyTo{server::replyIdentity(info), std::nullopt, true}, participantOf(writer)});
+      });
 }
 
 GoalOutcome Daemon::submit(const Submission& request) {
@@ -591,6 +629,12 @@ void Daemon::answerFromCache(wire::PlanResult_ cached, const ReplyTo& to) {
     if (action_) action_->finished(*to.goal, cached);
     return;
   }
+  if (to.service) {
+    momentum_msgs::srv::dds_::GetPlan_Response_ response;
+    response.result(std::move(cached));
+    if (plan_service_replies_) plan_service_replies_->send(response, to.identity);
+    return;
+  }
   std::lock_guard<std::mutex> write(write_mutex_);
   WriteParams params;
   params.related_sample_identity(to.identity);
@@ -604,6 +648,12 @@ wire::PlanResult_ Daemon::reply(const Requester& to, const plan::Plan& plan) {
   result.daemon_id(options_.daemon_id);
   if (to.to.goal) {
     if (action_) action_->finished(*to.to.goal, result);
+    return result;
+  }
+  if (to.to.service) {
+    momentum_msgs::srv::dds_::GetPlan_Response_ response;
+    response.result(result);
+    if (plan_service_replies_) plan_service_replies_->send(response, to.to.identity);
     return result;
   }
   std::lock_guard<std::mutex> write(write_mutex_);

@@ -67,11 +67,12 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
 
  private:
-  // Where a job's answer goes: a PlanResult to the request's sample identity, or, for a goal of
-  // the Plan action, to the action server.
+  // Where a job's answer goes: a PlanResult to the request's sample identity (on the result topic,
+  // or as the GetPlan service's reply), or, for a goal of the Plan action, to the action server.
   struct ReplyTo {
     eprosima::fastrtps::rtps::SampleIdentity identity;
     std::optional<GoalId> goal;
+    bool service = false;  // a GetPlan call: the reply goes to its client (identity) on the service
   };
   // Who asked, and where the answer goes.
   struct Requester {
@@ -111,6 +112,10 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   // The requester that wrote with `writer` is gone: its jobs are cancelled.
   void requesterGone(const eprosima::fastrtps::rtps::GUID_t& writer);
   void onJointStates(eprosima::fastdds::dds::DataReader* reader);
+  // Calls of the GetPlan service: each a job, answered on the service.
+  void onPlanService(eprosima::fastdds::dds::DataReader* reader);
+  // The ROS 2 action and service, when DDS-Security permissions grant them.
+  void serveRosInterfaces();
   std::string busyReason() const;  // what a BUSY answer says
   // For a request that starts from the robot: its initial state from the newest joint state.
   // Returns the reason when there is none to use.
@@ -157,7 +162,9 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* cancel_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* joint_state_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
-  std::unique_ptr<PlanActionServer> action_;  // null when DDS-Security permissions do not grant it
+  std::unique_ptr<PlanActionServer> action_;                  // null when DDS-Security permissions do not grant it
+  std::unique_ptr<ServiceReplyWriter> plan_service_replies_;  // the same
+  eprosima::fastdds::dds::DataReader* plan_service_reader_ = nullptr;
 
   // The other daemons on the domain, by id, from their heartbeats. Bounded: made-up heartbeats
   // cannot grow it (the stale are dropped first, then new ids are not taken).

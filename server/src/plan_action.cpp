@@ -21,22 +21,7 @@ namespace cancel_code = action_msgs::srv::dds_::CancelGoal_Response_Constants;
 
 namespace {
 
-// A reply not sent within this time is dropped: the client's reader never matched (it left).
-constexpr auto kReplyWait = std::chrono::seconds(5);
-constexpr size_t kMaxHeldReplies = 256;
 constexpr size_t kMaxWaitingPerGoal = 16;
-
-// Where rmw_fastrtps sends a reply: the request's sample identity, with the writer GUID replaced
-// by the client's reply reader when the request names it (rmw_fastrtps clients do, in the
-// request's related_sample_identity). A client takes a reply whose related writer GUID is its
-// reader's or its request writer's.
-SampleIdentity replyIdentity(const SampleInfo& info) {
-  SampleIdentity to = info.sample_identity;
-  if (info.related_sample_identity.writer_guid() != GUID_t::unknown()) {
-    to.writer_guid(info.related_sample_identity.writer_guid());
-  }
-  return to;
-}
 
 std::string ownerOf(const SampleInfo& info) {
   const auto& prefix = info.sample_identity.writer_guid().guidPrefix.value;
@@ -69,24 +54,6 @@ int8_t statusOf(const momentum_msgs::msg::dds_::PlanResult_& result) {
 
 }  // namespace
 
-void PlanActionServer::MatchedReaders::on_publication_matched(
-    DataWriter*, const eprosima::fastdds::dds::PublicationMatchedStatus& info) {
-  GUID_t reader;
-  eprosima::fastrtps::rtps::iHandle2GUID(reader, info.last_subscription_handle);
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (info.current_count_change > 0) {
-    readers_.insert(reader);
-  } else if (info.current_count_change < 0) {
-    readers_.erase(reader);
-  }
-}
-
-bool PlanActionServer::MatchedReaders::of(const SampleIdentity& to) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  const auto first = readers_.lower_bound(GUID_t(to.writer_guid().guidPrefix, eprosima::fastrtps::rtps::EntityId_t()));
-  return first != readers_.end() && first->guidPrefix == to.writer_guid().guidPrefix;
-}
-
 std::string goalHex(const GoalId& id) {
   static constexpr char kHex[] = "0123456789abcdef";
   std::string out;
@@ -110,11 +77,11 @@ std::optional<GoalId> goalFromHex(const std::string& hex) {
 }
 
 PlanActionServer::PlanActionServer(transport::DdsNode& node, PlanActionHandlers handlers)
-    : handlers_(std::move(handlers)) {
+    : handlers_(std::move(handlers)),
+      send_goal_replies_(node, transport::Channel::kActionSendGoalReply),
+      get_result_replies_(node, transport::Channel::kActionGetResultReply),
+      cancel_replies_(node, transport::Channel::kActionCancelGoalReply) {
   using transport::Channel;
-  send_goal_writer_ = node.writer(Channel::kActionSendGoalReply, &matched_[0]);
-  get_result_writer_ = node.writer(Channel::kActionGetResultReply, &matched_[1]);
-  cancel_writer_ = node.writer(Channel::kActionCancelGoalReply, &matched_[2]);
   feedback_writer_ = node.writer(Channel::kActionFeedback);
   status_writer_ = node.writer(Channel::kActionStatus);
   {
@@ -124,10 +91,6 @@ PlanActionServer::PlanActionServer(transport::DdsNode& node, PlanActionHandlers 
   get_result_reader_ = node.reader(Channel::kActionGetResult, this);
   cancel_reader_ = node.reader(Channel::kActionCancelGoal, this);
   send_goal_reader_ = node.reader(Channel::kActionSendGoal, this);
-}
-
-const PlanActionServer::MatchedReaders& PlanActionServer::matchedTo(const DataWriter* writer) const {
-  return writer == send_goal_writer_ ? matched_[0] : writer == get_result_writer_ ? matched_[1] : matched_[2];
 }
 
 void PlanActionServer::detach() {
@@ -154,27 +117,6 @@ void PlanActionServer::on_subscription_matched(DataReader* reader,
   handlers_.requester_gone(writer);
 }
 
-template <class Sample>
-void PlanActionServer::sendReply(DataWriter* writer, const Sample& sample, const SampleIdentity& to) {
-  if (matchedTo(writer).of(to)) {
-    eprosima::fastrtps::rtps::WriteParams params;
-    params.related_sample_identity(to);
-    writer->write(const_cast<Sample*>(&sample), params);
-    return;
-  }
-  if (held_.size() >= kMaxHeldReplies) {
-    ++replies_dropped_;
-    return;
-  }
-  held_.push_back({writer, to,
-                   [writer, copy = Sample(sample), to]() mutable {
-                     eprosima::fastrtps::rtps::WriteParams params;
-                     params.related_sample_identity(to);
-                     writer->write(&copy, params);
-                   },
-                   std::chrono::steady_clock::now()});
-}
-
 void PlanActionServer::onSendGoal() {
   transport::takeEach<action::Plan_SendGoal_Request_>(
       send_goal_reader_, [&](const action::Plan_SendGoal_Request_& request, const SampleInfo& info) {
@@ -190,7 +132,7 @@ void PlanActionServer::onSendGoal() {
               action::Plan_SendGoal_Response_ response;
               response.accepted(true);
               response.stamp(known->second.stamp);
-              sendReply(send_goal_writer_, response, to);
+              send_goal_replies_.send(response, to);
             }
             return;
           }
@@ -217,7 +159,7 @@ void PlanActionServer::onSendGoal() {
         } else {
           it->second.accepted = true;
         }
-        sendReply(send_goal_writer_, response, to);
+        send_goal_replies_.send(response, to);
         if (outcome == GoalOutcome::kAccepted) {
           forgetOldest();
           publishStatus();
@@ -229,7 +171,7 @@ void PlanActionServer::answerResult(const Goal& goal, const SampleIdentity& to) 
   action::Plan_GetResult_Response_ response;
   response.status(goal.status);
   if (goal.result) response.result().result(*goal.result);
-  sendReply(get_result_writer_, response, to);
+  get_result_replies_.send(response, to);
 }
 
 void PlanActionServer::onGetResult() {
@@ -303,7 +245,7 @@ void PlanActionServer::onCancelGoal() {
             if (!found && !others && handlers_.has_peers()) return;  // none here: the others answer
             response.return_code(cancel_code::ERROR_REJECTED);
           }
-          sendReply(cancel_writer_, response, to);
+          cancel_replies_.send(response, to);
           if (!cancelling.empty()) publishStatus();
         }
         for (const auto& gid : cancelling) handlers_.cancel(gid, owner);
@@ -340,23 +282,10 @@ void PlanActionServer::feedback(const GoalId& id, const momentum_msgs::msg::dds_
 }
 
 void PlanActionServer::poll() {
+  const size_t dropped = send_goal_replies_.poll() + get_result_replies_.poll() + cancel_replies_.poll();
+  if (dropped > 0) spdlog::warn("Plan action: dropped {} repl(ies) whose client reader never matched", dropped);
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
-  for (auto it = held_.begin(); it != held_.end();) {
-    if (matchedTo(it->writer).of(it->to)) {
-      it->write();
-      it = held_.erase(it);
-    } else if (now - it->since > kReplyWait) {
-      ++replies_dropped_;
-      it = held_.erase(it);
-    } else {
-      ++it;
-    }
-  }
-  if (replies_dropped_ > 0) {
-    spdlog::warn("Plan action: dropped {} repl(ies) whose client reader never matched", replies_dropped_);
-    replies_dropped_ = 0;
-  }
   bool forgot = false;
   for (auto it = goals_.begin(); it != goals_.end();) {
     if (terminal(it->second.status) && now - it->second.finished_at > kResultRetention) {

@@ -25,13 +25,13 @@
 #include <map>
 #include <mutex>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
 #include "action_msgs.h"
 #include "momentum/transport/dds_node.hpp"
 #include "momentum_msgs.h"
+#include "service_reply_writer.hpp"
 
 namespace momentum::server {
 
@@ -40,6 +40,8 @@ using GoalId = std::array<uint8_t, 16>;
 // The client id under which an action goal is a job (its request id is the goal id in hex).
 // Reserved: a PlanRequest may not use it.
 inline constexpr const char* kActionClientId = "ros2_action";
+// The same for a call of the GetPlan service (its request id: the call's writer GUID and sequence number).
+inline constexpr const char* kServiceClientId = "ros2_service";
 
 // The goal id as 32 lowercase hex digits, and back (nullopt if `hex` is not one).
 std::string goalHex(const GoalId& id);
@@ -101,55 +103,23 @@ class PlanActionServer : public eprosima::fastdds::dds::DataReaderListener {
     std::vector<eprosima::fastrtps::rtps::SampleIdentity> waiting;  // get_result requests
     std::chrono::steady_clock::time_point finished_at;
   };
-  // A reply held until a reader of the client's participant has matched its writer (a reply
-  // written before that would never reach a volatile reader).
-  struct HeldReply {
-    eprosima::fastdds::dds::DataWriter* writer;
-    eprosima::fastrtps::rtps::SampleIdentity to;
-    std::function<void()> write;
-    std::chrono::steady_clock::time_point since;
-  };
-
-  // The readers matched to a reply writer (Fast DDS 2.9's DataWriter::get_matched_subscriptions
-  // is not implemented: it answers RETCODE_UNSUPPORTED).
-  class MatchedReaders : public eprosima::fastdds::dds::DataWriterListener {
-   public:
-    void on_publication_matched(eprosima::fastdds::dds::DataWriter* writer,
-                                const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
-    // Whether a reader of the participant that `to` names is matched.
-    bool of(const eprosima::fastrtps::rtps::SampleIdentity& to) const;
-
-   private:
-    mutable std::mutex mutex_;
-    std::set<eprosima::fastrtps::rtps::GUID_t> readers_;
-  };
-  const MatchedReaders& matchedTo(const eprosima::fastdds::dds::DataWriter* writer) const;
-
   void onSendGoal();
   void onGetResult();
   void onCancelGoal();
-  template <class Sample>
-  void sendReply(eprosima::fastdds::dds::DataWriter* writer, const Sample& sample,
-                 const eprosima::fastrtps::rtps::SampleIdentity& to);                       // under mutex_
   void answerResult(const Goal& goal, const eprosima::fastrtps::rtps::SampleIdentity& to);  // under mutex_
   void publishStatus();                                                                     // under mutex_
   void forgetOldest();                                                                      // under mutex_
 
   PlanActionHandlers handlers_;
-  std::array<MatchedReaders, 3> matched_;  // send_goal, get_result, cancel_goal replies
+  ServiceReplyWriter send_goal_replies_, get_result_replies_, cancel_replies_;
   eprosima::fastdds::dds::DataReader* send_goal_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* get_result_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* cancel_reader_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* send_goal_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* get_result_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* cancel_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* feedback_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
 
-  std::mutex mutex_;  // goals_, held_ and every write
+  std::mutex mutex_;  // goals_ and the feedback and status writes
   std::map<GoalId, Goal> goals_;
-  std::vector<HeldReply> held_;
-  uint64_t replies_dropped_ = 0;
 };
 
 }  // namespace momentum::server

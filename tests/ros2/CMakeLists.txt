@@ -13,6 +13,6 @@ add_test(NAME ros2.foxglove_node COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foxglove_no
   ${CMAKE_CURRENT_SOURCE_DIR} 68)
 set_tests_properties(ros2.foxglove_node PROPERTIES TIMEOUT 900 LABELS dds)
 
-add_test(NAME ros2.plan_action COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan_action.sh
+add_test(NAME ros2.plan_interfaces COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan_interfaces.sh
   $<TARGET_FILE:momentumd> ${MOMENTUM_CONFIG_DIR} ${CMAKE_CURRENT_SOURCE_DIR} 69)
-set_tests_properties(ros2.plan_action PROPERTIES TIMEOUT 900 LABELS dds)
+set_tests_properties(ros2.plan_interfaces PROPERTIES TIMEOUT 900 LABELS dds)

@@ -52,7 +52,7 @@ const fields = {
   "action_msgs/srv/CancelGoal_Response": "int8 return_code\naction_msgs/GoalInfo[] goals_canceling",
 };
 
-// momentum_msgs/msg/*.msg and action/*.action, package-qualified (a type of the package named
+// momentum_msgs/msg/*.msg, srv/*.srv and action/*.action, package-qualified (a type of the package named
 // alone in a field gets the package's name, as rosidl resolves it).
 function loadPackage(dir, pkg) {
   const qualify = (text) =>
@@ -71,6 +71,12 @@ function loadPackage(dir, pkg) {
       .join("\n");
   for (const file of fs.readdirSync(path.join(dir, "msg"))) {
     fields[`${pkg}/${path.basename(file, ".msg")}`] = qualify(fs.readFileSync(path.join(dir, "msg", file), "utf8"));
+  }
+  for (const file of fs.readdirSync(path.join(dir, "srv"))) {
+    const name = path.basename(file, ".srv");
+    const [request, response] = fs.readFileSync(path.join(dir, "srv", file), "utf8").split(/^---$/m);
+    fields[`${pkg}/srv/${name}_Request`] = qualify(request);
+    fields[`${pkg}/srv/${name}_Response`] = qualify(response);
   }
   for (const file of fs.readdirSync(path.join(dir, "action"))) {
     const name = path.basename(file, ".action");

@@ -60,8 +60,11 @@ enum class Channel {
   kActionCancelGoalReply,  // rr/momentum/plan/_action/cancel_goalReply
   kActionFeedback,         // rt/momentum/plan/_action/feedback
   kActionStatus,           // rt/momentum/plan/_action/status (action_msgs/msg/GoalStatusArray)
+  // The ROS 2 service momentum_msgs/srv/GetPlan on /momentum/get_plan.
+  kPlanService,       // rq/momentum/get_planRequest
+  kPlanServiceReply,  // rr/momentum/get_planReply
 };
-inline constexpr size_t kChannelCount = 25;
+inline constexpr size_t kChannelCount = 27;
 
 // The DDS topic name of a channel ("rt/momentum/plan_request", ...).
 const char* topicName(Channel channel);

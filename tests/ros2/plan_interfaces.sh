@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# momentumd's Plan action driven by a ROS 2 action client of another implementation
-# (ros2_action_client.cjs, on @foxglove/rtps) on the wire as rmw_fastrtps lays out an action:
-# a goal planned (accepted, result SUCCEEDED with its plan), an invalid goal (accepted, ABORTED
+# momentumd's GetPlan service and Plan action driven by a ROS 2 client of another implementation
+# (ros2_plan_client.cjs, on @foxglove/rtps) on the wire as rmw_fastrtps lays out services and
+# actions: a service call answered with its plan, a goal planned (accepted, result SUCCEEDED with its plan), an invalid goal (accepted, ABORTED
 # with the reason), a long goal whose feedback arrives and which is cancelled while it runs
 # (CANCELED), a cancel for an unknown goal (ERROR_UNKNOWN_GOAL_ID), and the states on the status
 # topic. In a private network namespace with multicast loopback, as foxglove_node.sh.
-# usage: plan_action.sh MOMENTUMD CONFIG_DIR NODE_DIR DOMAIN
+# usage: plan_interfaces.sh MOMENTUMD CONFIG_DIR NODE_DIR DOMAIN
 set -u
 if [ -z "${MOMENTUM_IN_NETNS:-}" ]; then
   exec env MOMENTUM_IN_NETNS=1 unshare --net "$0" "$@"
@@ -21,11 +21,13 @@ pids+=($!)
 for _ in $(seq 300); do grep -q ready "$work/daemon.log" && break; sleep 0.1; done
 
 # 600 s: the long goal is cancelled after its first feedback; the planned goal takes seconds under ASan.
-node "$node_dir/ros2_action_client.cjs" "$domain" ${CLIENT_TIMEOUT:-600} > "$work/client.out" 2>&1
+node "$node_dir/ros2_plan_client.cjs" "$domain" ${CLIENT_TIMEOUT:-600} > "$work/client.out" 2>&1
 echo "client exit $?" >> "$work/client.out"
 
 check "the client ran to its end" "$work/client.out" "^client exit 0$"
-check "the action server found (its request readers and reply writers)" "$work/client.out" "^server available$"
+check "the service and action servers found (their request readers and reply writers)" "$work/client.out" "^server available$"
+check "the GetPlan service: a call answered with its plan, the reply correlated to the client's reader" "$work/client.out" \
+  "^get_plan: result=OK client_id=ros2_service knots=41 reply to our reader \(seq 1\)$"
 check "a goal accepted, the reply correlated to the client's reader" "$work/client.out" \
   "^reach: send_goal accepted=true stamp=set reply to our reader \(seq 1\)$"
 check "its result: SUCCEEDED with the plan" "$work/client.out" \

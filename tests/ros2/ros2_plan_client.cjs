@@ -1,15 +1,16 @@
-// A ROS 2 action client of another implementation: it drives momentumd's Plan action
+// A ROS 2 service and action client of another implementation: it calls momentumd's GetPlan
+// service (/momentum/get_plan, momentum_msgs/srv/GetPlan) and drives its Plan action
 // (/momentum/plan, momentum_msgs/action/Plan) on the wire as rmw_fastrtps, ROS 2's default RMW,
-// lays an action out, from @foxglove/rtps (RTPS in TypeScript). That stack can only subscribe, so
+// lays services and actions out, from @foxglove/rtps (RTPS in TypeScript). That stack can only subscribe, so
 // this client adds the writers a service client needs: each request topic's writer is announced
 // (SEDP) and its samples sent with DATA and HEARTBEAT, as rmw_fastrtps's client does, with the
 // request's related_sample_identity naming the client's reply reader. Each reply is taken only if
 // its related_sample_identity is that reader's GUID and the request's sequence number (the check
 // rmw_fastrtps's client makes).
 //
-// It sends a goal that plans, a goal that is invalid, and a long goal that it cancels while it
-// runs, and prints one line per step for the test script to check.
-// usage: node ros2_action_client.cjs DOMAIN TIMEOUT_S
+// It calls the service once, then sends a goal that plans, a goal that is invalid, and a long goal
+// that it cancels while it runs, and prints one line per step for the test script to check.
+// usage: node ros2_plan_client.cjs DOMAIN TIMEOUT_S
 "use strict";
 const { parse } = require("@foxglove/rosmsg");
 const { RosNode } = require("@foxglove/ros2");
@@ -29,8 +30,7 @@ const { SubMessageGroup } = require(path.join(rtpsDir, "messaging", "SubMessageG
 
 // rmw_fastrtps's related_sample_identity: Fast DDS's own parameter id, and the standard one (DDS-RPC).
 const PID_RELATED_SAMPLE_IDENTITY = [0x800f, 0x0083];
-const ACTION = "rq/momentum/plan/_action/";
-const REPLY = "rr/momentum/plan/_action/";
+const ACTION = "momentum/plan/_action/";
 
 const codecs = new Map();
 function codec(rosType) {
@@ -101,9 +101,10 @@ class ActionClient {
     return entityId;
   }
 
-  service(name, requestType, replyType) {
+  // A service client: name within prefix ("momentum/plan/_action/" + "send_goal", "momentum/" + "get_plan").
+  service(name, requestType, replyType, prefix = ACTION) {
     const typeOf = (rosType, suffix) => rosType.replace(/\//g, "::").replace(/::(msg|srv|action)::/, "::$1::dds_::") + suffix;
-    const requestTopic = `${ACTION}${name}Request`, replyTopic = `${REPLY}${name}Reply`;
+    const requestTopic = `rq/${prefix}${name}Request`, replyTopic = `rr/${prefix}${name}Reply`;
     const s = {
       requestType,
       replyType,
@@ -251,6 +252,7 @@ async function main() {
   client.service("send_goal", "momentum_msgs/action/Plan_SendGoal_Request", "momentum_msgs/action/Plan_SendGoal_Response");
   client.service("get_result", "momentum_msgs/action/Plan_GetResult_Request", "momentum_msgs/action/Plan_GetResult_Response");
   client.service("cancel_goal", "action_msgs/srv/CancelGoal_Request", "action_msgs/srv/CancelGoal_Response");
+  client.service("get_plan", "momentum_msgs/srv/GetPlan_Request", "momentum_msgs/srv/GetPlan_Response", "momentum/");
   client.subscribe("rt/momentum/plan/_action/feedback", "momentum_msgs::action::dds_::Plan_FeedbackMessage_", rtps.Durability.Volatile);
   client.subscribe("rt/momentum/plan/_action/status", "action_msgs::msg::dds_::GoalStatusArray_", rtps.Durability.TransientLocal);
   const statuses = new Map();  // goal hex -> the states seen on the status topic
@@ -286,6 +288,14 @@ async function main() {
       `client_id=${r.client_id} knots=${r.knots.length} message="${r.message}"`);
     return message;
   };
+
+  // 0. The GetPlan service: one call, the plan in its reply.
+  {
+    const { message, related } = await client.call("get_plan", { task: task(40, 0.1, 0), target_daemon_id: "" });
+    const r = message.result;
+    console.log(`get_plan: result=${RESULT[r.status]} client_id=${r.client_id} knots=${r.knots.length} ` +
+      `reply to our reader (seq ${related.seq})`);
+  }
 
   // 1. A goal that plans: accepted, then its result.
   const reach = newGoal();
