@@ -211,6 +211,26 @@ TEST(KktSolverErrors, AsksForLargerArraysWithTheSizeItNeeds) {
   EXPECT_EQ(solver.factorInPlace(k), 0);
 }
 
+TEST(KktSolverErrors, AStructureLeftInIwByAnEarlierAnalysisIsNotTrusted) {
+  // Ipopt analyses again at the start of each solve and allocates a new, uninitialised IW. Memory
+  // an earlier solve of the same pattern freed can still hold its structure, header intact, body
+  // partly overwritten since by other allocations: that IW must be written again, not viewed.
+  const Kkt k = stageKkt(8, 6, 3, 4.0, 1e-8, 11);
+  const momentum::linear_solver::KktLayoutHint hint(k.constraints);
+  Ma27 first(k);
+  ASSERT_EQ(first.factor(k), 0);
+  std::vector<int> stale = first.iw;                                               // what the freed memory held
+  for (size_t i = stale.size() / 3; i < stale.size(); ++i) stale[i] = 0x3fffffff;  // overwritten since
+  Ma27 second(k);  // the next solve's analysis: the same pattern, so the same cached analysis
+  ASSERT_EQ(second.info[0], 0);
+  second.a.assign(std::max(second.info[4], second.nz), 0.0);
+  second.iw = stale;  // its new IW is the old memory
+  ASSERT_EQ(second.factorInPlace(k), 0);
+  EXPECT_EQ(second.info[14], negativeEigenvalues(k.dense));
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(k.n, -1.0, 1.0);
+  EXPECT_LT(relativeResidual(k, second.solve(b), b), 1e-10);
+}
+
 TEST(KktSolverErrors, RejectsAnIndexOutOfRange) {
   Kkt k = stageKkt(4, 3, 2, 2.0, 1e-8, 3);
   k.irn.push_back(k.n + 1);

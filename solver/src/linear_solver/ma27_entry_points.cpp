@@ -13,6 +13,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -54,8 +55,18 @@ void useOneBlasThread() {
 
 int clampToInt(std::int64_t v) { return static_cast<int>(std::min<std::int64_t>(v, 0x7fffffff)); }
 
+// A number for each analysis call, process-wide (never 0): IKEEP carries it, and so does the
+// structure MA27BD writes into IW after that call.
+int nextGeneration() {
+  static std::atomic<int> counter{0};
+  int g = counter.fetch_add(1, std::memory_order_relaxed) + 1;
+  while (g <= 0) g = counter.fetch_add(1, std::memory_order_relaxed) + 1;  // past a wrap
+  return g;
+}
+
 // IKEEP: the elimination order (new → original, 0-based); where each supernode starts, a 1, or 2
-// for the first of part 1 and 3 for the first after the parts (Ordering::part_end); then the stamp.
+// for the first of part 1 and 3 for the first after the parts (Ordering::part_end); then the stamp
+// and the generation of this analysis call.
 void writeKeep(const Analysis& a, int n, int* ikeep) {
   const Ordering& o = a.ordering;
   std::copy(o.perm.begin(), o.perm.end(), ikeep);
@@ -67,7 +78,12 @@ void writeKeep(const Analysis& a, int n, int* ikeep) {
     if (o.part_end[1] < nsuper) ikeep[n + o.supernode_start[o.part_end[1]]] = 3;
   }
   ikeep[2 * n] = a.stamp;
+  if (n >= 2) ikeep[2 * n + 1] = nextGeneration();
 }
+
+// The generation IKEEP carries; 0 (none: the structure is always written again) when n = 1
+// leaves no room for it.
+int generationOf(int n, const int* ikeep) { return n >= 2 ? ikeep[2 * n + 1] : 0; }
 
 Ordering orderingFromKeep(int n, const int* ikeep) {
   Ordering o;
@@ -150,10 +166,16 @@ namespace {
 
 // Puts the symbolic structure of the analysis `stamp` into IW (unless it is there) and views it.
 // Returns MA27's INFO(1): 0, −3 / −4 with INFO(2) the size needed, −5.
+// "There" means written into this IW since the analysis call whose generation IKEEP carries: Ipopt
+// allocates a new IW after each analysis (uninitialised), and memory freed by an earlier solve of
+// the same analysis can still hold a structure whose header checks but whose body other
+// allocations have overwritten since (a daemon's two workers crashed in factorSupernode on such an
+// IW under a 2,000-request flood, 3 runs in 3).
 int viewSymbolic(int n, int nz, const int* irn, const int* icn, int stamp, const int* ikeep, std::span<int> iw, int la,
                  int* info, ls::SymbolicView& view) {
+  const int generation = ls::entry::generationOf(n, ikeep);
   try {
-    if (!ls::deserialize(iw, stamp, view)) {
+    if (generation == 0 || ls::storedGeneration(iw) != generation || !ls::deserialize(iw, stamp, view)) {
       // IW is new memory: the structure comes from the cache, or is built again from IKEEP.
       const auto cached = ls::analysisWithStamp(stamp);
       const ls::Symbolic rebuilt =
@@ -165,6 +187,7 @@ int viewSymbolic(int n, int nz, const int* irn, const int* icn, int stamp, const
         return -3;
       }
       ls::serialize(s, stamp, iw);
+      ls::setGeneration(iw, generation);
       ls::deserialize(iw, stamp, view);
     }
   } catch (const std::exception&) {

@@ -204,7 +204,8 @@ enum : int {
   kSlotPart0End,
   kSlotPart1End,
   kSlotEntryPart0End,
-  kSlotEntryPart1End
+  kSlotEntryPart1End,
+  kSlotGeneration
 };
 
 }  // namespace
@@ -303,6 +304,14 @@ bool deserialize(std::span<const int> in, int stamp, SymbolicView& v) {
 
 int storedStamp(std::span<const int> in) {
   return in.size() < static_cast<std::size_t>(kHeaderInts) ? 0 : in[kSlotStamp];
+}
+
+int storedGeneration(std::span<const int> in) {
+  return in.size() < static_cast<std::size_t>(kHeaderInts) ? 0 : in[kSlotGeneration];
+}
+
+void setGeneration(std::span<int> out, int generation) {
+  if (out.size() >= static_cast<std::size_t>(kHeaderInts)) out[kSlotGeneration] = generation;
 }
 
 }  // namespace momentum::linear_solver

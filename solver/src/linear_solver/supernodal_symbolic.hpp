@@ -92,5 +92,10 @@ void serialize(const Symbolic& s, int stamp, std::span<int> out);
 bool deserialize(std::span<const int> in, int stamp, SymbolicView& view);
 // The stamp an array written by serialize carries (0 when it is too short to carry one).
 int storedStamp(std::span<const int> in);
+// The generation an array written by serialize carries (set with setGeneration; 0 when none):
+// which analysis call (MA27AD) it was written after, so that a structure left in reused memory by
+// an earlier one is not taken for this one's.
+int storedGeneration(std::span<const int> in);
+void setGeneration(std::span<int> out, int generation);
 
 }  // namespace momentum::linear_solver
