@@ -44,13 +44,14 @@ std::string descriptorSet(const google::protobuf::Descriptor* message) {
 
 std::string mcapRecordsJson(const plan::Plan& plan, const controller::TrackingLog* log) {
   const std::vector<const google::protobuf::Descriptor*> schemas = {plan::Plan::descriptor(), plan::Knot::descriptor(),
-                                                                    controller::TrackingLogSample::descriptor()};
+                                                                    controller::TrackingLogSample::descriptor(),
+                                                                    controller::ReplanRecord::descriptor()};
   struct Channel {
     const char* topic;
     int schema;
   };
   const std::vector<Channel> channels = {
-      {"/momentum/plan", 0}, {"/momentum/plan/knots", 1}, {"/momentum/execution", 2}};
+      {"/momentum/plan", 0}, {"/momentum/plan/knots", 1}, {"/momentum/execution", 2}, {"/momentum/replans", 3}};
   std::ostringstream out;
   out << std::setprecision(9);
   const double start = plan.start_time() > 0.0 ? plan.start_time() : 0.0;
@@ -69,6 +70,10 @@ std::string mcapRecordsJson(const plan::Plan& plan, const controller::TrackingLo
   if (log != nullptr) {
     for (const auto& sample : log->samples()) {
       out << ",[2," << sample.t() << ",\"" << base64(sample.SerializeAsString()) << "\"]";
+    }
+    // A re-planned run: each plan that took over, at the time it did.
+    for (const auto& replan : log->replans()) {
+      out << ",[3," << replan.start() << ",\"" << base64(replan.SerializeAsString()) << "\"]";
     }
   }
   out << "]}";

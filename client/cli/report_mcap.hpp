@@ -2,8 +2,9 @@
 // A plan and its execution as the records of an MCAP file (what Foxglove opens), for the report's
 // "Save as MCAP" button, which writes the file in the browser with @mcap/core. Messages are our own
 // protobuf messages, serialized: the Plan once at its start on /momentum/plan, each Knot at its
-// time on /momentum/plan/knots, and each executed TrackingLogSample at its time on
-// /momentum/execution; each schema is the FileDescriptorSet (with its imports) that Foxglove decodes
+// time on /momentum/plan/knots, each executed TrackingLogSample at its time on
+// /momentum/execution, and for a re-planned run each plan that took over (ReplanRecord) at its
+// start on /momentum/replans; each schema is the FileDescriptorSet (with its imports) that Foxglove decodes
 // protobuf with, named by the message's full name.
 #include <string>
 

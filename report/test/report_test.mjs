@@ -160,7 +160,8 @@ try {
   const mcap = await McapIndexedReader.Initialize({ readable: new TempBuffer(readFileSync(await download.path())) });
   const topics = [...mcap.channelsById.values()].map((c) => `${c.topic} (${c.messageEncoding}, ${mcap.schemasById.get(c.schemaId).name})`);
   check(topics.join(', ') === '/momentum/plan (protobuf, momentum.plan.Plan), /momentum/plan/knots (protobuf, momentum.plan.Knot), ' +
-    '/momentum/execution (protobuf, momentum.controller.TrackingLogSample)', `MCAP channels: ${topics.join(', ')}`);
+    '/momentum/execution (protobuf, momentum.controller.TrackingLogSample), /momentum/replans (protobuf, momentum.controller.ReplanRecord)',
+  `MCAP channels: ${topics.join(', ')}`);
   const types = new Map();
   for (const schema of mcap.schemasById.values()) {
     check(schema.encoding === 'protobuf', `schema ${schema.name} is protobuf`);
@@ -184,6 +185,14 @@ try {
   check(executed.length > 10 && executed.every((e, i) => i === 0 || e.time >= executed[i - 1].time) &&
     Math.abs(Number(executed[executed.length - 1].time - t0) / 1e9 - duration) < 0.1,
   `${executed.length} executed samples, in time order, to the end of the run`);
+  const replans = byTopic.get('/momentum/replans') ?? [];
+  if (replanned) {
+    check(replans.length > 1 && replans.every((r, i) => r.message.knots.length > 1 &&
+      Math.abs(Number(r.time - t0) / 1e9 - r.message.start) < 1e-6 && (i === 0 || r.time >= replans[i - 1].time)),
+    `${replans.length} re-plans in the MCAP, each at the time it took over, with its knots`);
+  } else {
+    check(replans.length === 0, 'no re-plans in the MCAP of a run that was not re-planned');
+  }
 
   check(requests.length === 0, `no network requests (${requests.join(', ') || 'none'})`);
   check(errors.length === 0, `no console errors (${errors.join(' | ') || 'none'})`);
