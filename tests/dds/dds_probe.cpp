@@ -138,10 +138,12 @@ int cancelAll(int domain, const std::string& profile, double seconds) {
       m::Cancel_ c;
       c.client_id(progress.client_id());
       c.request_id(progress.request_id());
-      const bool sent = writer->write(&c) && writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0)) ==
-                                                 ReturnCode_t::RETCODE_OK;
-      std::cout << std::string(sent ? "cancel acknowledged: " : "cancel not acknowledged: ") + progress.client_id() +
-                       " " + progress.request_id() + "\n"
+      // Reported when written, not when acknowledged: a reliable writer's acknowledgement can wait
+      // for the next heartbeat (3 s), and the test reads this file as soon as its jobs are done
+      // (one line of two was missing in CI on 2026-12-24). That the daemon got each cancel, its log says.
+      const bool sent = writer->write(&c);
+      std::cout << std::string(sent ? "cancel sent: " : "cancel not sent: ") + progress.client_id() + " " +
+                       progress.request_id() + "\n"
                 << std::flush;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -30,7 +30,7 @@ pids+=($b)
 wait $a
 wait $b
 check "B waited in the queue" "$work/b.err" "^queued on owner"
-check_count "the probe cancelled both jobs (acknowledged)" "$work/probe.out" "^cancel acknowledged" 2
+check_count "the probe sent a cancel for both jobs" "$work/probe.out" "^cancel sent" 2
 check "A ran its whole budget (TIMEOUT), not CANCELLED" "$work/a.out" "^reach_single: TIMEOUT"
 check "B was planned" "$work/b.out" "^base_goal: OK"
 check_count "the daemon refused both foreign cancels" "$work/daemon.log" \
