@@ -50,6 +50,15 @@ def action_services(package, action):
     ]
 
 
+def lines_of(body):
+    return [l.strip() for l in body.strip().splitlines() if l.strip()]
+
+
+def struct(name, fields):
+    """The IDL of struct name_ with these fields, inside a package's module/dds_."""
+    return [f'      struct {name}_ {{'] + [f'        {f}' for f in fields] + ['      };']
+
+
 def main():
     package, output, inputs = sys.argv[1], sys.argv[2], sys.argv[3:]
     structs, constants, actions, services = {}, [], {}, {}
@@ -80,23 +89,16 @@ def main():
         out += ['#include "builtin_interfaces.idl"', '#include "unique_identifier_msgs.idl"']
     out += [f'module {package} {{', '  module msg {', '    module dds_ {']
     for name, body in constants:
-        lines = [l.strip() for l in body.strip().splitlines() if l.strip()]
         out.append(f'      module {name}_Constants {{')
-        out += [f'        {l}' for l in lines]
+        out += [f'        {l}' for l in lines_of(body)]
         out.append('      };')
     for name in ordered:
-        fields = [l.strip() for l in structs[name].strip().splitlines() if l.strip()]
-        out.append(f'      struct {name}_ {{')
-        out += [f'        {f}' for f in fields]
-        out.append('      };')
+        out += struct(name, lines_of(structs[name]))
     out += ['    };', '  };']
     if services:
         out += ['  module srv {', '    module dds_ {']
         for name in sorted(services):
-            fields = [l.strip() for l in services[name].strip().splitlines() if l.strip()]
-            out.append(f'      struct {name}_ {{')
-            out += [f'        {f}' for f in fields]
-            out.append('      };')
+            out += struct(name, lines_of(services[name]))
         out += ['    };', '  };']
     if actions:
         out += ['  module action {', '    module dds_ {']
@@ -106,14 +108,9 @@ def main():
                 name = f'{action}_{part}'
                 if name not in actions:
                     sys.exit(f'action {action} has no {part}')
-                fields = [l.strip() for l in actions[name].strip().splitlines() if l.strip()]
-                out.append(f'      struct {name}_ {{')
-                out += [f'        {f}' for f in fields]
-                out.append('      };')
+                out += struct(name, lines_of(actions[name]))
             for name, fields in action_services(package, action):
-                out.append(f'      struct {name}_ {{')
-                out += [f'        {f}' for f in fields]
-                out.append('      };')
+                out += struct(name, fields)
         out += ['    };', '  };']
     out += ['};', '']
     open(output, 'w', encoding='utf-8').write('\n'.join(out))
