@@ -12,6 +12,7 @@ RUN apt-get update -qq && apt-get install -y -qq --no-install-recommends \
       libeigen3-dev coinor-libipopt-dev liblapack-dev libblas-dev libsuitesparse-dev liburdfdom-dev libprotobuf-dev protobuf-compiler \
       libspdlog-dev libfmt-dev libdart-dev libdart-utils-urdf-dev libopenblas0-pthread \
       libfastrtps-dev libfastcdr-dev fastddsgen nodejs npm libgtest-dev libcli11-dev \
+      rosidl-tools python3-rosidl python3-catkin-pkg python3-empy python3-yaml \
     && rm -rf /var/lib/apt/lists/*
 # npm behind a TLS-intercepting proxy: build-image.sh mounts the host's CA bundle here.
 ENV NODE_EXTRA_CA_CERTS=/run/host-ca.crt

@@ -14,7 +14,7 @@ PACKAGES=(
   libdart-dev libdart-utils-urdf-dev
   libopenblas0-pthread
   libfastrtps-dev libfastcdr-dev libtinyxml2-dev fastddsgen fastdds-tools
-  rosidl-tools python3-rosidl python3-catkin-pkg python3-empy openssl tcpdump iproute2
+  rosidl-tools python3-rosidl python3-catkin-pkg python3-empy python3-yaml openssl tcpdump iproute2
   cyclonedds-dev cyclonedds-tools
   chromium chromium-driver
   clang-format clang libclang-rt-dev

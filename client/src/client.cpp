@@ -34,6 +34,11 @@ Client::Client(int domain, const std::string& fastdds_profile, std::string clien
   rng_.seed(static_cast<unsigned>(std::hash<std::string>{}(client_id_)) ^ std::random_device{}());
   request_writer_ = node_->writer(transport::Channel::kRequest, &request_readers_);
   cancel_writer_ = node_->writer(transport::Channel::kCancel);
+  try {
+    liveliness_writer_ = node_->writer(transport::Channel::kClientLiveliness);  // asserted by resendLoop
+  } catch (const transport::TransportError&) {
+    // Permissions from before this topic: a killed client's jobs then stop when its lease expires.
+  }
   result_reader_ = node_->reader(transport::Channel::kResult, this);
   progress_reader_ = node_->reader(transport::Channel::kProgress, this);
   status_reader_ = node_->reader(transport::Channel::kStatus, this);
@@ -202,6 +207,8 @@ void Client::resendLoop() {
     }
     lock.unlock();
     for (auto& r : to_send) request_writer_->write(&r);
+    // Every 100 ms, for a lease of 1 s: the daemons cancel our jobs when this stops.
+    if (liveliness_writer_ != nullptr) liveliness_writer_->assert_liveliness();
     // Last: the waiting thread may destroy this Client once a value is set (the destructor joins
     // this thread, so the loop's next lock is still safe).
     for (auto& [promise, answer] : handed_back) promise.set_value(std::move(answer));

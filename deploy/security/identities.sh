@@ -46,14 +46,14 @@ grant_xml() {  # grant_xml NAME ROLE
       pub=(ros_discovery_info rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/joint_trajectory
            rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/momentum/plan_markers rt/robot_description
            "${action_server_pub[@]}")
-      sub=(rt/momentum/plan_request rt/momentum/cancel rt/momentum/robot_state rt/momentum/planner_status
+      sub=(rt/momentum/plan_request rt/momentum/cancel rt/momentum/client_liveliness rt/momentum/robot_state rt/momentum/planner_status
            "${action_server_sub[@]}") ;;
     controller)
       pub=(ros_discovery_info rt/joint_states rt/momentum/robot_state rt/tf rt/tf_static rt/momentum/tracking_report
            rt/momentum/tracking_summary)
       sub=(rt/momentum/joint_trajectory) ;;
     client)
-      pub=(ros_discovery_info rt/momentum/plan_request rt/momentum/cancel "${action_server_sub[@]}")
+      pub=(ros_discovery_info rt/momentum/plan_request rt/momentum/cancel rt/momentum/client_liveliness "${action_server_sub[@]}")
       sub=(rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/tracking_report
            rt/momentum/tracking_summary "${action_server_pub[@]}") ;;
     monitor)

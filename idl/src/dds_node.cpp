@@ -35,6 +35,9 @@ struct ChannelSpec {
   // later, and serves volatile readers too; a transient-local reader asks for them.
   bool writer_transient_local, reader_transient_local;
   int writer_depth, reader_depth;
+  // > 0: manual-by-topic liveliness with this lease on both ends (a reader learns of a writer
+  // whose process is gone within it); 0: automatic and infinite, DDS's default.
+  int liveliness_ms = 0;
 };
 
 ChannelSpec spec(Channel channel) {
@@ -109,6 +112,8 @@ ChannelSpec spec(Channel channel) {
       return {"rq/momentum/get_planRequest", false, false, 10, 64};
     case Channel::kPlanServiceReply:
       return {"rr/momentum/get_planReply", false, false, 16, 10};
+    case Channel::kClientLiveliness:
+      return {"rt/momentum/client_liveliness", false, false, 1, 1, 1000};
   }
   throw TransportError("unknown channel");
 }
@@ -191,13 +196,28 @@ TopicDataType* newType(Channel channel, std::atomic<uint64_t>* dropped) {
       return new CheckedType<momentum_msgs::srv::dds_::GetPlan_Request_PubSubType>(dropped);
     case Channel::kPlanServiceReply:
       return new CheckedType<momentum_msgs::srv::dds_::GetPlan_Response_PubSubType>(dropped);
+    case Channel::kClientLiveliness:
+      return new CheckedType<std_msgs::msg::dds_::String_PubSubType>(dropped);
   }
   throw TransportError("unknown channel");
 }
 
+eprosima::fastrtps::Duration_t duration(std::chrono::milliseconds ms) {
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(ms.count() / 1000),
+                                        static_cast<uint32_t>((ms.count() % 1000) * 1000000));
+}
+
 template <class Qos>
-void configure(Qos& q, bool transient_local, int depth) {
+void configure(Qos& q, bool transient_local, int depth, int liveliness_ms) {
   q.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  if (liveliness_ms > 0) {
+    // Manual by topic: the writer's own process asserts it (DataWriter::assert_liveliness), and the
+    // reader tracks each writer on its own. Fast DDS 2.9 asserts every AUTOMATIC writer it tracks
+    // when any participant's automatic assertion arrives: a killed client's writer stayed alive
+    // for as long as another client ran (seen in dds.client_vanished).
+    q.liveliness().kind = MANUAL_BY_TOPIC_LIVELINESS_QOS;
+    q.liveliness().lease_duration = duration(std::chrono::milliseconds(liveliness_ms));
+  }
   q.durability().kind = transient_local ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
   q.history().kind = KEEP_LAST_HISTORY_QOS;
   q.history().depth = depth;
@@ -341,10 +361,6 @@ DdsNode::DdsNode(int domain, const std::string& profile_file, const std::string&
   DomainParticipantQos qos = participantQos(profile_file);
   if (lease > std::chrono::milliseconds::zero()) {
     auto& discovery = qos.wire_protocol().builtin.discovery_config;
-    const auto duration = [](std::chrono::milliseconds ms) {
-      return eprosima::fastrtps::Duration_t(static_cast<int32_t>(ms.count() / 1000),
-                                            static_cast<uint32_t>((ms.count() % 1000) * 1000000));
-    };
     discovery.leaseDuration = duration(lease);
     discovery.leaseDuration_announcementperiod = duration(lease / 4);
   }
@@ -413,7 +429,7 @@ Topic* DdsNode::topic(Channel channel) {
 DataWriter* DdsNode::writer(Channel channel, DataWriterListener* listener) {
   const ChannelSpec s = spec(channel);
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
-  configure(qos, s.writer_transient_local, s.writer_depth);
+  configure(qos, s.writer_transient_local, s.writer_depth, s.liveliness_ms);
   DataWriter* w = publisher_->create_datawriter(topic(channel), qos, listener);
   if (w == nullptr) {
     throw TransportError(std::string("cannot create a DDS writer on ") + s.topic +
@@ -426,7 +442,7 @@ DataWriter* DdsNode::writer(Channel channel, DataWriterListener* listener) {
 DataReader* DdsNode::reader(Channel channel, DataReaderListener* listener) {
   const ChannelSpec s = spec(channel);
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
-  configure(qos, s.reader_transient_local, s.reader_depth);
+  configure(qos, s.reader_transient_local, s.reader_depth, s.liveliness_ms);
   DataReader* r = subscriber_->create_datareader(topic(channel), qos, listener);
   if (r == nullptr) {
     throw TransportError(std::string("cannot create a DDS reader on ") + s.topic +

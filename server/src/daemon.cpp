@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
@@ -136,6 +137,11 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
         "a request that names none",
         e.what());
   }
+  try {
+    client_liveliness_reader_ = node_->reader(transport::Channel::kClientLiveliness, this);
+  } catch (const transport::TransportError& e) {
+    spdlog::warn("{}: a killed client's jobs run until its DDS lease expires", e.what());
+  }
   request_reader_ = node_->reader(transport::Channel::kRequest, this);
   serveRosInterfaces();
   publishStatus(true);
@@ -182,6 +188,7 @@ Daemon::~Daemon() {
   if (status_reader_ != nullptr) status_reader_->set_listener(nullptr);
   cancel_reader_->set_listener(nullptr);
   joint_state_reader_->set_listener(nullptr);
+  if (client_liveliness_reader_ != nullptr) client_liveliness_reader_->set_listener(nullptr);
   if (plan_service_reader_ != nullptr) plan_service_reader_->set_listener(nullptr);
   if (action_) action_->detach();
   board_.shutdown();
@@ -248,6 +255,9 @@ void Daemon::on_data_available(DataReader* reader) {
     onJointStates(reader);
   } else if (reader == plan_service_reader_) {
     onPlanService(reader);
+  } else if (reader == client_liveliness_reader_) {
+    // Nothing is written there by a client; what someone else writes is dropped.
+    transport::takeEach<std_msgs::msg::dds_::String_>(reader, [](const std_msgs::msg::dds_::String_&) {});
   } else {
     onRequests(reader);
   }
@@ -258,6 +268,18 @@ void Daemon::on_subscription_matched(DataReader* reader,
   if ((reader != request_reader_ && reader != plan_service_reader_) || info.current_count_change >= 0) return;
   eprosima::fastrtps::rtps::GUID_t writer;
   eprosima::fastrtps::rtps::iHandle2GUID(writer, info.last_publication_handle);
+  requesterGone(writer);
+}
+
+void Daemon::on_liveliness_changed(DataReader* reader, const eprosima::fastdds::dds::LivelinessChangedStatus& status) {
+  // A client's liveliness writer not asserted within its lease: its process is gone (kill -9, its
+  // machine lost), long before its participant's lease expires.
+  if (reader != client_liveliness_reader_ || status.not_alive_count_change <= 0) return;
+  eprosima::fastrtps::rtps::GUID_t writer;
+  eprosima::fastrtps::rtps::iHandle2GUID(writer, status.last_publication_handle);
+  std::ostringstream guid;
+  guid << writer.guidPrefix;
+  spdlog::info("requester {} lost its liveliness: it is gone", guid.str());
   requesterGone(writer);
 }
 

@@ -61,10 +61,12 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   std::string duplicateOf() const;
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
-  // A request writer that is gone (its participant's lease expired, or it closed): its jobs are
-  // cancelled.
+  // A requester that is gone (its request writer unmatched: it closed, or its participant's lease
+  // expired; or its client-liveliness writer not alive: its process died): its jobs are cancelled.
   void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
 
  private:
   // Where a job's answer goes: a PlanResult to the request's sample identity (on the result topic,
@@ -161,6 +163,7 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* request_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* cancel_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* joint_state_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* client_liveliness_reader_ = nullptr;  // nullptr: not granted
   eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
   std::unique_ptr<PlanActionServer> action_;                  // null when DDS-Security permissions do not grant it
   std::unique_ptr<ServiceReplyWriter> plan_service_replies_;  // the same

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# A client killed with -9 (no cancel sent) leaves no orphaned job: when its DDS lease expires the
-# daemon cancels its running job and drops its queued one, and the worker is free for the next
-# client. The clients here run on a profile with a 1 s lease (Fast DDS's default is 20 s); the
-# delay from the kill to the cancel is printed.
+# A client killed with -9 (no cancel sent) leaves no orphaned job: when its request writer's DDS
+# liveliness (1 s, the client library's default) lapses the daemon cancels its running job and
+# drops its queued one, and the worker is free for the next client. The clients keep Fast DDS's
+# default participant lease (20 s): the cancel comes from the liveliness, well before the lease
+# would expire. The delay from the kill to the cancel is printed.
 # usage: client_vanished.sh MOMENTUMD MOMENTUM CONFIG_DIR DOMAIN
 set -u
 daemon_bin=$1 cli=$2 config=$3 domain=$4
@@ -11,13 +12,10 @@ source "$(dirname "$0")/../support/checks.sh"
 
 start_daemon "$daemon_bin" "$config" "$profile" "$domain" vanish 1
 transport_tasks "$config"
-# The loopback profile with a participant lease of 1 s, announced every 0.25 s.
-sed 's#<builtin>#<builtin><discovery_config><leaseDuration><sec>1</sec></leaseDuration><leaseAnnouncement><sec>0</sec><nanosec>250000000</nanosec></leaseAnnouncement></discovery_config>#' \
-  "$profile" > "$work/short_lease.xml"
-client_profile=$work/short_lease.xml
-# A solve of minutes (320 intervals, the daemon's budget of 600 s) on the one worker, and a job
+client_profile=$profile
+# A solve of tens of seconds (640 intervals, the daemon's budget of 600 s) on the one worker, and a job
 # queued behind it from another client.
-{ grep -v "^intervals:\|^dt:" "$config/tasks/reach_single.pbtxt"; echo "intervals: 320"; echo "dt: 0.0125"; } \
+{ grep -v "^intervals:\|^dt:" "$config/tasks/reach_single.pbtxt"; echo "intervals: 640"; echo "dt: 0.00625"; } \
   > "$work/long.pbtxt"
 "$cli" submit "$work/long.pbtxt" --domain "$domain" --profile "$client_profile" --timeout 600 > /dev/null 2> "$work/a.err" &
 a=$!
@@ -38,6 +36,7 @@ kill -KILL $b
 wait $b 2>/dev/null
 wait_for "its requester is gone"
 check "the queued job of the killed client is dropped" "$work/daemon.log" "status=CANCELLED while queued: its requester is gone"
+check "by its writer's liveliness, not the 20 s lease" "$work/daemon.log" "requester [0-9a-f.]+ lost its liveliness: it is gone"
 killed=$(date +%s.%N)
 kill -KILL $a
 wait $a 2>/dev/null
@@ -46,7 +45,7 @@ seen=$(date +%s.%N)
 check "the running job of the killed client is cancelled" "$work/daemon.log" "requester gone: cancelling its 1 running job"
 wait_for "status=CANCELLED iterations"
 check "its worker stops" "$work/daemon.log" "status=CANCELLED iterations"
-echo "kill -9 to cancel: $(awk -v a="$killed" -v b="$seen" 'BEGIN { printf "%.1f", b - a }') s (lease 1 s; polled every 0.1 s)"
+echo "kill -9 to cancel: $(awk -v a="$killed" -v b="$seen" 'BEGIN { printf "%.1f", b - a }') s (liveliness 1 s, lease 20 s; polled every 0.1 s)"
 "$cli" submit "$work/tasks/base_goal.pbtxt" --domain "$domain" --profile "$profile" --timeout 600 > "$work/c.out" 2>&1
 check "the worker is free for the next client" "$work/c.out" "^base_goal: OK"
 finish

@@ -73,8 +73,9 @@ struct ClientOptions {
   std::chrono::milliseconds failover_wait{10000};
   // After an interrupted wait cancels its job: how long the daemon's answer is awaited.
   std::chrono::milliseconds cancel_wait{5000};
-  // The client's DDS lease: a daemon takes a client it has not heard from for this long (killed,
-  // or its machine gone) as gone, and cancels its jobs. Announced four times a lease. Zero: the
+  // The client's DDS lease: the others take a participant they have not heard from for this long
+  // as gone (a killed client's jobs are cancelled sooner, by its liveliness writer: 1 s, see
+  // transport::Channel::kClientLiveliness). Announced four times a lease. Zero: the
   // Fast DDS profile's (its default is 20 s; a profile can set a shorter leaseDuration). A 1 s
   // lease here made a live client under ASan on the loaded CI machine hear no daemon for 3 s.
   std::chrono::milliseconds lease{0};
@@ -155,6 +156,7 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
   ClientOptions options_;
   eprosima::fastdds::dds::DataWriter* request_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* cancel_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* liveliness_writer_ = nullptr;  // Channel::kClientLiveliness; nullptr: not granted
   eprosima::fastdds::dds::DataReader* result_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* progress_reader_ = nullptr;

@@ -63,8 +63,12 @@ enum class Channel {
   // The ROS 2 service momentum_msgs/srv/GetPlan on /momentum/get_plan.
   kPlanService,       // rq/momentum/get_planRequest
   kPlanServiceReply,  // rr/momentum/get_planReply
+  // A client's presence, for the daemons: a writer that never writes and that its process asserts
+  // ten times a second, with a 1 s liveliness lease (std_msgs/String). A client killed with -9 is
+  // known gone within the lease, where its participant's lease (Fast DDS's default 20 s) is long.
+  kClientLiveliness,  // rt/momentum/client_liveliness
 };
-inline constexpr size_t kChannelCount = 27;
+inline constexpr size_t kChannelCount = 28;
 
 // The DDS topic name of a channel ("rt/momentum/plan_request", ...).
 const char* topicName(Channel channel);
