@@ -141,7 +141,11 @@ set_tests_properties(dds.client_interrupt PROPERTIES TIMEOUT 900 LABELS dds)
 add_test(NAME dds.foreign_cancel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/foreign_cancel.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> $<TARGET_FILE:dds_probe> ${MOMENTUM_CONFIG_DIR} 84)
 set_tests_properties(dds.foreign_cancel PROPERTIES TIMEOUT 900 LABELS dds)
-# kill -9 of a client: the daemon cancels its jobs when its lease expires.
+# Plan results only in their requester's partition: passive readers get none.
+add_test(NAME dds.results_private COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/results_private.sh
+  $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> $<TARGET_FILE:dds_probe> ${MOMENTUM_CONFIG_DIR} 92)
+set_tests_properties(dds.results_private PROPERTIES TIMEOUT 900 LABELS dds)
+# kill -9 of a client: the daemon cancels its jobs within its liveliness lease (1 s).
 add_test(NAME dds.client_vanished COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/client_vanished.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 85)
 set_tests_properties(dds.client_vanished PROPERTIES TIMEOUT 900 LABELS dds)

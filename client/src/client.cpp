@@ -39,7 +39,7 @@ Client::Client(int domain, const std::string& fastdds_profile, std::string clien
   } catch (const transport::TransportError&) {
     // Permissions from before this topic: a killed client's jobs then stop when its lease expires.
   }
-  result_reader_ = node_->reader(transport::Channel::kResult, this);
+  result_reader_ = node_->reader(transport::Channel::kResult, this, transport::clientPartition(client_id_));
   progress_reader_ = node_->reader(transport::Channel::kProgress, this);
   status_reader_ = node_->reader(transport::Channel::kStatus, this);
   resender_ = std::thread([this] { resendLoop(); });
@@ -288,11 +288,11 @@ std::vector<DaemonInfo> Client::daemons() const {
 bool Client::waitForDaemon(std::chrono::milliseconds timeout) const {
   const auto deadline = Clock::now() + timeout;
   while (Clock::now() < deadline) {
+    // The result reader matches later: a daemon makes this client's result writer (in its
+    // partition) when the first request arrives, and holds each result until the reader matched.
     eprosima::fastdds::dds::PublicationMatchedStatus requests;
-    eprosima::fastdds::dds::SubscriptionMatchedStatus results;
     request_writer_->get_publication_matched_status(requests);
-    result_reader_->get_subscription_matched_status(results);
-    if (anyAcceptingDaemon() && requests.current_count > 0 && results.current_count > 0) return true;
+    if (anyAcceptingDaemon() && requests.current_count > 0) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return false;

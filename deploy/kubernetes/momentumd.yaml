@@ -17,13 +17,20 @@ data:
     max_time_budget: 60
     log_level: "info"
     result_cache_size: 256
-  # config/fastdds/discovery_client.xml with the discovery Service's cluster address.
+  # config/fastdds/discovery_client.xml with the discovery Service's cluster address, on UDP only:
+  # pods do not share /dev/shm, and Fast DDS would pick shared memory for participants it takes to
+  # be on one host (as with host networking).
   discovery_client.xml: |
     <?xml version="1.0" encoding="UTF-8" ?>
     <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
       <profiles>
+        <transport_descriptors>
+          <transport_descriptor><transport_id>udp</transport_id><type>UDPv4</type></transport_descriptor>
+        </transport_descriptors>
         <participant profile_name="momentum_discovery_client" is_default_profile="true">
           <rtps>
+            <userTransports><transport_id>udp</transport_id></userTransports>
+            <useBuiltinTransports>false</useBuiltinTransports>
             <builtin>
               <discovery_config>
                 <discoveryProtocol>CLIENT</discoveryProtocol>

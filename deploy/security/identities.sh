@@ -43,7 +43,7 @@ grant_xml() {  # grant_xml NAME ROLE
   # Every role: the ROS 2 graph (ros_discovery_info, as sros2 grants it), then its own topics.
   case $role in
     daemon)
-      pub=(ros_discovery_info rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/joint_trajectory
+      pub=(ros_discovery_info rt/momentum/planner_status rt/momentum/progress rt/momentum/joint_trajectory
            rt/arm_controller/joint_trajectory rt/momentum/base_trajectory rt/momentum/plan_markers rt/robot_description
            "${action_server_pub[@]}")
       sub=(rt/momentum/plan_request rt/momentum/cancel rt/momentum/client_liveliness rt/momentum/robot_state rt/momentum/planner_status
@@ -54,7 +54,7 @@ grant_xml() {  # grant_xml NAME ROLE
       sub=(rt/momentum/joint_trajectory) ;;
     client)
       pub=(ros_discovery_info rt/momentum/plan_request rt/momentum/cancel rt/momentum/client_liveliness "${action_server_sub[@]}")
-      sub=(rt/momentum/plan_result rt/momentum/planner_status rt/momentum/progress rt/momentum/tracking_report
+      sub=(rt/momentum/planner_status rt/momentum/progress rt/momentum/tracking_report
            rt/momentum/tracking_summary "${action_server_pub[@]}") ;;
     monitor)
       pub=(ros_discovery_info)
@@ -75,6 +75,14 @@ XML
     printf '        <publish>\n          <topics>\n'; topics_xml "${pub[@]}"; printf '          </topics>\n        </publish>\n'
   fi
   printf '        <subscribe>\n          <topics>\n'; topics_xml "${sub[@]}"; printf '          </topics>\n        </subscribe>\n'
+  # Plan results: each client's in its own partition (transport::clientPartition). The daemon
+  # writes in any client's; a client reads in the clients' partitions.
+  case $role in
+    daemon) printf '        <publish>\n          <topics>\n'; topics_xml rt/momentum/plan_result
+            printf '          </topics>\n          <partitions><partition>momentum_client_*</partition></partitions>\n        </publish>\n' ;;
+    client) printf '        <subscribe>\n          <topics>\n'; topics_xml rt/momentum/plan_result
+            printf '          </topics>\n          <partitions><partition>momentum_client_*</partition></partitions>\n        </subscribe>\n' ;;
+  esac
   cat <<XML
       </allow_rule>
       <default>DENY</default>

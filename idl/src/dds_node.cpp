@@ -1,4 +1,5 @@
 #include "momentum/transport/dds_node.hpp"
+#include "momentum/transport/request_checks.hpp"
 
 #include <tinyxml2.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -426,11 +427,64 @@ Topic* DdsNode::topic(Channel channel) {
   return t;
 }
 
+std::string clientPartition(const std::string& client_id) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  if (!idProblem(client_id, "client_id").empty()) return "momentum_client_invalid_id";
+  std::string partition = "momentum_client_";
+  for (const char c : client_id) {
+    if (c == '*' || c == '?' || c == '[' || c == ']' || c == '%' || c == '\\') {
+      partition += '%';
+      partition += kHex[static_cast<unsigned char>(c) >> 4];
+      partition += kHex[static_cast<unsigned char>(c) & 15];
+    } else {
+      partition += c;
+    }
+  }
+  return partition;
+}
+
 DataWriter* DdsNode::writer(Channel channel, DataWriterListener* listener) {
+  return createWriter(publisher_, channel, listener);
+}
+
+DataWriter* DdsNode::writer(Channel channel, DataWriterListener* listener, const std::string& partition) {
+  PublisherQos qos = PUBLISHER_QOS_DEFAULT;
+  qos.partition().push_back(partition.c_str());
+  Publisher* publisher = participant_->create_publisher(qos);
+  if (publisher == nullptr) throw TransportError("cannot create a DDS publisher for partition " + partition);
+  try {
+    return createWriter(publisher, channel, listener);
+  } catch (const TransportError&) {
+    participant_->delete_publisher(publisher);
+    throw;
+  }
+}
+
+void DdsNode::deleteWriter(DataWriter* writer) {
+  Publisher* publisher = const_cast<Publisher*>(writer->get_publisher());
+  ros_graph_->removeWriter(writer->guid());
+  publisher->delete_datawriter(writer);
+  if (publisher != publisher_) participant_->delete_publisher(publisher);
+}
+
+DataReader* DdsNode::reader(Channel channel, DataReaderListener* listener, const std::string& partition) {
+  SubscriberQos qos = SUBSCRIBER_QOS_DEFAULT;
+  qos.partition().push_back(partition.c_str());
+  Subscriber* subscriber = participant_->create_subscriber(qos);
+  if (subscriber == nullptr) throw TransportError("cannot create a DDS subscriber for partition " + partition);
+  try {
+    return createReader(subscriber, channel, listener);
+  } catch (const TransportError&) {
+    participant_->delete_subscriber(subscriber);
+    throw;
+  }
+}
+
+DataWriter* DdsNode::createWriter(Publisher* publisher, Channel channel, DataWriterListener* listener) {
   const ChannelSpec s = spec(channel);
   DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
   configure(qos, s.writer_transient_local, s.writer_depth, s.liveliness_ms);
-  DataWriter* w = publisher_->create_datawriter(topic(channel), qos, listener);
+  DataWriter* w = publisher->create_datawriter(topic(channel), qos, listener);
   if (w == nullptr) {
     throw TransportError(std::string("cannot create a DDS writer on ") + s.topic +
                          (secure_ ? " (does this identity's DDS-Security permissions allow publishing it?)" : ""));
@@ -440,10 +494,14 @@ DataWriter* DdsNode::writer(Channel channel, DataWriterListener* listener) {
 }
 
 DataReader* DdsNode::reader(Channel channel, DataReaderListener* listener) {
+  return createReader(subscriber_, channel, listener);
+}
+
+DataReader* DdsNode::createReader(Subscriber* subscriber, Channel channel, DataReaderListener* listener) {
   const ChannelSpec s = spec(channel);
   DataReaderQos qos = DATAREADER_QOS_DEFAULT;
   configure(qos, s.reader_transient_local, s.reader_depth, s.liveliness_ms);
-  DataReader* r = subscriber_->create_datareader(topic(channel), qos, listener);
+  DataReader* r = subscriber->create_datareader(topic(channel), qos, listener);
   if (r == nullptr) {
     throw TransportError(std::string("cannot create a DDS reader on ") + s.topic +
                          (secure_ ? " (does this identity's DDS-Security permissions allow subscribing to it?)" : ""));

@@ -129,6 +129,15 @@ void RosGraph::addWriter(const eprosima::fastrtps::rtps::GUID_t& guid) {
   publish();
 }
 
+void RosGraph::removeWriter(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto& writers = info_.node_entities_info_seq().front().writer_gid_seq();
+  const auto gid = gidOf(guid);
+  writers.erase(std::remove_if(writers.begin(), writers.end(), [&](const auto& g) { return g.data() == gid.data(); }),
+                writers.end());
+  publish();
+}
+
 void RosGraph::addReader(const eprosima::fastrtps::rtps::GUID_t& guid) {
   std::lock_guard<std::mutex> lock(mutex_);
   info_.node_entities_info_seq().front().reader_gid_seq().push_back(gidOf(guid));

@@ -109,7 +109,7 @@ Daemon::Daemon(const Model& model, DaemonOptions options)
   if (!node_->inRosGraph()) {
     spdlog::warn("not in the ROS 2 graph: cannot write ros_discovery_info (do the DDS-Security permissions grant it?)");
   }
-  result_writer_ = node_->writer(transport::Channel::kResult);
+  results_ = std::make_unique<ClientResultWriters>(*node_);
   status_writer_ = node_->writer(transport::Channel::kStatus);
   progress_writer_ = node_->writer(transport::Channel::kProgress);
   trajectory_writer_ = node_->writer(transport::Channel::kJointTrajectory);
@@ -197,6 +197,7 @@ Daemon::~Daemon() {
   }
   action_.reset();
   plan_service_replies_.reset();
+  results_.reset();
   node_.reset();
 }
 
@@ -213,6 +214,9 @@ void Daemon::run(const std::atomic<bool>& stop) {
       next_heartbeat += std::chrono::seconds(1);
     }
     if (action_) action_->poll();
+    if (const size_t dropped = results_->poll(); dropped > 0) {
+      spdlog::warn("dropped {} plan result(s) whose client's reader never matched", dropped);
+    }
     if (plan_service_replies_) {
       if (const size_t dropped = plan_service_replies_->poll(); dropped > 0) {
         spdlog::warn("GetPlan service: dropped {} repl(ies) whose client reader never matched", dropped);
@@ -236,7 +240,8 @@ void Daemon::run(const std::atomic<bool>& stop) {
   // tell the clients that the other daemon, the one that keeps the id, stops.
   if (!duplicate_.load()) publishStatus(false);
   // Let the last replies and the final heartbeat reach their readers before the participant goes.
-  result_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  results_->poll();  // the last answers (SHUTTING_DOWN, CANCELLED) of clients without a writer yet
+  results_->flush(std::chrono::seconds(2));
   status_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
   spdlog::info("momentumd {} stopped: {} jobs done, {} failed", options_.daemon_id, done_.load(), failed_.load());
 }
@@ -429,6 +434,8 @@ GoalOutcome Daemon::submit(const Submission& request) {
     replyStatus(from, plan::INVALID_REQUEST, bad_id);
     return GoalOutcome::kAccepted;
   }
+  // The client's result writer now: its reader matches while the job waits and plans.
+  if (!request.to.goal && !request.to.service) results_->prepare(request.client_id);
   const std::string key = jobKey(request.client_id, request.request_id);
   // Converted once: the job plans this task (with the daemon's budget and robot state filled in).
   task::Task task = transport::fromWire(request.task);
@@ -657,10 +664,7 @@ void Daemon::answerFromCache(wire::PlanResult_ cached, const ReplyTo& to) {
     if (plan_service_replies_) plan_service_replies_->send(response, to.identity);
     return;
   }
-  std::lock_guard<std::mutex> write(write_mutex_);
-  WriteParams params;
-  params.related_sample_identity(to.identity);
-  result_writer_->write(&cached, params);
+  results_->send(cached.client_id(), cached, to.identity);
 }
 
 wire::PlanResult_ Daemon::reply(const Requester& to, const plan::Plan& plan) {
@@ -678,10 +682,7 @@ wire::PlanResult_ Daemon::reply(const Requester& to, const plan::Plan& plan) {
     if (plan_service_replies_) plan_service_replies_->send(response, to.to.identity);
     return result;
   }
-  std::lock_guard<std::mutex> write(write_mutex_);
-  WriteParams params;
-  params.related_sample_identity(to.to.identity);
-  result_writer_->write(&result, params);
+  results_->send(to.client_id, result, to.to.identity);
   return result;
 }
 

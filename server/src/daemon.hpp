@@ -16,6 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "client_result_writers.hpp"
 #include "job_board.hpp"
 #include "momentum/daemon_config.pb.h"
 #include "momentum/model/model.hpp"
@@ -151,8 +152,8 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
 
   const Model& model_;
   DaemonOptions options_;
-  std::unique_ptr<transport::DdsNode> node_;  // torn down first in the destructor
-  eprosima::fastdds::dds::DataWriter* result_writer_ = nullptr;
+  std::unique_ptr<transport::DdsNode> node_;      // torn down first in the destructor
+  std::unique_ptr<ClientResultWriters> results_;  // plan results, each client's in its partition
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* progress_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* trajectory_writer_ = nullptr;

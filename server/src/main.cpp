@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "DDS domain, overrides the config's")->check(momentum::cli::wholeNumber(0, 232));
   app.add_option("--workers", workers, "planning threads, overrides the config's")
       ->check(momentum::cli::wholeNumber(1, 64));
-  app.add_option("--daemon-id", daemon_id, "the id clients see (default momentumd-PID)");
+  app.add_option("--daemon-id", daemon_id, "the id clients see (default momentumd-PID-HOSTNAME)");
   momentum::cli::setExamples(app, {"momentumd --domain 7 --workers 2"});
   int exit_code = 0;
   app.callback([&] {
@@ -47,7 +47,14 @@ int main(int argc, char** argv) {
     if (domain >= 0) options.domain = domain;
     if (workers > 0) options.workers = workers;
     if (!daemon_id.empty()) options.daemon_id = daemon_id;
-    if (options.daemon_id.empty()) options.daemon_id = "momentumd-" + std::to_string(getpid());
+    if (options.daemon_id.empty()) {
+      // With the host name: every container's daemon is PID 1, and two replicas of one pod must
+      // not share an id (the younger would stop as a duplicate).
+      char host[256] = {};
+      const bool named = gethostname(host, sizeof(host) - 1) == 0 && host[0] != '\0';
+      options.daemon_id =
+          "momentumd-" + std::to_string(getpid()) + (named ? "-" + std::string(host).substr(0, 64) : "");
+    }
     const momentum::Model model = momentum::loadModel(model_path);
     const momentum::ModelIdentity identity = momentum::modelIdentity(model_path);
     options.model_hash = identity.hash;

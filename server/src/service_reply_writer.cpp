@@ -32,8 +32,16 @@ bool ServiceReplyWriter::MatchedReaders::of(const SampleIdentity& to) const {
   return first != readers_.end() && first->guidPrefix == to.writer_guid().guidPrefix;
 }
 
-ServiceReplyWriter::ServiceReplyWriter(transport::DdsNode& node, transport::Channel channel)
-    : writer_(node.writer(channel, &readers_)) {}
+ServiceReplyWriter::ServiceReplyWriter(transport::DdsNode& node, transport::Channel channel,
+                                       const std::string& partition)
+    : node_(node),
+      own_writer_(!partition.empty()),
+      writer_(partition.empty() ? node.writer(channel, &readers_) : node.writer(channel, &readers_, partition)) {}
+
+ServiceReplyWriter::~ServiceReplyWriter() {
+  writer_->set_listener(nullptr);
+  if (own_writer_) node_.deleteWriter(writer_);
+}
 
 void ServiceReplyWriter::write(void* sample, const SampleIdentity& to) {
   eprosima::fastrtps::rtps::WriteParams params;

@@ -15,6 +15,7 @@
 #include <functional>
 #include <mutex>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "momentum/transport/dds_node.hpp"
@@ -29,9 +30,13 @@ eprosima::fastrtps::rtps::SampleIdentity replyIdentity(const eprosima::fastdds::
 
 class ServiceReplyWriter {
  public:
-  // The reply writer of `channel` on `node` (throws transport::TransportError as DdsNode::writer).
-  ServiceReplyWriter(transport::DdsNode& node, transport::Channel channel);
-  ~ServiceReplyWriter() { writer_->set_listener(nullptr); }  // the writer outlives this (the node owns it)
+  // The reply writer of `channel` on `node` (throws transport::TransportError as DdsNode::writer);
+  // with a partition, in that DDS partition, and deleted with this.
+  ServiceReplyWriter(transport::DdsNode& node, transport::Channel channel, const std::string& partition = "");
+  ~ServiceReplyWriter();
+  // Waits up to `timeout` for the written replies to be acknowledged (before the participant goes).
+  void flush(eprosima::fastrtps::Duration_t timeout) { writer_->wait_for_acknowledgments(timeout); }
+
   ServiceReplyWriter(const ServiceReplyWriter&) = delete;
   ServiceReplyWriter& operator=(const ServiceReplyWriter&) = delete;
 
@@ -80,6 +85,8 @@ class ServiceReplyWriter {
   void write(void* sample, const eprosima::fastrtps::rtps::SampleIdentity& to);
 
   MatchedReaders readers_;  // before writer_: the writer's listener
+  transport::DdsNode& node_;
+  const bool own_writer_;  // a partition's writer, deleted with this; else the node's for its life
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::mutex mutex_;
   std::vector<Held> held_;

@@ -363,7 +363,8 @@ int rosGraph(int domain, const std::string& profile, double timeout, bool tf) {
 // A participant that should not be let in (no certificate, a certificate from another CA, or
 // one whose permissions deny it): tries to publish a plan request and to read everyone's plans for
 // `seconds`, and prints what it managed. Under DDS-Security all of it should come to nothing.
-int eavesdrop(int domain, const std::string& profile, double seconds) {
+// partition: the DDS partition it reads in ("" the default one; "*" any).
+int eavesdrop(int domain, const std::string& profile, double seconds, const std::string& partition) {
   DomainParticipant* p = participant(domain, profile);
   if (p == nullptr) {
     std::cout << "participant: refused\n";
@@ -374,7 +375,9 @@ int eavesdrop(int domain, const std::string& profile, double seconds) {
   TypeSupport trajectory_type(new trajectory_msgs::msg::dds_::JointTrajectory_PubSubType());
   for (TypeSupport* t : {&request_type, &result_type, &trajectory_type}) t->register_type(p);
   auto* publisher = p->create_publisher(PUBLISHER_QOS_DEFAULT);
-  auto* subscriber = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  SubscriberQos subscriber_qos = SUBSCRIBER_QOS_DEFAULT;
+  if (!partition.empty()) subscriber_qos.partition().push_back(partition.c_str());
+  auto* subscriber = p->create_subscriber(subscriber_qos);
   DataReaderQos reliable = reliableReader();
   auto open_reader = [&](const char* topic, TypeSupport& type) -> DataReader* {
     DataReader* r =
@@ -409,8 +412,11 @@ int eavesdrop(int domain, const std::string& profile, double seconds) {
       sent += requests->write(&request) ? 1 : 0;
       next_send += std::chrono::seconds(1);
     }
-    while (results && results->take_next_sample(&result, &info) == ReturnCode_t::RETCODE_OK)
-      result_samples += info.valid_data;
+    while (results && results->take_next_sample(&result, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ++result_samples;
+      std::cout << "plan result read: task " + result.task_name() + "\n" << std::flush;  // as it comes
+    }
     while (trajectories && trajectories->take_next_sample(&trajectory, &info) == ReturnCode_t::RETCODE_OK) {
       trajectory_samples += info.valid_data;
     }
@@ -524,8 +530,10 @@ int untargeted(int domain, const std::string& profile, int count, double seconds
                                                reliableWriter());
   DataReaderQos reliable = reliableReader();
   reliable.history().kind = KEEP_ALL_HISTORY_QOS;
+  SubscriberQos in_partition = SUBSCRIBER_QOS_DEFAULT;
+  in_partition.partition().push_back(momentum::transport::clientPartition("untargeted").c_str());
   DataReader* results =
-      p->create_subscriber(SUBSCRIBER_QOS_DEFAULT)
+      p->create_subscriber(in_partition)
           ->create_datareader(
               p->create_topic("rt/momentum/plan_result", result_type.get_type_name(), TOPIC_QOS_DEFAULT), reliable);
   if (!waitMatched(writer, 30)) {
@@ -589,7 +597,8 @@ int main(int argc, char** argv) {
     return untargeted(std::stoi(args[1]), args[2], std::stoi(args[3]), std::stod(args[4]),
                       args.size() >= 6 ? args[5] : "");
   }
-  if (args.size() >= 4 && args[0] == "eavesdrop") return eavesdrop(std::stoi(args[1]), args[2], std::stod(args[3]));
+  if (args.size() >= 4 && args[0] == "eavesdrop")
+    return eavesdrop(std::stoi(args[1]), args[2], std::stod(args[3]), args.size() >= 5 ? args[4] : "");
   if (args.size() >= 4 && args[0] == "ros_graph") {
     return rosGraph(std::stoi(args[1]), args[2], std::stod(args[3]), args.size() >= 5 && args[4] == "tf");
   }

@@ -12,7 +12,15 @@
 
 static dds_time_t now(void) { return dds_time(); }
 
-static dds_entity_t reliable_qos_reader(dds_entity_t participant, dds_entity_t topic) {
+/* partition: NULL for the default one. Plan results come in the client's own partition,
+ * "momentum_client_" + its client id (transport::clientPartition). */
+static dds_entity_t reliable_qos_reader(dds_entity_t participant, dds_entity_t topic, const char* partition) {
+  if (partition != NULL) {
+    dds_qos_t* sqos = dds_create_qos();
+    dds_qset_partition1(sqos, partition);
+    participant = dds_create_subscriber(participant, sqos, NULL);
+    dds_delete_qos(sqos);
+  }
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
@@ -70,8 +78,8 @@ int main(int argc, char** argv) {
       dds_create_topic(participant, &momentum_msgs_msg_dds__PlanResult__desc, "rt/momentum/plan_result", NULL, NULL);
   dds_entity_t trajectory_topic = dds_create_topic(participant, &trajectory_msgs_msg_dds__JointTrajectory__desc,
                                                    "rt/momentum/joint_trajectory", NULL, NULL);
-  dds_entity_t result_reader = reliable_qos_reader(participant, result_topic);
-  dds_entity_t trajectory_reader = reliable_qos_reader(participant, trajectory_topic);
+  dds_entity_t result_reader = reliable_qos_reader(participant, result_topic, "momentum_client_cyclone-client");
+  dds_entity_t trajectory_reader = reliable_qos_reader(participant, trajectory_topic, NULL);
   dds_qos_t* wqos = dds_create_qos();
   dds_qset_reliability(wqos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(wqos, DDS_DURABILITY_VOLATILE);

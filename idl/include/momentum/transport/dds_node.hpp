@@ -73,6 +73,14 @@ inline constexpr size_t kChannelCount = 28;
 // The DDS topic name of a channel ("rt/momentum/plan_request", ...).
 const char* topicName(Channel channel);
 
+// The DDS partition of one client's plan results: the daemon writes each client's results in its
+// own partition and the client reads only that one, so no other participant receives them unless
+// it joins that partition (which DDS-Security permissions can forbid: deploy/security). The client
+// id with DDS's partition wildcards (* ? [ ]) and % percent-encoded: an id cannot match another's.
+// A client id that is not a valid id (idProblem: empty, too long, not printable) has the one
+// partition "momentum_client_invalid_id", where the daemon tells it why it was refused.
+std::string clientPartition(const std::string& client_id);
+
 // The participant QoS of a Fast DDS XML profile file: its participant profile marked
 // is_default_profile, or its only one ("" → Fast DDS's defaults). Throws TransportError naming the
 // file when it is missing, malformed or ambiguous.
@@ -97,6 +105,13 @@ class DdsNode {
   eprosima::fastdds::dds::DataWriter* writer(Channel channel,
                                              eprosima::fastdds::dds::DataWriterListener* listener = nullptr);
   eprosima::fastdds::dds::DataReader* reader(Channel channel, eprosima::fastdds::dds::DataReaderListener* listener);
+  // A writer or reader in a DDS partition of its own (a publisher or subscriber made for it); it
+  // matches only endpoints in that partition. deleteWriter removes such a writer and its publisher.
+  eprosima::fastdds::dds::DataWriter* writer(Channel channel, eprosima::fastdds::dds::DataWriterListener* listener,
+                                             const std::string& partition);
+  eprosima::fastdds::dds::DataReader* reader(Channel channel, eprosima::fastdds::dds::DataReaderListener* listener,
+                                             const std::string& partition);
+  void deleteWriter(eprosima::fastdds::dds::DataWriter* writer);
   std::string guid() const;
   // Samples on this channel that could not be deserialized (garbage, truncated) and were dropped.
   uint64_t malformedSamples(Channel channel) const;
@@ -117,6 +132,10 @@ class DdsNode {
   class ParticipantWatch;
   std::unique_ptr<RosGraph> ros_graph_;
   eprosima::fastdds::dds::Topic* topic(Channel channel);
+  eprosima::fastdds::dds::DataWriter* createWriter(eprosima::fastdds::dds::Publisher* publisher, Channel channel,
+                                                   eprosima::fastdds::dds::DataWriterListener* listener);
+  eprosima::fastdds::dds::DataReader* createReader(eprosima::fastdds::dds::Subscriber* subscriber, Channel channel,
+                                                   eprosima::fastdds::dds::DataReaderListener* listener);
   void refused(const std::string& guid);
 
   std::unique_ptr<ParticipantWatch> watch_;

@@ -48,6 +48,7 @@ class RosGraph {
   RosGraph& operator=(const RosGraph&) = delete;
   bool present() const { return writer_ != nullptr; }
   void addWriter(const eprosima::fastrtps::rtps::GUID_t& guid);
+  void removeWriter(const eprosima::fastrtps::rtps::GUID_t& guid);
   void addReader(const eprosima::fastrtps::rtps::GUID_t& guid);
 
  private:
