@@ -13,6 +13,13 @@ phase_done "Release build"
 ctest --test-dir "$root/build" --output-on-failure --parallel "$jobs" --timeout 900
 phase_done "Release tests"
 
+if command -v podman > /dev/null 2>&1; then
+  # The image, the compose set-up and the Kubernetes manifests under podman kube play (about 9 min).
+  echo "== Container image, compose and kube play"
+  "$root/tests/deploy/run.sh" "$root/build/client/momentum" "$root/build/tests/dds_probe"
+  phase_done "containers"
+fi
+
 echo "== ASan/UBSan build and tests"
 "$root/deploy/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOMENTUM_SANITIZE=ON \
   -DMOMENTUM_BUILD_BENCHMARKS=OFF

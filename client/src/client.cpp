@@ -30,7 +30,12 @@ Client::Client(int domain, const std::string& fastdds_profile, std::string clien
     : node_(std::make_unique<transport::DdsNode>(domain, fastdds_profile, "momentum_client", options.lease)),
       client_id_(std::move(client_id)),
       options_(options) {
-  if (client_id_.empty()) client_id_ = "client-" + node_->guid();
+  if (client_id_.empty()) {
+    // Under a DDS-Security identity (deploy/security), the identity's name first: its permissions
+    // let it read plan results only in the partitions of ids that begin so.
+    const std::string identity = node_->property("momentum.identity");
+    client_id_ = (identity.empty() ? "client" : identity) + "-" + node_->guid();
+  }
   rng_.seed(static_cast<unsigned>(std::hash<std::string>{}(client_id_)) ^ std::random_device{}());
   request_writer_ = node_->writer(transport::Channel::kRequest, &request_readers_);
   cancel_writer_ = node_->writer(transport::Channel::kCancel);

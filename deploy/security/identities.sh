@@ -76,12 +76,13 @@ XML
   fi
   printf '        <subscribe>\n          <topics>\n'; topics_xml "${sub[@]}"; printf '          </topics>\n        </subscribe>\n'
   # Plan results: each client's in its own partition (transport::clientPartition). The daemon
-  # writes in any client's; a client reads in the clients' partitions.
+  # writes in any client's; a client reads only in its own identity's: under this profile its
+  # client ids are NAME-<its GUID> (the profile's momentum.identity), so no identity reads another's plans.
   case $role in
     daemon) printf '        <publish>\n          <topics>\n'; topics_xml rt/momentum/plan_result
             printf '          </topics>\n          <partitions><partition>momentum_client_*</partition></partitions>\n        </publish>\n' ;;
     client) printf '        <subscribe>\n          <topics>\n'; topics_xml rt/momentum/plan_result
-            printf '          </topics>\n          <partitions><partition>momentum_client_*</partition></partitions>\n        </subscribe>\n' ;;
+            printf '          </topics>\n          <partitions><partition>momentum_client_%s-*</partition></partitions>\n        </subscribe>\n' "$name" ;;
   esac
   cat <<XML
       </allow_rule>
@@ -142,7 +143,8 @@ profile_xml() {  # profile_xml NAME: shm.xml's transports plus the security prop
     dds.sec.access.builtin.Access-Permissions.permissions_ca "file://$root/ca/ca.pem"
     dds.sec.access.builtin.Access-Permissions.governance "file://$root/governance.p7s"
     dds.sec.access.builtin.Access-Permissions.permissions "file://$root/permissions.p7s"
-    dds.sec.crypto.plugin builtin.AES-GCM-GMAC)
+    dds.sec.crypto.plugin builtin.AES-GCM-GMAC
+    momentum.identity "$1")  # a client's id begins with it: its results' partition (grant_xml)
   cat <<XML
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- Secure profile of the identity $1 (made by deploy/security/identities.sh): authenticated,

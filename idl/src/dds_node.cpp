@@ -514,6 +514,13 @@ uint64_t DdsNode::malformedSamples(Channel channel) const {
   return dropped_[static_cast<size_t>(channel)].load(std::memory_order_relaxed);
 }
 
+std::string DdsNode::property(const std::string& name) const {
+  for (const auto& p : participant_->get_qos().properties().properties()) {
+    if (p.name() == name) return p.value();
+  }
+  return "";
+}
+
 std::string DdsNode::guid() const {
   std::ostringstream s;
   s << participant_->guid();

@@ -395,7 +395,8 @@ int eavesdrop(int domain, const std::string& profile, double seconds, const std:
   int result_samples = 0, trajectory_samples = 0, sent = 0, matched = 0;
   m::PlanRequest_ request;
   request.request_id("eavesdrop-1");
-  request.client_id("eavesdrop");
+  // A reader in a partition is a permitted client's probe (tests/security): told apart in the log.
+  request.client_id(partition.empty() ? "eavesdrop" : "partition-reader");
   request.task().name("eavesdrop");
   request.task().intervals(40);
   request.task().dt(0.1);

@@ -60,18 +60,20 @@ check "compose: executed by the controller container" "$work/summary" "^tracking
 check "the daemon container stopped in order" "$work/daemon.log" "stopped: [0-9]+ jobs done"
 
 # The Kubernetes manifests under `podman kube play`, as shipped but for the Discovery Server's
-# cluster address, which on one host is the loopback (the pods use the host's network: podman has
-# no cluster Service addresses). podman makes one pod of a Deployment whatever its replicas, so the
+# cluster address, which on one host is the loopback, and its container port (the pods use the
+# host's network: podman has no cluster Service addresses, and maps no ports on the host network). podman makes one pod of a Deployment whatever its replicas, so the
 # daemons' Deployment is played twice, the second under another name: two daemons and a client
 # that finds them only through the Discovery Server.
 kube=$work/kube
 mkdir -p "$kube"
 printf '[containers]\ndefault_ulimits = ["nofile=20000:20000", "nproc=32768:32768"]\n' > "$kube/containers.conf"
 sed 's/10\.96\.118\.11/127.0.0.1/' "$root/deploy/kubernetes/momentumd.yaml" > "$kube/momentumd.yaml"
+# Host networking takes no port mappings (podman refuses containerPort there): the server's goes.
+sed '/^          ports:$/,+1d' "$root/deploy/kubernetes/discovery-server.yaml" > "$kube/discovery-server.yaml"
 sed -e 's/name: momentumd$/name: momentumd-b/' -e 's/name: momentumd-config$/name: momentumd-b-config/' \
   "$kube/momentumd.yaml" > "$kube/momentumd-b.yaml"
 kube_play() { CONTAINERS_CONF=$kube/containers.conf "${podman[@]}" kube play --network host "$@"; }
-kube_play "$root/deploy/kubernetes/discovery-server.yaml" > "$kube/play.log" 2>&1 &&
+kube_play "$kube/discovery-server.yaml" > "$kube/play.log" 2>&1 &&
   kube_play "$kube/momentumd.yaml" >> "$kube/play.log" 2>&1 &&
   kube_play "$kube/momentumd-b.yaml" >> "$kube/play.log" 2>&1
 check "kube play: the discovery server and two daemon pods start" "$kube/play.log" "^Pod:"

@@ -2,7 +2,8 @@
 # DDS-Security end to end: identities made by deploy/security/identities.sh, momentumd on its secure
 # profile. A permitted client gets its plan; a participant with no certificate, one with a
 # certificate from another CA, one whose permissions deny it (a monitor), and one whose certificate
-# was revoked get nothing and read none of the plans; the daemon logs the refused ones. With
+# was revoked get nothing and read none of the plans; another permitted client may not read the
+# first one's plans (their partitions, by its permissions); the daemon logs the refused ones. With
 # tcpdump present, a capture of the secure exchange holds none of the task's text, while the same
 # exchange without security does (the check that the capture would see it).
 # usage: secure_daemon.sh MOMENTUMD MOMENTUM DDS_PROBE CONFIG_DIR DOMAIN IDENTITIES_SH
@@ -16,6 +17,7 @@ sec=$work/sec
   "$identities" issue "$sec" alice >> "$work/identities.log" 2>&1 &&
   "$identities" issue "$sec" dashboard monitor >> "$work/identities.log" 2>&1 &&
   "$identities" issue "$sec" bob >> "$work/identities.log" 2>&1 &&
+  "$identities" issue "$sec" carol >> "$work/identities.log" 2>&1 &&
   "$identities" init "$work/rogue" >> "$work/identities.log" 2>&1 &&
   "$identities" issue "$work/rogue" mallory >> "$work/identities.log" 2>&1 || { cat "$work/identities.log"; exit 1; }
 # bob is revoked but keeps the CRL and permissions from before: the daemon's copies must stop him.
@@ -47,6 +49,14 @@ for who in "${!intruder[@]}"; do
   "$probe" eavesdrop "$domain" "${intruder[$who]}" 25 > "$work/$who.out" 2>/dev/null &
   probes+=($!)
 done
+# carol, a permitted client, tries to read alice's plans: in the partitions of alice's ids, and in
+# every partition; and in her own, where she may read (and alice's plans are not).
+carol=$sec/identities/carol/profile.xml
+for part in alice 'any:*' own; do
+  case $part in alice) p='momentum_client_alice-*' ;; any:*) p='*' ;; own) p='momentum_client_carol-x' ;; esac
+  "$probe" eavesdrop "$domain" "$carol" 25 "$p" > "$work/carol_${part%%:*}.out" 2>/dev/null &
+  probes+=($!)
+done
 sleep 2
 "$cli" submit "$work/tasks/base_goal.pbtxt" --domain "$domain" --profile "$sec/identities/alice/profile.xml" \
   --timeout 600 > "$work/alice.out" 2>&1
@@ -60,6 +70,11 @@ for who in "${!intruder[@]}"; do
   check "$who: reads no joint trajectories" "$work/$who.out" "^joint trajectories read: 0$"
   check "$who: its requests reach no daemon" "$work/$who.out" "(matched by a daemon: 0$|plan_request writer: refused)"
 done
+check "carol: may not read in alice's partitions" "$work/carol_alice.out" "^rt/momentum/plan_result reader: refused"
+check "carol: may not read in every partition" "$work/carol_any.out" "^rt/momentum/plan_result reader: refused"
+check "carol: reads in her own partition" "$work/carol_own.out" "^rt/momentum/plan_result reader: created"
+check "carol: and none of alice's plans there" "$work/carol_own.out" "^plan results read: 0$"
+check "alice's client id begins with her identity" "$work/daemon.log" "client=alice-[0-9a-f.|]+ "
 check "monitor: may not publish requests" "$work/monitor.out" "^rt/momentum/plan_request writer: refused"
 check "monitor: may not read plans" "$work/monitor.out" "^rt/momentum/plan_result reader: refused"
 check_not "no intruder's request reached the daemon" "$work/daemon.log" "client=eavesdrop"

@@ -113,6 +113,8 @@ class DdsNode {
                                              const std::string& partition);
   void deleteWriter(eprosima::fastdds::dds::DataWriter* writer);
   std::string guid() const;
+  // The value of a property of the participant's profile ("" if it has none).
+  std::string property(const std::string& name) const;
   // Samples on this channel that could not be deserialized (garbage, truncated) and were dropped.
   uint64_t malformedSamples(Channel channel) const;
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
