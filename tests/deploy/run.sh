@@ -59,42 +59,8 @@ check "compose: executed by the controller container" "$work/summary" "^tracking
 "${podman[@]}" logs momentum-e2e-daemon > "$work/daemon.log" 2>&1
 check "the daemon container stopped in order" "$work/daemon.log" "stopped: [0-9]+ jobs done"
 
-# The Kubernetes manifests under `podman kube play`, as shipped but for the Discovery Server's
-# cluster address, which on one host is the loopback, and its container port (the pods use the
-# host's network: podman has no cluster Service addresses, and maps no ports on the host network). podman makes one pod of a Deployment whatever its replicas, so the
-# daemons' Deployment is played twice, the second under another name: two daemons and a client
-# that finds them only through the Discovery Server.
-kube=$work/kube
-mkdir -p "$kube"
-printf '[containers]\ndefault_ulimits = ["nofile=20000:20000", "nproc=32768:32768"]\n' > "$kube/containers.conf"
-sed 's/10\.96\.118\.11/127.0.0.1/' "$root/deploy/kubernetes/momentumd.yaml" > "$kube/momentumd.yaml"
-# Host networking takes no port mappings (podman refuses containerPort there): the server's goes.
-sed '/^          ports:$/,+1d' "$root/deploy/kubernetes/discovery-server.yaml" > "$kube/discovery-server.yaml"
-sed -e 's/name: momentumd$/name: momentumd-b/' -e 's/name: momentumd-config$/name: momentumd-b-config/' \
-  "$kube/momentumd.yaml" > "$kube/momentumd-b.yaml"
-kube_play() { CONTAINERS_CONF=$kube/containers.conf "${podman[@]}" kube play --network host "$@"; }
-kube_play "$kube/discovery-server.yaml" > "$kube/play.log" 2>&1 &&
-  kube_play "$kube/momentumd.yaml" >> "$kube/play.log" 2>&1 &&
-  kube_play "$kube/momentumd-b.yaml" >> "$kube/play.log" 2>&1
-check "kube play: the discovery server and two daemon pods start" "$kube/play.log" "^Pod:"
-"${podman[@]}" pod ps > "$kube/pods" 2>&1
-# The host's client: the shipped discovery-client profile (this host's server) on UDP only, as the
-# pods' (shared memory between root on the host and the image's user is not writable).
-sed -e 's#<participant profile_name#<transport_descriptors><transport_descriptor><transport_id>udp</transport_id><type>UDPv4</type></transport_descriptor></transport_descriptors>\n    <participant profile_name#' \
-    -e 's#<rtps>#<rtps><userTransports><transport_id>udp</transport_id></userTransports><useBuiltinTransports>false</useBuiltinTransports>#' \
-    "$root/config/fastdds/discovery_client.xml" > "$kube/client.xml"
-for _ in $(seq 60); do
-  "$cli" status --domain 0 --profile "$kube/client.xml" --timeout 5 > "$kube/status" 2>&1
-  [ "$(grep -c ' workers ' "$kube/status")" -ge 2 ] && break
-  sleep 2
-done
-check_daemons() { [ "$(grep -c ' workers ' "$kube/status")" -ge 2 ] && echo "ok   $1" || { echo "FAIL $1:"; cat "$kube/status" "$kube/pods"; failures=$((failures + 1)); }; }
-check_daemons "kube play: the client sees both daemons through the discovery server"
-"$cli" submit "$root/config/tasks/reach_single.pbtxt" --domain 0 --profile "$kube/client.xml" --timeout 300 > "$kube/plan" 2>&1
-check "kube play: a client plan" "$kube/plan" "^reach_single: OK"
-for pod in $("${podman[@]}" pod ps --format '{{.Name}}'); do "${podman[@]}" pod logs "$pod" >> "$kube/pods.log" 2>&1; done
-check "kube play: the daemons have distinct default ids" "$kube/pods.log" "momentumd momentumd-1-[^ ]+ ready"
-"${podman[@]}" pod rm -f -a > /dev/null 2>&1
+# The Kubernetes manifests under podman kube play, on the image built above.
+"$root/tests/deploy/kube_play.sh" "$cli" "$store" || failures=$((failures + 1))
 
 echo "$failures failure(s)"
 [ "$failures" -eq 0 ]
