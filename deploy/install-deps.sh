@@ -18,7 +18,7 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools
   chromium chromium-driver
   clang-format clang libclang-rt-dev
-  podman runc debootstrap
+  podman runc debootstrap catatonit
 )
 
 # The report's browser code needs Node.js and npm; a machine may have its own (not from Debian).

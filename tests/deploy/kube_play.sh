@@ -31,14 +31,14 @@ kube_play() { CONTAINERS_CONF=$kube/containers.conf "${podman[@]}" kube play --n
 kube_play "$kube/discovery-server.yaml" > "$kube/play.log" 2>&1 &&
   kube_play "$kube/momentumd.yaml" >> "$kube/play.log" 2>&1 &&
   kube_play "$kube/momentumd-b.yaml" >> "$kube/play.log" 2>&1
-check "kube play: the discovery server and two daemon pods start" "$kube/play.log" "^Pod:"
+check "kube play: the discovery server and two daemon pods start" "$kube/play.log" "^Pod:" || exit 1
 "${podman[@]}" pod ps > "$kube/pods" 2>&1
 # The host's client: the shipped discovery-client profile (this host's server) on UDP only, as the
 # pods' (shared memory between root on the host and the image's user is not writable).
 sed -e 's#<participant profile_name#<transport_descriptors><transport_descriptor><transport_id>udp</transport_id><type>UDPv4</type></transport_descriptor></transport_descriptors>\n    <participant profile_name#' \
     -e 's#<rtps>#<rtps><userTransports><transport_id>udp</transport_id></userTransports><useBuiltinTransports>false</useBuiltinTransports>#' \
     "$root/config/fastdds/discovery_client.xml" > "$kube/client.xml"
-for _ in $(seq 60); do
+for _ in $(seq 30); do
   "$cli" status --domain 0 --profile "$kube/client.xml" --timeout 5 > "$kube/status" 2>&1
   [ "$(grep -c ' workers ' "$kube/status")" -ge 2 ] && break
   sleep 2
