@@ -203,11 +203,6 @@ TopicDataType* newType(Channel channel, std::atomic<uint64_t>* dropped) {
   throw TransportError("unknown channel");
 }
 
-eprosima::fastrtps::Duration_t duration(std::chrono::milliseconds ms) {
-  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(ms.count() / 1000),
-                                        static_cast<uint32_t>((ms.count() % 1000) * 1000000));
-}
-
 template <class Qos>
 void configure(Qos& q, bool transient_local, int depth, int liveliness_ms) {
   q.reliability().kind = RELIABLE_RELIABILITY_QOS;
@@ -217,7 +212,7 @@ void configure(Qos& q, bool transient_local, int depth, int liveliness_ms) {
     // when any participant's automatic assertion arrives: a killed client's writer stayed alive
     // for as long as another client ran (seen in dds.client_vanished).
     q.liveliness().kind = MANUAL_BY_TOPIC_LIVELINESS_QOS;
-    q.liveliness().lease_duration = duration(std::chrono::milliseconds(liveliness_ms));
+    q.liveliness().lease_duration = ddsDuration(std::chrono::milliseconds(liveliness_ms));
   }
   q.durability().kind = transient_local ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
   q.history().kind = KEEP_LAST_HISTORY_QOS;
@@ -362,8 +357,8 @@ DdsNode::DdsNode(int domain, const std::string& profile_file, const std::string&
   DomainParticipantQos qos = participantQos(profile_file);
   if (lease > std::chrono::milliseconds::zero()) {
     auto& discovery = qos.wire_protocol().builtin.discovery_config;
-    discovery.leaseDuration = duration(lease);
-    discovery.leaseDuration_announcementperiod = duration(lease / 4);
+    discovery.leaseDuration = ddsDuration(lease);
+    discovery.leaseDuration_announcementperiod = ddsDuration(lease / 4);
   }
   qos.name(rosNodeName(ros_node_name));
   if (qos.user_data().empty()) {
@@ -425,6 +420,11 @@ Topic* DdsNode::topic(Channel channel) {
     if (t == nullptr) throw TransportError(std::string("cannot create the DDS topic ") + spec(channel).topic);
   }
   return t;
+}
+
+eprosima::fastrtps::Duration_t ddsDuration(std::chrono::milliseconds ms) {
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(ms.count() / 1000),
+                                        static_cast<uint32_t>((ms.count() % 1000) * 1000000));
 }
 
 std::string clientPartition(const std::string& client_id) {

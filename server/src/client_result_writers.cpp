@@ -93,8 +93,7 @@ void ClientResultWriters::flush(std::chrono::milliseconds timeout) {
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) break;
-    entry.writer->flush(eprosima::fastrtps::Duration_t(static_cast<int32_t>(left.count() / 1000),
-                                                       static_cast<uint32_t>(left.count() % 1000) * 1000000u));
+    entry.writer->flush(transport::ddsDuration(left));
   }
 }
 

@@ -73,6 +73,9 @@ inline constexpr size_t kChannelCount = 28;
 // The DDS topic name of a channel ("rt/momentum/plan_request", ...).
 const char* topicName(Channel channel);
 
+// A duration as DDS takes it (seconds and nanoseconds).
+eprosima::fastrtps::Duration_t ddsDuration(std::chrono::milliseconds ms);
+
 // The DDS partition of one client's plan results: the daemon writes each client's results in its
 // own partition and the client reads only that one, so no other participant receives them unless
 // it joins that partition (which DDS-Security permissions can forbid: deploy/security). The client
