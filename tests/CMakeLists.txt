@@ -79,6 +79,8 @@ target_link_libraries(ros_tf_test PRIVATE momentum_transport urdfdom::urdfdom_mo
 momentum_test(ros_graph_test dds/ros_graph_test.cpp)
 target_link_libraries(ros_graph_test PRIVATE momentum_transport)
 target_link_libraries(profile_test PRIVATE momentum_transport)
+momentum_test(listener_dispatch_test dds/listener_dispatch_test.cpp)
+target_link_libraries(listener_dispatch_test PRIVATE momentum_client)
 add_test(NAME dds.daemon_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/daemon_end_to_end.sh
   $<TARGET_FILE:momentumd> $<TARGET_FILE:momentum> ${MOMENTUM_CONFIG_DIR} 71 $<TARGET_FILE:dds_probe>)
 set_tests_properties(dds.daemon_end_to_end PROPERTIES TIMEOUT 900 LABELS dds)

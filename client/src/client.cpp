@@ -311,11 +311,12 @@ unsigned long long Client::resends() const {
 void Client::on_data_available(DataReader* reader) {
   const transport::ListenerGate::Call call(callbacks_);
   if (!call.passed()) return;
-  if (reader == status_reader_) {
+  using transport::Channel;
+  if (transport::readsChannel(reader, Channel::kStatus)) {
     onStatus(reader);
-  } else if (reader == progress_reader_) {
+  } else if (transport::readsChannel(reader, Channel::kProgress)) {
     onProgress(reader);
-  } else {
+  } else if (transport::readsChannel(reader, Channel::kResult)) {
     onResult(reader);
   }
 }

@@ -227,6 +227,10 @@ void configure(Qos& q, bool transient_local, int depth, int liveliness_ms) {
 
 const char* topicName(Channel channel) { return spec(channel).topic; }
 
+bool readsChannel(const DataReader* reader, Channel channel) {
+  return reader->get_topicdescription()->get_name() == spec(channel).topic;
+}
+
 namespace {
 
 // The participant profile a Fast DDS XML file means for us: its default one, or its only one.

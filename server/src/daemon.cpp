@@ -252,18 +252,20 @@ std::string Daemon::duplicateOf() const {
 }
 
 void Daemon::on_data_available(DataReader* reader) {
-  if (reader == status_reader_) {
+  // By topic, not by the reader members: a reader's first samples may come before its member is set.
+  using transport::Channel;
+  if (transport::readsChannel(reader, Channel::kStatus)) {
     onStatus(reader);
-  } else if (reader == cancel_reader_) {
+  } else if (transport::readsChannel(reader, Channel::kCancel)) {
     onCancels(reader);
-  } else if (reader == joint_state_reader_) {
+  } else if (transport::readsChannel(reader, Channel::kRobotState)) {
     onJointStates(reader);
-  } else if (reader == plan_service_reader_) {
+  } else if (transport::readsChannel(reader, Channel::kPlanService)) {
     onPlanService(reader);
-  } else if (reader == client_liveliness_reader_) {
+  } else if (transport::readsChannel(reader, Channel::kClientLiveliness)) {
     // Nothing is written there by a client; what someone else writes is dropped.
     transport::takeEach<std_msgs::msg::dds_::String_>(reader, [](const std_msgs::msg::dds_::String_&) {});
-  } else {
+  } else if (transport::readsChannel(reader, Channel::kRequest)) {
     onRequests(reader);
   }
 }

@@ -100,12 +100,14 @@ void PlanActionServer::detach() {
 }
 
 void PlanActionServer::on_data_available(DataReader* reader) {
-  if (reader == send_goal_reader_) {
-    onSendGoal();
-  } else if (reader == get_result_reader_) {
-    onGetResult();
-  } else if (reader == cancel_reader_) {
-    onCancelGoal();
+  using transport::Channel;
+  // By topic: a reader's first samples may come before its member is set (transport::readsChannel).
+  if (transport::readsChannel(reader, Channel::kActionSendGoal)) {
+    onSendGoal(reader);
+  } else if (transport::readsChannel(reader, Channel::kActionGetResult)) {
+    onGetResult(reader);
+  } else if (transport::readsChannel(reader, Channel::kActionCancelGoal)) {
+    onCancelGoal(reader);
   }
 }
 
@@ -117,9 +119,9 @@ void PlanActionServer::on_subscription_matched(DataReader* reader,
   handlers_.requester_gone(writer);
 }
 
-void PlanActionServer::onSendGoal() {
+void PlanActionServer::onSendGoal(DataReader* reader) {
   transport::takeEach<action::Plan_SendGoal_Request_>(
-      send_goal_reader_, [&](const action::Plan_SendGoal_Request_& request, const SampleInfo& info) {
+      reader, [&](const action::Plan_SendGoal_Request_& request, const SampleInfo& info) {
         const GoalId id = request.goal_id().uuid();
         const SampleIdentity to = replyIdentity(info);
         const std::string owner = ownerOf(info);
@@ -174,9 +176,9 @@ void PlanActionServer::answerResult(const Goal& goal, const SampleIdentity& to) 
   get_result_replies_.send(response, to);
 }
 
-void PlanActionServer::onGetResult() {
+void PlanActionServer::onGetResult(DataReader* reader) {
   transport::takeEach<action::Plan_GetResult_Request_>(
-      get_result_reader_, [&](const action::Plan_GetResult_Request_& request, const SampleInfo& info) {
+      reader, [&](const action::Plan_GetResult_Request_& request, const SampleInfo& info) {
         const SampleIdentity to = replyIdentity(info);
         std::lock_guard<std::mutex> lock(mutex_);
         const auto it = goals_.find(request.goal_id().uuid());
@@ -197,9 +199,9 @@ void PlanActionServer::onGetResult() {
       });
 }
 
-void PlanActionServer::onCancelGoal() {
+void PlanActionServer::onCancelGoal(DataReader* reader) {
   transport::takeEach<action_msgs::srv::dds_::CancelGoal_Request_>(
-      cancel_reader_, [&](const action_msgs::srv::dds_::CancelGoal_Request_& request, const SampleInfo& info) {
+      reader, [&](const action_msgs::srv::dds_::CancelGoal_Request_& request, const SampleInfo& info) {
         const SampleIdentity to = replyIdentity(info);
         const std::string owner = ownerOf(info);
         const GoalId& id = request.goal_info().goal_id().uuid();

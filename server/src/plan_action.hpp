@@ -103,9 +103,9 @@ class PlanActionServer : public eprosima::fastdds::dds::DataReaderListener {
     std::vector<eprosima::fastrtps::rtps::SampleIdentity> waiting;  // get_result requests
     std::chrono::steady_clock::time_point finished_at;
   };
-  void onSendGoal();
-  void onGetResult();
-  void onCancelGoal();
+  void onSendGoal(eprosima::fastdds::dds::DataReader* reader);
+  void onGetResult(eprosima::fastdds::dds::DataReader* reader);
+  void onCancelGoal(eprosima::fastdds::dds::DataReader* reader);
   void answerResult(const Goal& goal, const eprosima::fastrtps::rtps::SampleIdentity& to);  // under mutex_
   void publishStatus();                                                                     // under mutex_
   void forgetOldest();                                                                      // under mutex_

@@ -73,6 +73,12 @@ inline constexpr size_t kChannelCount = 28;
 // The DDS topic name of a channel ("rt/momentum/plan_request", ...).
 const char* topicName(Channel channel);
 
+// Whether `reader` reads `channel`'s topic. A listener shared by several readers dispatches on this,
+// not on the reader pointers it keeps: Fast DDS calls a reader's listener as soon as it matches,
+// before create_datareader has returned the pointer (a transient-local heartbeat was taken as a
+// plan result by the one reader not yet assigned: an ASan SEGV in dds.daemon_end_to_end).
+bool readsChannel(const eprosima::fastdds::dds::DataReader* reader, Channel channel);
+
 // A duration as DDS takes it (seconds and nanoseconds).
 eprosima::fastrtps::Duration_t ddsDuration(std::chrono::milliseconds ms);
 
