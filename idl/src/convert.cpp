@@ -79,6 +79,7 @@ wire::TaskSpec_ toWire(const task::Task& task) {
   s.joint_acceleration_weight(toVector(task.joint_acceleration_weight()));
   s.friction_coefficient(task.friction_coefficient());
   s.terminal_weight(task.terminal_weight());
+  s.joint_jerk_weight(task.joint_jerk_weight());
   s.hessian(static_cast<uint8_t>(task.solver().hessian()));
   s.time_budget(task.solver().time_budget());
   s.max_iterations(task.solver().max_iterations());
@@ -131,6 +132,7 @@ task::Task fromWire(const wire::TaskSpec_& s) {
   fill(s.joint_acceleration_weight(), t.mutable_joint_acceleration_weight());
   t.set_friction_coefficient(s.friction_coefficient());
   t.set_terminal_weight(s.terminal_weight());
+  t.set_joint_jerk_weight(s.joint_jerk_weight());
   // The enums go through as numbers, unknown ones too: validation (planner/task_validation.hpp)
   // rejects them by name, as it does a task file's, instead of a silent default here.
   t.mutable_solver()->set_hessian(static_cast<task::SolverOptions::Hessian>(s.hessian()));

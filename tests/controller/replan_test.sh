@@ -5,7 +5,8 @@
 # 1. the right hand's goal moves 30 cm at 0.5 m/s mid-reach: executed offline, the robot ends near
 #    the old goal (> 20 cm from the new one); re-planned at 5 Hz it ends within 2 cm of the new one,
 #    every plan used; at 10 Hz within 0.5 cm of it with the shrinking horizon (every re-plan
-#    ending at the task's end), 1-2 cm with a receding one (the task's horizon from every re-plan);
+#    ending at the task's end), within 2 cm with a receding one (the task's horizon from every
+#    re-plan: 1-2 cm before the tasks' jerk cost, 0.53 cm with it);
 # 2. plans that take longer than the period are stale: all dropped, none executed, so the robot
 #    moves as offline; or, with no plan taking over for 1 s, it balances in place from then on;
 # 3. a push of 150 N for 0.2 s on the body mid-reach: offline the robot is off its plan by 1 cm rms;
@@ -37,8 +38,8 @@ replan 10 --solve-time 0 "${move[@]}" > "$work/shrinking.out"
 check "shrinking horizon (the default): the moved goal reached to within 0.5 cm" "$work/shrinking.out" \
   "re-planned: balanced .* right 0\.[0-4][0-9] cm from its goal"
 replan 10 --solve-time 0 --shrink-to 0 "${move[@]}" > "$work/receding.out"
-check "receding horizon: the moved goal approached lazily, 1-2 cm off at the end" "$work/receding.out" \
-  "re-planned: balanced .* right 1\.[0-9]+ cm from its goal"
+check "receding horizon: balanced, within 2 cm of the moved goal" "$work/receding.out" \
+  "re-planned: balanced .* right [01]\.[0-9]+ cm from its goal"
 
 replan 5 --solve-time 0.3 --hold-after 0 "${move[@]}" > "$work/stale.out"
 check "stale plans: every one dropped" "$work/stale.out" "re-plans [0-9]+: 0 used, [1-9][0-9]* late"

@@ -9,7 +9,9 @@ source "$(dirname "$0")/../support/checks.sh"
 
 start_daemon "$daemon_bin" "$config" "$profile" "$domain" interrupt 1
 # A solve that runs for many seconds (160 intervals), so that the signal comes while it runs.
-{ grep -v "^intervals:\|^dt:" "$config/tasks/reach_single.pbtxt"; echo "intervals: 160"; echo "dt: 0.025"; } \
+# The long job without the tasks' jerk cost, which makes it converge in fewer iterations:
+# as long as these checks were sized for.
+{ grep -v "^intervals:\|^dt:\|^joint_jerk_weight:" "$config/tasks/reach_single.pbtxt"; echo "intervals: 160"; echo "dt: 0.025"; } \
   > "$work/long.pbtxt"
 
 for signal in INT TERM; do

@@ -15,7 +15,9 @@ transport_tasks "$config"
 client_profile=$profile
 # A solve of tens of seconds (640 intervals, the daemon's budget of 600 s) on the one worker, and a job
 # queued behind it from another client.
-{ grep -v "^intervals:\|^dt:" "$config/tasks/reach_single.pbtxt"; echo "intervals: 640"; echo "dt: 0.00625"; } \
+# The long job without the tasks' jerk cost, which makes it converge in fewer iterations:
+# as long as these checks were sized for.
+{ grep -v "^intervals:\|^dt:\|^joint_jerk_weight:" "$config/tasks/reach_single.pbtxt"; echo "intervals: 640"; echo "dt: 0.00625"; } \
   > "$work/long.pbtxt"
 "$cli" submit "$work/long.pbtxt" --domain "$domain" --profile "$client_profile" --timeout 600 > /dev/null 2> "$work/a.err" &
 a=$!

@@ -81,7 +81,9 @@ check "oversized request rejected" "$work/daemon.log" "id=oversized-1 client=dds
 # Cancel: a running job stops with CANCELLED. The job is one that cannot end on its own before the
 # cancel: 1,000 intervals do not converge within their 8 s budget (a 40-knot reach_double solved in
 # under 0.4 s, before the cancel came).
-{ grep -v "^intervals:\|^dt:" "$work/tasks/reach_double.pbtxt"; echo "intervals: 1000"; echo "dt: 0.004";
+# The long job without the tasks' jerk cost, which makes it converge in fewer iterations:
+# as long as these checks were sized for.
+{ grep -v "^intervals:\|^dt:\|^joint_jerk_weight:" "$work/tasks/reach_double.pbtxt"; echo "intervals: 1000"; echo "dt: 0.004";
   echo "solver { time_budget: 8 }"; } > "$work/long.pbtxt"
 submit "$work/long.pbtxt" "$work/cancel.out" --cancel-after 0.4
 check "cancelled job answered CANCELLED" "$work/cancel.out" "^reach_double: CANCELLED"

@@ -16,7 +16,9 @@ pids+=($probe_pid)
 # A: runs for its whole CPU budget (1,000 intervals, the most a task may have, do not converge in
 # 8 s, in Release or under the sanitizers; 320 intervals did until 2026-12-18, in 7.5 s); B: waits
 # behind it in the queue of the one worker.
-{ grep -v "^intervals:\|^dt:" "$config/tasks/reach_single.pbtxt"; echo "intervals: 1000"; echo "dt: 0.004";
+# The long job without the tasks' jerk cost, which makes it converge in fewer iterations:
+# as long as these checks were sized for.
+{ grep -v "^intervals:\|^dt:\|^joint_jerk_weight:" "$config/tasks/reach_single.pbtxt"; echo "intervals: 1000"; echo "dt: 0.004";
   echo "solver { time_budget: 8 }"; } > "$work/long.pbtxt"
 "$cli" submit "$work/long.pbtxt" --domain "$domain" --profile "$profile" --timeout 600 \
   > "$work/a.out" 2> "$work/a.err" &

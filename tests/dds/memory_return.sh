@@ -14,7 +14,9 @@ start_daemon "$daemon_bin" "$config" "$profile" "$domain" memory 1
 daemon_pid=${pids[-1]}
 rss_kb() { awk '/^VmRSS/ { print $2 }' "/proc/$daemon_pid/status"; }
 submit() { "$cli" submit "$1" --domain "$domain" --profile "$profile" --timeout 600 >> "$work/submits.out" 2>&1; }
-{ grep -v "^intervals:\|^dt:" "$config/tasks/reach_single.pbtxt"; echo "intervals: 1000"; echo "dt: 0.004";
+# The long job without the tasks' jerk cost, which makes it converge in fewer iterations:
+# as long as these checks were sized for.
+{ grep -v "^intervals:\|^dt:\|^joint_jerk_weight:" "$config/tasks/reach_single.pbtxt"; echo "intervals: 1000"; echo "dt: 0.004";
   echo "solver { time_budget: 6 }"; } > "$work/big.pbtxt"
 
 for _ in 1 2 3; do submit "$config/tasks/base_goal.pbtxt"; done

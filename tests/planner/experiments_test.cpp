@@ -97,13 +97,14 @@ TEST_F(Experiments, ReachDoubleMeetsPositionAndOrientation) {
 }
 
 TEST_F(Experiments, WithoutActuatorLimitsTheReachingArmExceedsItsEffortLimit) {
-  // Why the actuator limits are on by default: without them reach_single's plan asks about 1.2x the
-  // URDF's 30 N m of an arm joint (the shoulder holding the outstretched arm).
+  // Why the actuator limits are on by default: without them reach_single's plan asks 1.06x the
+  // URDF's 30 N m of an arm joint (the shoulder holding the outstretched arm; 1.2x before the
+  // task's jerk cost smoothed its accelerations).
   task::Task task = loadTask("reach_single");
   task.set_actuator_limits(task::Task::IGNORE_LIMITS);
   const plan::Plan plan = planner.plan(task);
   ASSERT_EQ(plan.statistics().status(), plan::OK) << plan.statistics().message();
-  EXPECT_GT(plan.actuator_check().max_ratio(), 1.1);
+  EXPECT_GT(plan.actuator_check().max_ratio(), 1.03);
   EXPECT_EQ(plan.actuator_check().worst_input().substr(0, 3), "JRA");
 }
 

@@ -240,8 +240,8 @@ TEST(NlpTerms, AHessianEntryOutsideTheSparsityIsRefusedAndWritesNoOtherSlot) {
   // they may differ.
   const int a = hessian.slot(f.layout.qdd(0), f.layout.qdd(0)), b = hessian.slot(f.layout.force(0), f.layout.force(0));
   for (int s = 0; s < static_cast<int>(got.size()); ++s) {
-    const int slot_in_knot = s % (hessian.nonZeros() / kKnots);
-    if (slot_in_knot == a || slot_in_knot == b) continue;
+    const int slot_in_knot = s % hessian.blockSize();
+    if (s < kKnots * hessian.blockSize() && (slot_in_knot == a || slot_in_knot == b)) continue;
     EXPECT_EQ(got[static_cast<size_t>(s)], expected[static_cast<size_t>(s)]) << "slot " << s << " was written";
   }
 }

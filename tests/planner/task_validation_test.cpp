@@ -115,6 +115,7 @@ TEST(TaskValidation, UnsetOptionalFieldsTakeTheDefaults) {
   const auto problem = std::get<PlanningProblem>(validateTask(test::ballbot(), task));
   EXPECT_EQ(problem.friction_coefficient, TaskDefaults::friction_coefficient);
   EXPECT_EQ(problem.terminal_weight, TaskDefaults::terminal_weight);
+  EXPECT_EQ(problem.joint_jerk_weight, TaskDefaults::joint_jerk_weight);
   EXPECT_EQ(problem.time_budget, TaskDefaults::time_budget);
   EXPECT_EQ(problem.max_iterations, TaskDefaults::max_iterations);
   EXPECT_EQ(problem.tolerance, TaskDefaults::tolerance);
@@ -134,6 +135,12 @@ TEST(TaskValidation, WeightsAndInitialState) {
   task = reachSingle();
   task.set_terminal_weight(-5.0);
   expectInvalid(task, "terminal_weight must be in [0, 1e8]");
+  task = reachSingle();
+  task.set_joint_jerk_weight(std::nan(""));
+  expectInvalid(task, "joint_jerk_weight is not finite");
+  task = reachSingle();
+  task.set_joint_jerk_weight(-1.0);
+  expectInvalid(task, "joint_jerk_weight must be in [0, 1e8]");
   // Enum numbers the schema does not know (a binary task, the wire's uint8): refused by name.
   task = reachSingle();
   task.mutable_solver()->set_hessian(static_cast<task::SolverOptions::Hessian>(9));

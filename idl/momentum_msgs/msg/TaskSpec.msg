@@ -17,6 +17,7 @@ float64 com_over_contact_weight
 float64[] joint_acceleration_weight
 float64 friction_coefficient
 float64 terminal_weight
+float64 joint_jerk_weight                # s²: w of the integral of |q⃛|² (0: none)
 uint8 hessian                            # 0 default (exact), 1 Gauss-Newton, 2 limited-memory, 3 exact
 float64 time_budget
 int32 max_iterations

@@ -2,8 +2,9 @@
 
 namespace momentum {
 
-void CostSum::setTerms(CostTerms terms, double dt, double terminal_weight) {
+void CostSum::setTerms(CostTerms terms, double dt, double terminal_weight, double jerk_weight) {
   terms_ = std::move(terms);
+  jerk_ = JointJerkCost(layout_, jerk_weight, dt);
   dt_ = dt;
   terminal_weight_ = terminal_weight;
 }
@@ -24,7 +25,7 @@ double CostSum::value(const double* x, const KnotEvaluator& eval, Data& data) co
       total += knotWeight(*terms_[t], k) * terms_[t]->weight().dot(d.residual.cwiseAbs2());
     }
   }
-  return total;
+  return total + jerk_.value(x);
 }
 
 void CostSum::gradient(const double* x, const KnotEvaluator& eval, Data& data, double* grad) const {
@@ -45,6 +46,7 @@ void CostSum::gradient(const double* x, const KnotEvaluator& eval, Data& data, d
       }
     }
   }
+  jerk_.addGradient(x, grad);
 }
 
 void CostSum::addGaussNewton(const double* x, const KnotEvaluator& eval, int k, double scale, bool include_kinematic,

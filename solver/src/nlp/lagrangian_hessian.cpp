@@ -57,6 +57,8 @@ LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& l
     for (int j = 0; j <= i; ++j) add(q + i, q + j);
     for (int j = 0; j < layout.nq(); ++j) add(qd + i, q + j);
   }
+  // The joint-jerk cost's diagonal (JointJerkCost; its couplings follow the blocks).
+  for (int i = 0; i < layout.nq(); ++i) add(qdd + i, qdd + i);
   if (constraints.throughAcceleration()) {
     for (int i = 0; i < layout.nq(); ++i) {
       for (int j = 0; j < layout.nq(); ++j) add(qdd + i, q + j);
@@ -96,6 +98,23 @@ void LagrangianHessian::structure(int* rows, int* cols) const {
       cols[k * per_knot_ + s] = base + cols_[static_cast<size_t>(s)];
     }
   }
+  const int first = per_knot_ * layout_.knots();
+  for (int k = 1; k < layout_.knots(); ++k) {
+    for (int j = 0; j < layout_.nq(); ++j) {
+      rows[first + (k - 1) * layout_.nq() + j] = layout_.qdd(k) + j;
+      cols[first + (k - 1) * layout_.nq() + j] = layout_.qdd(k - 1) + j;
+    }
+  }
+}
+
+void LagrangianHessian::addJerk(const JointJerkCost& jerk, double sigma, double* values) const {
+  double* coupling = values + per_knot_ * layout_.knots();
+  std::fill(coupling, coupling + couplings(), jerk.active() ? sigma * jerk.coupling() : 0.0);
+  if (!jerk.active()) return;
+  const int qdd = layout_.qdd(0) - layout_.knot(0);
+  for (int k = 0; k < layout_.knots(); ++k) {
+    for (int j = 0; j < layout_.nq(); ++j) values[k * per_knot_ + slot(qdd + j, qdd + j)] += sigma * jerk.diagonal(k);
+  }
 }
 
 void LagrangianHessian::setCost(const CostSum& cost, bool predictor) {
@@ -115,6 +134,7 @@ bool LagrangianHessian::values(const double* x, double sigma, const double* lamb
   eval_.parallelFor([](void* self, int begin, int end,
                        int thread) { static_cast<LagrangianHessian*>(self)->blocks(begin, end, thread); },
                     this);
+  addJerk(cost.jerk(), sigma, values);
   return work_[0].outside == 0 && work_[1].outside == 0;
 }
 

@@ -29,14 +29,16 @@ TrajectoryProblem::TrajectoryProblem(const Model& model, int intervals, const Fo
 
 void TrajectoryProblem::setProblem(const PlanningProblem& problem) {
   problem_ = problem;
-  cost_.setTerms(makeCostTerms(model_, layout_, problem), problem.dt, problem.terminal_weight);
+  cost_.setTerms(makeCostTerms(model_, layout_, problem), problem.dt, problem.terminal_weight,
+                 problem.joint_jerk_weight);
   cost_data_ = cost_.createData();
   hessian_.setCost(cost_, false);
   constraints_.setProblem(problem);
 }
 
 void TrajectoryProblem::setPredictor(const PlanningProblem& solved) {
-  predictor_.setTerms(makeCostTerms(model_, layout_, solved), solved.dt, solved.terminal_weight);
+  predictor_.setTerms(makeCostTerms(model_, layout_, solved), solved.dt, solved.terminal_weight,
+                      solved.joint_jerk_weight);
   hessian_.setCost(predictor_, true);
 }
 

@@ -76,10 +76,20 @@ double dynamicConsistency(const Model& model, const VariableLayout& layout, cons
   return worst;
 }
 
+Eigen::Vector2d balanceResidualAboutContact(const Model& model, Data& data, const VectorX& q, const VectorX& qd,
+                                            const VectorX& qdd) {
+  computeCentroidalDerivatives(model, data, q, qd);
+  // ḣ = A(q) q̈ + Ȧ(q, q̇) q̇ of the full model; about the contact c, gravity's moment balances
+  // ḣ_angular + (r − c) × ḣ_linear (the contact force has none, and ċ × l cancels).
+  const Vector6 h_dot = data.centroidal_matrix * qdd + data.centroidal_bias;
+  const Vector3 weight(0, 0, -model.total_mass * model.gravity);
+  const Vector3 lever = data.com - Vector3(q[kBallX], q[kBallY], 0.0);
+  return (h_dot.tail<3>() + lever.cross(Vector3(h_dot.head<3>()) - weight)).head<2>();
+}
+
 double referenceDynamicConsistency(const Model& model, const VariableLayout& layout, const double* x, double dt) {
   Data data(model);
   const int nq = model.nq();
-  const Vector3 weight(0, 0, -model.total_mass * model.gravity);
   VectorX q(nq), qd(nq), qdd(nq);
   double worst = 0.0;
   for (int k = 1; k < layout.knots(); ++k) {
@@ -88,13 +98,7 @@ double referenceDynamicConsistency(const Model& model, const VariableLayout& lay
     for (const double s : {0.0, 0.5, 1.0}) {
       cubicHermite(s, dt, q0, qd0, q1, qd1, q, qd);
       cubicHermiteAcceleration(s, dt, q0, qd0, q1, qd1, qdd);
-      computeCentroidalDerivatives(model, data, q, qd);
-      // ḣ = A(q) q̈ + Ȧ(q, q̇) q̇ of the full model; about the contact c, gravity's moment balances
-      // ḣ_angular + (r − c) × ḣ_linear (the contact force has none, and ċ × l cancels).
-      const Vector6 h_dot = data.centroidal_matrix * qdd + data.centroidal_bias;
-      const Vector3 lever = data.com - Vector3(q[kBallX], q[kBallY], 0.0);
-      const Vector3 residual = h_dot.tail<3>() + lever.cross(Vector3(h_dot.head<3>()) - weight);
-      worst = std::max(worst, residual.head<2>().cwiseAbs().maxCoeff());
+      worst = std::max(worst, balanceResidualAboutContact(model, data, q, qd, qdd).cwiseAbs().maxCoeff());
     }
   }
   return worst;

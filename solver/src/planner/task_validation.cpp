@@ -155,6 +155,8 @@ PlanningProblem build(const Model& model, const task::Task& given) {
 
   checkWeight(task.terminal_weight(), "terminal_weight");
   p.terminal_weight = task.terminal_weight();
+  checkWeight(task.joint_jerk_weight(), "joint_jerk_weight");
+  p.joint_jerk_weight = task.joint_jerk_weight();
 
   check(task.mass_changes_size() <= kMaxMassChanges, "mass_changes has " + std::to_string(task.mass_changes_size()) +
                                                          " entries, at most " + std::to_string(kMaxMassChanges) +

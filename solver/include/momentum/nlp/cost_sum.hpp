@@ -5,6 +5,7 @@
 // integrated running model and terminal model). Evaluates values, gradients and Gauss-Newton
 // Hessian blocks on a caller's CostSum::Data (one per thread).
 #include "momentum/nlp/cost_term.hpp"
+#include "momentum/nlp/costs/joint_jerk.hpp"
 #include "momentum/nlp/entry_sink.hpp"
 
 namespace momentum {
@@ -15,11 +16,13 @@ class CostSum {
     std::vector<CostData> terms;  // one per term, in order
   };
 
-  explicit CostSum(const VariableLayout& layout) : layout_(layout) {}
+  explicit CostSum(const VariableLayout& layout) : layout_(layout), jerk_(layout, 0.0, 1.0) {}
 
-  // dt: the interval's length (s); terminal_weight: the goal terms' multiplier at the last knot.
-  void setTerms(CostTerms terms, double dt, double terminal_weight);
+  // dt: the interval's length (s); terminal_weight: the goal terms' multiplier at the last knot;
+  // jerk_weight: the one term across knots (JointJerkCost; 0: none).
+  void setTerms(CostTerms terms, double dt, double terminal_weight, double jerk_weight = 0.0);
   const CostTerms& terms() const { return terms_; }
+  const JointJerkCost& jerk() const { return jerk_; }
   Data createData() const;
 
   double value(const double* x, const KnotEvaluator& eval, Data& data) const;
@@ -45,6 +48,7 @@ class CostSum {
  private:
   const VariableLayout& layout_;
   CostTerms terms_;
+  JointJerkCost jerk_;
   double dt_ = 0.0;
   double terminal_weight_ = 0.0;
 };

@@ -1,8 +1,9 @@
 #pragma once
-// The Hessian of the Lagrangian σ f + λᵀ g, block diagonal by knot (every row that couples two
-// knots is linear). Its sparsity is collected from the terms: every entry any cost term (with
-// every term a task can have) and constraint term can write, plus the (q, q) and (q̇, q) blocks the
-// kinematic curvature fills. A write outside it is refused and counted, never put in another slot.
+// The Hessian of the Lagrangian σ f + λᵀ g: a block per knot (every row that couples two knots is
+// linear), then the joint-jerk cost's entries between each knot's q̈ and its predecessor's (zero
+// when the task has no jerk cost; the sparsity is the same either way). Its sparsity is collected from the terms: every
+// entry any cost term (with every term a task can have) and constraint term can write, plus the (q, q) and (q̇, q)
+// blocks the kinematic curvature fills. A write outside it is refused and counted, never put in another slot.
 //
 // Modes (problem.hpp): kExact differences the analytic gradient of the kinematic terms (costs and
 // constraints through com(q), A(q) q̇ and the end-effector poses) along q, forward from the knot's
@@ -20,7 +21,9 @@ class LagrangianHessian {
   LagrangianHessian(const Model& model, const VariableLayout& layout, const ConstraintSet& constraints,
                     KnotEvaluator& eval);
 
-  int nonZeros() const { return per_knot_ * layout_.knots(); }
+  int nonZeros() const { return per_knot_ * layout_.knots() + couplings(); }
+  // Entries in each knot's block (knot k's are [k · blockSize(), (k + 1) · blockSize())).
+  int blockSize() const { return per_knot_; }
   void structure(int* rows, int* cols) const;
   // The per-thread data of `cost` (call when its terms change).
   void setCost(const CostSum& cost, bool predictor);
@@ -33,6 +36,10 @@ class LagrangianHessian {
   int slot(int i, int j) const { return slot_[static_cast<size_t>(i * layout_.perKnot() + j)]; }
 
  private:
+  // The jerk cost's entries between neighbouring knots, after the knots' blocks.
+  int couplings() const { return (layout_.knots() - 1) * layout_.nq(); }
+  void addJerk(const JointJerkCost& jerk, double sigma, double* values) const;
+
   struct Workspace {
     explicit Workspace(const Model& model);
     KnotKinematics kinematics;

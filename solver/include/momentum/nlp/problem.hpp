@@ -41,7 +41,8 @@ struct TaskDefaults {
   static constexpr double friction_coefficient = 0.8;
   static constexpr double terminal_weight = 0.0;  // s; no terminal cost: the paper's, integrated
   static constexpr double joint_acceleration_weight = 1.0;
-  static constexpr double time_budget = 10.0;  // CPU seconds
+  static constexpr double joint_jerk_weight = 0.0;  // s²; no jerk cost: the paper's
+  static constexpr double time_budget = 10.0;       // CPU seconds
   static constexpr int max_iterations = 3000;
   static constexpr double tolerance = 1e-6;  // Ipopt's tol
   static constexpr bool actuator_limits = true;
@@ -69,7 +70,8 @@ struct PlanningProblem {
   Eigen::Vector2d base_weight = Eigen::Vector2d::Zero();
   Vector6 momentum_rate_weight = Vector6::Zero();  // [linear; angular]
   double com_weight = 0.0;
-  VectorX joint_acceleration_weight;  // nq
+  VectorX joint_acceleration_weight;                           // nq
+  double joint_jerk_weight = TaskDefaults::joint_jerk_weight;  // s², every coordinate (JointJerkCost)
   double friction_coefficient = TaskDefaults::friction_coefficient;
   double terminal_weight = TaskDefaults::terminal_weight;  // s: the goal terms' multiplier at the last knot
   std::vector<MassChange> mass_changes;                    // the model is planned with these (a payload, a moved COM)

@@ -1,6 +1,7 @@
 #pragma once
 // Builds the plan message from an NLP solution: every knot's variables, end-effector poses,
 // goal errors, the actuator inputs from full inverse dynamics and the dynamic-consistency figure.
+#include "momentum/model/data.hpp"
 #include "momentum/model/model.hpp"
 #include "momentum/nlp/problem.hpp"
 #include "momentum/nlp/variable_layout.hpp"
@@ -20,6 +21,9 @@ double dynamicConsistency(const Model& model, const VariableLayout& layout, cons
 // max over every interval's start, midpoint and end of |[ḣ_angular + (r − c) × (ḣ_linear − m g)]_xy|
 // (N m).
 double referenceDynamicConsistency(const Model& model, const VariableLayout& layout, const double* x, double dt);
+// That balance's horizontal residual at one state (N m, x and y).
+Eigen::Vector2d balanceResidualAboutContact(const Model& model, Data& data, const VectorX& q, const VectorX& qd,
+                                            const VectorX& qdd);
 
 // The smallest distance between the model's checked collision shapes (Model::collision_pairs) on
 // the same tracked trajectory, at every knot and interval midpoint: which pair and when.

@@ -1,0 +1,56 @@
+// The plan converges to one motion as dt halves, ends included (issue 13): with the tasks' jerk
+// cost, q̈ is smooth in time, so the rest at the end (q̈ = 0 at the last knot) is approached over
+// the last few tenths of a second at every dt, and the balance residual on the trajectory the
+// controller tracks shrinks about as dt². Without the jerk cost q̈ dropped to zero within the last
+// interval whatever dt (the jerk there doubled at each halving: 1.22 → 2.70 rad/s³ in reach_double)
+// and the residual shrank ÷3.5 (tests/bench/reference_convergence prints the whole picture).
+#include <gtest/gtest.h>
+
+#include "momentum/common/install_paths.hpp"
+#include "momentum/common/text_proto.hpp"
+#include "momentum/planner/planner.hpp"
+#include "support/random_state.hpp"
+
+namespace momentum {
+namespace {
+
+plan::Plan planAt(int refine) {
+  task::Task task;
+  readMessage(momentum::configDir() + "/tasks/reach_double.pbtxt", &task);
+  const double horizon = task.dt() * task.intervals();
+  task.set_intervals(task.intervals() * refine);
+  task.set_dt(horizon / task.intervals());
+  task.mutable_solver()->set_time_budget(600.0);  // a budget the sanitizers cannot run out of
+  Planner planner(test::ballbot());
+  return planner.plan(task);
+}
+
+// The largest |q⃛| (q̈'s step over dt: the cubic's third derivative) over the intervals in the plan's
+// last `span` seconds.
+double endJerk(const plan::Plan& plan, double span) {
+  const double dt = plan.dt(), horizon = dt * (plan.knots_size() - 1);
+  double worst = 0.0;
+  for (int k = 1; k < plan.knots_size(); ++k) {
+    if ((k - 0.5) * dt < horizon - span) continue;
+    for (int j = 0; j < plan.knots(k).qdd_size(); ++j) {
+      worst = std::max(worst, std::abs(plan.knots(k).qdd(j) - plan.knots(k - 1).qdd(j)) / dt);
+    }
+  }
+  return worst;
+}
+
+TEST(DiscretizationConvergence, HalvingDtRefinesTheSameMotionUpToTheRestAtTheEnd) {
+  const plan::Plan coarse = planAt(1), fine = planAt(2);
+  ASSERT_EQ(coarse.statistics().status(), plan::OK) << coarse.statistics().message();
+  ASSERT_EQ(fine.statistics().status(), plan::OK) << fine.statistics().message();
+  const double growth = endJerk(fine, 0.3) / endJerk(coarse, 0.3);
+  EXPECT_LE(growth, 1.6) << "the jerk in the last 0.3 s grows as dt halves: a step within one interval";
+  const double shrink =
+      coarse.statistics().reference_dynamic_consistency() / fine.statistics().reference_dynamic_consistency();
+  EXPECT_GE(shrink, 3.6) << coarse.statistics().reference_dynamic_consistency() << " N m at dt 0.1, "
+                         << fine.statistics().reference_dynamic_consistency() << " at 0.05";
+  EXPECT_LE(coarse.statistics().reference_dynamic_consistency(), 2.0);
+}
+
+}  // namespace
+}  // namespace momentum
