@@ -143,6 +143,10 @@ Submission Client::submit(const task::Task& task, ProgressCallback on_progress) 
     submission.plan = p.promise.get_future();
   }
   submission.request_id = request.request_id();
+  // A daemon counts a writer alive only from its first assertion after they matched: asserted just
+  // before the request (on the same transport, so it arrives first), a client killed at once is
+  // already followed (resendLoop's next assertion can be 100 ms away).
+  if (liveliness_writer_ != nullptr) liveliness_writer_->assert_liveliness();
   request_writer_->write(&request);
   return submission;
 }
@@ -291,13 +295,24 @@ std::vector<DaemonInfo> Client::daemons() const {
 }
 
 bool Client::waitForDaemon(std::chrono::milliseconds timeout) const {
+  // A daemon follows this client's liveliness only once its reader has matched the liveliness
+  // writer: a client killed before then kept its job running until its participant's lease (20 s)
+  // ran out (seen in dds.client_vanished, on a loaded machine). So that match is waited for too, but
+  // not for ever: a daemon whose permissions predate the topic never matches it.
+  constexpr auto kLivelinessMatchWait = std::chrono::seconds(2);
   const auto deadline = Clock::now() + timeout;
+  std::optional<Clock::time_point> requests_matched;
   while (Clock::now() < deadline) {
     // The result reader matches later: a daemon makes this client's result writer (in its
     // partition) when the first request arrives, and holds each result until the reader matched.
-    eprosima::fastdds::dds::PublicationMatchedStatus requests;
+    eprosima::fastdds::dds::PublicationMatchedStatus requests, liveliness;
     request_writer_->get_publication_matched_status(requests);
-    if (anyAcceptingDaemon() && requests.current_count > 0) return true;
+    if (anyAcceptingDaemon() && requests.current_count > 0) {
+      if (!requests_matched) requests_matched = Clock::now();
+      if (liveliness_writer_ == nullptr) return true;
+      liveliness_writer_->get_publication_matched_status(liveliness);
+      if (liveliness.current_count > 0 || Clock::now() - *requests_matched >= kLivelinessMatchWait) return true;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return false;

@@ -116,8 +116,9 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
 
   // Daemons heard from within daemon_timeout (heartbeats come every second).
   std::vector<DaemonInfo> daemons() const;
-  // Until a daemon that accepts jobs (of this client's model) is heard from and the request and
-  // result topics are matched.
+  // Until a daemon that accepts jobs (of this client's model) is heard from, the request topic is
+  // matched and so is this client's liveliness writer (or 2 s have passed since the requests
+  // matched: a daemon without that topic).
   bool waitForDaemon(std::chrono::milliseconds timeout) const;
   bool anyAcceptingDaemon() const;
   const std::string& clientId() const { return client_id_; }
