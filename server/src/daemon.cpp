@@ -272,7 +272,10 @@ void Daemon::on_data_available(DataReader* reader) {
 
 void Daemon::on_subscription_matched(DataReader* reader,
                                      const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) {
-  if ((reader != request_reader_ && reader != plan_service_reader_) || info.current_count_change >= 0) return;
+  using transport::Channel;
+  const bool requests =
+      transport::readsChannel(reader, Channel::kRequest) || transport::readsChannel(reader, Channel::kPlanService);
+  if (!requests || info.current_count_change >= 0) return;
   eprosima::fastrtps::rtps::GUID_t writer;
   eprosima::fastrtps::rtps::iHandle2GUID(writer, info.last_publication_handle);
   requesterGone(writer);
@@ -281,7 +284,9 @@ void Daemon::on_subscription_matched(DataReader* reader,
 void Daemon::on_liveliness_changed(DataReader* reader, const eprosima::fastdds::dds::LivelinessChangedStatus& status) {
   // A client's liveliness writer not asserted within its lease: its process is gone (kill -9, its
   // machine lost), long before its participant's lease expires.
-  if (reader != client_liveliness_reader_ || status.not_alive_count_change <= 0) return;
+  if (!transport::readsChannel(reader, transport::Channel::kClientLiveliness) || status.not_alive_count_change <= 0) {
+    return;
+  }
   eprosima::fastrtps::rtps::GUID_t writer;
   eprosima::fastrtps::rtps::iHandle2GUID(writer, status.last_publication_handle);
   std::ostringstream guid;

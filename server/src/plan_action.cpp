@@ -15,6 +15,7 @@ using eprosima::fastdds::dds::DataWriter;
 using eprosima::fastdds::dds::SampleInfo;
 using eprosima::fastrtps::rtps::GUID_t;
 using eprosima::fastrtps::rtps::SampleIdentity;
+using transport::Channel;
 namespace action = momentum_msgs::action::dds_;
 namespace status = action_msgs::msg::dds_::GoalStatus_Constants;
 namespace cancel_code = action_msgs::srv::dds_::CancelGoal_Response_Constants;
@@ -81,7 +82,6 @@ PlanActionServer::PlanActionServer(transport::DdsNode& node, PlanActionHandlers 
       send_goal_replies_(node, transport::Channel::kActionSendGoalReply),
       get_result_replies_(node, transport::Channel::kActionGetResultReply),
       cancel_replies_(node, transport::Channel::kActionCancelGoalReply) {
-  using transport::Channel;
   feedback_writer_ = node.writer(Channel::kActionFeedback);
   status_writer_ = node.writer(Channel::kActionStatus);
   {
@@ -100,7 +100,6 @@ void PlanActionServer::detach() {
 }
 
 void PlanActionServer::on_data_available(DataReader* reader) {
-  using transport::Channel;
   // By topic: a reader's first samples may come before its member is set (transport::readsChannel).
   if (transport::readsChannel(reader, Channel::kActionSendGoal)) {
     onSendGoal(reader);
@@ -113,7 +112,7 @@ void PlanActionServer::on_data_available(DataReader* reader) {
 
 void PlanActionServer::on_subscription_matched(DataReader* reader,
                                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) {
-  if (reader != send_goal_reader_ || info.current_count_change >= 0) return;
+  if (!transport::readsChannel(reader, Channel::kActionSendGoal) || info.current_count_change >= 0) return;
   GUID_t writer;
   eprosima::fastrtps::rtps::iHandle2GUID(writer, info.last_publication_handle);
   handlers_.requester_gone(writer);
