@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "commands.hpp"
 #include "connection.hpp"
@@ -97,6 +98,30 @@ google::protobuf::Value daemonJson(const client::DaemonInfo& d) {
   return v;
 }
 
+// Daemons are discovered one by one, and on a loaded machine the last one can come seconds after
+// the first (dds.shared_daemons once listed 2 of 3 after a fixed 1.2 s). So the list is taken once
+// nothing new has been matched or heard for a heartbeat period and every matched daemon has been
+// heard from, or after a longer quiet spell (a writer that never sends), or at the deadline.
+void waitForDiscoveryToSettle(const client::Client& client, std::chrono::steady_clock::time_point deadline) {
+  using Clock = std::chrono::steady_clock;
+  constexpr auto kHeartbeatPeriod = std::chrono::milliseconds(1200);
+  constexpr auto kLongestQuiet = std::chrono::seconds(3);
+  std::pair<std::size_t, int> last{client.daemons().size(), client.daemonWritersMatched()};
+  auto changed = Clock::now();
+  while (Clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const std::pair<std::size_t, int> now{client.daemons().size(), client.daemonWritersMatched()};
+    if (now != last) {
+      last = now;
+      changed = Clock::now();
+      continue;
+    }
+    const auto quiet = Clock::now() - changed;
+    const bool all_heard = static_cast<int>(now.first) >= now.second;
+    if ((quiet >= kHeartbeatPeriod && all_heard) || quiet >= kLongestQuiet) return;
+  }
+}
+
 int status(const StatusOptions& o) {
   const Connection& c = o.c;
   client::Client client(c.domain, c.profile);
@@ -105,7 +130,7 @@ int status(const StatusOptions& o) {
   while (client.daemons().empty() && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // one heartbeat period, to hear them all
+  waitForDiscoveryToSettle(client, deadline);
   const auto daemons = client.daemons();
   if (o.json) {
     google::protobuf::Struct out;

@@ -294,6 +294,12 @@ std::vector<DaemonInfo> Client::daemons() const {
   return out;
 }
 
+int Client::daemonWritersMatched() const {
+  eprosima::fastdds::dds::SubscriptionMatchedStatus matched;
+  status_reader_->get_subscription_matched_status(matched);
+  return matched.current_count;
+}
+
 bool Client::waitForDaemon(std::chrono::milliseconds timeout) const {
   // A daemon follows this client's liveliness only once its reader has matched the liveliness
   // writer: a client killed before then kept its job running until its participant's lease (20 s)

@@ -116,6 +116,9 @@ class Client : public eprosima::fastdds::dds::DataReaderListener {
 
   // Daemons heard from within daemon_timeout (heartbeats come every second).
   std::vector<DaemonInfo> daemons() const;
+  // Heartbeat writers matched so far (one per running daemon, once discovered): a daemon whose
+  // writer matched but whose heartbeat has not arrived yet is not in daemons().
+  int daemonWritersMatched() const;
   // Until a daemon that accepts jobs (of this client's model) is heard from, the request topic is
   // matched and so is this client's liveliness writer (or 2 s have passed since the requests
   // matched: a daemon without that topic).
