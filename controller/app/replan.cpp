@@ -151,6 +151,12 @@ void addReplanCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--budget,!--no-budget", s.budget,
                 "give each re-plan 85 % of the period as its CPU budget (the default): one that would come late "
                 "stops as TIMEOUT (not used), and the next starts warm from where it stopped; or the task's budget");
+  cmd->add_option(
+         "--model-change-lead", s.model_change_lead,
+         "s: after a large change of the mass estimate the re-plan is solved cold and takes over this long after "
+         "it is asked for (at least a period), with 85 % of it as its budget")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
   cmd->add_option("--duration", s.duration, "s of plant time (default: the task's horizon plus the settle time)")
       ->check(CLI::Range(0.0, 600.0));
   cmd->add_option("--move-goal", o->move_goals,

@@ -98,6 +98,12 @@ constexpr double kSignificantShift = 0.003;   // m
 // plans left the hand swinging 3 cm.
 constexpr double kPayloadResolution = 0.05;  // kg
 constexpr double kShiftResolution = 0.001;   // m
+// A change so large that the old model's plans break the new one's limits (settings.
+// model_change_lead): a payload found in a hand, the body's COM found off. The estimate's later
+// refinements, and the few millimetres base_goal's motion makes the COM estimate wander, are
+// re-planned warm within a period.
+constexpr double kLargePayloadChange = 1.0;  // kg
+constexpr double kLargeShiftChange = 0.01;   // m
 
 // The estimate's changes that differ from the URDF by a significant change.
 std::vector<MassChange> significant(const std::vector<MassChange>& estimate) {
@@ -108,17 +114,19 @@ std::vector<MassChange> significant(const std::vector<MassChange>& estimate) {
   return out;
 }
 
-// Whether the plans' changes are still the estimate's, within the resolution (a new model costs the
-// planner a rebuild of its NLP, so it changes only when the estimate has moved).
-bool sameWithinResolution(const std::vector<MassChange>& a, const std::vector<MassChange>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    if (a[i].link != b[i].link || std::abs(a[i].added_mass - b[i].added_mass) >= kPayloadResolution ||
-        (a[i].shift - b[i].shift).norm() >= kShiftResolution) {
-      return false;
-    }
-  }
-  return true;
+// Whether some link's change differs between a and b by at least these (a link missing from one
+// has none there).
+bool differBy(const std::vector<MassChange>& a, const std::vector<MassChange>& b, double payload, double shift) {
+  const auto of = [](const std::vector<MassChange>& changes, const std::string& link) {
+    const auto it = std::find_if(changes.begin(), changes.end(), [&](const MassChange& c) { return c.link == link; });
+    return it == changes.end() ? MassChange{link} : *it;
+  };
+  const auto differs = [&](const MassChange& c, const std::vector<MassChange>& other) {
+    const MassChange o = of(other, c.link);
+    return std::abs(c.added_mass - o.added_mass) >= payload || (c.shift - o.shift).norm() >= shift;
+  };
+  return std::any_of(a.begin(), a.end(), [&](const MassChange& c) { return differs(c, b); }) ||
+         std::any_of(b.begin(), b.end(), [&](const MassChange& c) { return differs(c, a); });
 }
 
 // The task's mass changes with the estimated ones in place of its own for the same links (the
@@ -266,18 +274,25 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
   auto ask = [&](double t) {
     // The state predicted at the plan's stamp, one period on: the executing plan's there, with the
     // measured deviation from it (of the base, or of every coordinate) carried over.
-    const double stamp = t + period;
     // A new estimate of what the robot carries: this re-plan starts from the whole measured state,
     // since the arms' deviation from the plans was the old model's error (once the plans knew a
     // 3 kg payload, starting them from the plans' arms left a 3 cm swing for seconds).
-    bool new_model = false;
+    bool new_model = false, large_change = false;
     if (settings.estimate_mass && t > estimator_options.settle) {
       const std::vector<MassChange> estimate = significant(estimator.changes());
-      if (!sameWithinResolution(estimate, result.mass_changes)) {
+      if (differBy(estimate, result.mass_changes, kPayloadResolution, kShiftResolution)) {
+        large_change = differBy(estimate, result.mass_changes, kLargePayloadChange, kLargeShiftChange);
         result.mass_changes = estimate;
         new_model = true;
       }
     }
+    // After a large change the re-plan is solved cold and stamped model_change_lead ahead, with its
+    // budget from that lead: the old plans break the new model's limits (3 kg in the hand: the arm
+    // torques over theirs at every knot), and from them a warm re-plan took 74 iterations, cold
+    // 16-28; in 85 % of one period it stopped at its budget 8-21 times in a row, and the estimate,
+    // made meanwhile from an arm swinging on the old plan, ended 0.2 kg short.
+    const double lead = large_change ? std::max(period, settings.model_change_lead) : period;
+    const double stamp = t + lead;
     reference->sample(t - plan_origin, q_now, qd_now, u);
     reference->sample(stamp - plan_origin, q_then, qd_then, u);
     VectorX q = q_then, qd = qd_then;
@@ -301,10 +316,10 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     if (settings.estimate_mass && t > estimator_options.settle)
       setMassChanges(next, result.mass_changes, estimated_links);
     if (settings.wall_clock) next.set_start_time(epoch_at_zero + stamp);
-    next.mutable_solver()->set_warm_start(true);
+    next.mutable_solver()->set_warm_start(!large_change);
     if (settings.shift) next.mutable_solver()->set_warm_start_shift(stamp - solved_origin);
     // Not with a fixed solve time: such a run must not depend on the machine's speed.
-    if (settings.budget && settings.solve_time < 0.0) next.mutable_solver()->set_time_budget(kBudgetShare * period);
+    if (settings.budget && settings.solve_time < 0.0) next.mutable_solver()->set_time_budget(kBudgetShare * lead);
     request = {true, t, stamp, std::chrono::steady_clock::now()};
     planner.start(next);
   };
@@ -319,7 +334,8 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
     result.iterations.push_back(plan.statistics().iterations());
     if (plan.knots_size() > 0) solved_origin = request.stamp;  // the planner keeps it as its next warm start
     // Late: it would arrive (lock-step) or arrived (wall clock) after its stamp; never executed late.
-    const bool late = settings.wall_clock ? t > request.stamp + 1e-9 : solve > period;
+    bool taken_over = false;
+    const bool late = settings.wall_clock ? t > request.stamp + 1e-9 : solve > request.stamp - request.asked_at + 1e-9;
     if (plan.statistics().status() != plan::OK) {
       ++result.not_ok;
       if (result.first_not_ok.empty()) {
@@ -338,10 +354,14 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
       last_taken_over = request.stamp;
       holding = false;
       ++result.used;
+      taken_over = true;
     }
     // The planner was busy for the solve time; the next re-plan starts after it.
     next_replan =
         settings.wall_clock ? std::max(request.asked_at + period, t) : request.asked_at + std::max(period, solve);
+    // A plan stamped further ahead (a new model's) is what the next re-plan starts from: it is
+    // asked for once that plan has taken over.
+    if (taken_over) next_replan = std::max(next_replan, request.stamp);
   };
 
   bool cancelled = false;

@@ -71,6 +71,11 @@ struct ReplanSettings {
   // warm from its iterate. Through momentumd at the wall clock it took the disturbed runs' solve p95
   // from 53-205 ms to 56-93 ms, with no plan late (README). Not with a fixed solve_time.
   bool budget = true;
+  // s: after a large change of the mass estimate (a payload found in a hand, the body's COM found
+  // off) the re-plan is solved cold and takes over this long after it is asked for, its budget 85 %
+  // of that (at least a period): from the old model's plans a warm re-plan of reach_single with 3 kg
+  // found in the hand took 74 iterations, cold 16-28 (README).
+  double model_change_lead = 0.4;
   double duration = 0.0;  // s of plant time (0: the horizon plus the settle time)
   // s without a plan taking over (all late or failed) after which the robot balances in place, and
   // re-plans start from its whole measured state; 0: never (the last plan runs to its end).

@@ -13,7 +13,9 @@
 #    re-planned at 10 Hz from the base's measured state, within 0.3 cm of the plans it executes;
 # 4. an unmodelled 3 kg payload in the right hand: offline the hand ends > 20 cm from its goal;
 #    re-planned with the payload estimated from the robot's motion, within 2 cm, the plans made
-#    with 3 kg (±0.15) in the hand and nothing else; without the estimate, more than 2 cm off;
+#    with 3 kg (±0.15) in the hand and nothing else; the re-plan after the payload is found is
+#    stamped ahead (model_change_lead), so it takes over even when every solve outlasts the period;
+#    without the estimate, more than 2 cm off;
 # 5. bad flags get one-line errors naming what is wrong.
 # usage: replan_test.sh CONTROLLER CONFIG_DIR
 set -u
@@ -65,6 +67,12 @@ check "3 kg in the hand, re-planned with the estimate: balanced, within 2 cm" "$
   "re-planned: balanced .* right [01]\.[0-9]+ cm from its goal"
 check "3 kg in the hand: the plans made with 2.85-3.15 kg in it, nothing else" "$work/payload.out" \
   "planned with toolR \+(2\.(8[5-9]|9[0-9])|3\.(0[0-9]|1[0-5])) kg \(estimator"
+# The re-plan after the payload is found is solved cold and stamped 0.4 s ahead: with every solve
+# taking 0.2 s, twice the period, it alone takes over (the others are stale).
+replan 10 --solve-time 0.2 "${payload[@]}" > "$work/payload_lead.out"
+check "3 kg in the hand, solves of twice the period: the payload's re-plan alone takes over" "$work/payload_lead.out" \
+  "re-plans [0-9]+: 1 used, [1-9][0-9]* late, 0 not OK"
+check "and is made with the payload" "$work/payload_lead.out" "planned with toolR \+[23]\.[0-9]+ kg"
 replan 10 --solve-time 0 --no-estimate-mass "${payload[@]}" > "$work/payload_unestimated.out"
 check "3 kg in the hand, re-planned without the estimate: > 2 cm off" "$work/payload_unestimated.out" \
   "re-planned: balanced .* right ([2-9]|[1-9][0-9])\.[0-9]+ cm from its goal"
