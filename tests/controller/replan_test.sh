@@ -57,6 +57,8 @@ check "pushed 150 N mid-reach, offline: the robot is off its plan by >= 0.5 cm r
 replan 10 --solve-time 0 "${push[@]}" > "$work/push.out"
 check "pushed, re-planned at 10 Hz from the base's state: balanced, within 0.3 cm rms of its plans" "$work/push.out" \
   "re-planned: balanced at 6\.00 s.*rms 0\.[0-2][0-9] cm from its plan"
+check "pushed, re-planned: recovered, the hand within 1 cm of its goal for good" "$work/push.out" \
+  "re-planned: balanced at 6\.00 s.* right 0\.[0-9]+ cm from its goal.* settled at [0-5]\.[0-9]+ s"
 
 payload=(--mass-error toolR,3)
 replan 10 --offline "${payload[@]}" > "$work/payload_offline.out"
