@@ -4,6 +4,7 @@
 #include <IpIpoptData.hpp>
 #include <IpTimingStatistics.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -104,6 +105,9 @@ void loadKktSolver() {
   });
 }
 
+// The barrier parameter re-plans start and stay at (Planner::makeSolvers).
+constexpr double kReplanMu = 1e-8;
+
 Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto options = app->Options();
@@ -157,7 +161,7 @@ void Planner::makeSolvers() {
   replan_.app = makeApplication();
   auto options = replan_.app->Options();
   options->SetStringValue("mu_strategy", "monotone");
-  options->SetNumericValue("mu_init", 1e-8);
+  options->SetNumericValue("mu_init", kReplanMu);
   options->SetStringValue("warm_start_init_point", "yes");
   options->SetNumericValue("warm_start_bound_push", 1e-6);
   options->SetNumericValue("warm_start_bound_frac", 1e-6);
@@ -208,7 +212,13 @@ Ipopt::ApplicationReturnStatus Planner::solve(Solver& solver, const PlanningProb
   auto options = solver.app->Options();
   options->SetStringValue("hessian_approximation",
                           problem.hessian == HessianMode::kLimitedMemory ? "limited-memory" : "exact");
-  options->SetNumericValue("tol", problem.tolerance);
+  // Ipopt never lets μ fall below min(tol, compl_inf_tol) / (barrier_tol_factor + 1), tol / 11
+  // here: at the task's 1e-6 a re-plan's μ of 1e-8 sat below that floor, and once its barrier
+  // problem had converged Ipopt raised μ to 9.1e-8, which moved the iterate off again (base_goal's
+  // warm re-plan: converged to 1.7e-8 at iteration 7, done at 11). Re-plans therefore meet ten
+  // times μ (1e-7), where μ lies above the floor: 11 -> 9 iterations, over bench --sweep 202 -> 191.
+  const double tol = &solver == &replan_ ? std::min(problem.tolerance, 10.0 * kReplanMu) : problem.tolerance;
+  options->SetNumericValue("tol", tol);
   const bool mumps = problem.linear_solver == LinearSolver::kMumps;
   options->SetStringValue("linear_solver", mumps ? "mumps" : "ma27");
   options->SetIntegerValue("max_iter", problem.max_iterations);
