@@ -648,15 +648,25 @@ void Daemon::workerLoop(int index) {
     // After reply(): a retry from here on is answered from the cache.
     board_.finish(job->key, job->fingerprint, &sent);
     publishStatus(board_.accepting());
-    if (job->problem.intervals > kLargeJobIntervals) planner.releaseSolverMemory();
-    releaseFreedMemory();
+    if (job->problem.intervals > kLargeJobIntervals) {
+      planner.releaseSolverMemory();
+      releaseFreedMemory();
+      // What the big job's pattern left in the KKT solver's analysis cache goes when the next
+      // jobs' patterns replace it: their ends trim too.
+      trims_after_big_job_.store(options_.workers);
+    } else if (trims_after_big_job_.load() > 0 && trims_after_big_job_.fetch_sub(1) > 0) {
+      releaseFreedMemory();
+    }
   }
 }
 
 void Daemon::releaseFreedMemory() {
   // glibc keeps what a big job freed (its NLP, KKT factors: 600 MB for 1,000 intervals) in its
   // arenas, and a long-lived daemon would hold its largest job's memory forever; malloc_trim hands
-  // free pages back to the system (a few ms, after the reply, between jobs).
+  // free pages back to the system (a few ms, after the reply). After big jobs only: after every
+  // job, each worker's next job faulted its memory in again, and with two workers every trim's
+  // TLB shootdowns interrupted the other (a warm re-plan's CPU 57 -> 85 ms; bench-daemon's
+  // throughput 1.23x one worker's with two). Smaller jobs' free lists are reused by the next.
   malloc_trim(0);
 }
 

@@ -135,7 +135,7 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   // peers not full: a request for it would go unanswered.
   bool neverHeard(const std::string& daemon_id) const;
   void workerLoop(int index);
-  void releaseFreedMemory();  // after each job
+  void releaseFreedMemory();  // after a big job and the next ones (trims_after_big_job_)
   // Publishes a cached result again, to a new requester.
   void answerFromCache(transport::wire::PlanResult_ cached, const ReplyTo& to);
   // Sends `plan` to the requester; returns what was sent (the result a retry is answered with).
@@ -197,6 +197,7 @@ class Daemon : public eprosima::fastdds::dds::DataReaderListener {
   std::vector<std::thread> workers_;
   std::vector<std::unique_ptr<SolveProgress>> progress_;
   std::atomic<uint64_t> done_{0}, failed_{0};
+  std::atomic<int> trims_after_big_job_{0};  // jobs still to end with releaseFreedMemory
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   uint64_t malformed_logged_[2] = {0, 0};  // requests, cancels
 };
