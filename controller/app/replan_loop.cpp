@@ -272,8 +272,9 @@ ReplanResult runReplanLoop(const Model& model, const std::string& urdf_path, con
   } request;
 
   auto ask = [&](double t) {
-    // The state predicted at the plan's stamp, one period on: the executing plan's there, with the
-    // measured deviation from it (of the base, or of every coordinate) carried over.
+    // The state predicted at the plan's stamp, one period on (after a large change of the mass
+    // estimate, model_change_lead on): the executing plan's there, with the measured deviation
+    // from it (of the base, or of every coordinate) carried over.
     // A new estimate of what the robot carries: this re-plan starts from the whole measured state,
     // since the arms' deviation from the plans was the old model's error (once the plans knew a
     // 3 kg payload, starting them from the plans' arms left a 3 cm swing for seconds).
