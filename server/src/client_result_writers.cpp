@@ -86,6 +86,12 @@ size_t ClientResultWriters::poll() {
   return dropped;
 }
 
+bool ClientResultWriters::holding() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!waiting_.empty()) return true;
+  return std::any_of(writers_.begin(), writers_.end(), [](const auto& w) { return w.second.writer->holding(); });
+}
+
 void ClientResultWriters::flush(std::chrono::milliseconds timeout) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto deadline = std::chrono::steady_clock::now() + timeout;

@@ -33,6 +33,8 @@ class ClientResultWriters {
   // From the daemon's own thread, often: makes the writers asked for, writes what waited for them
   // and what has matched since. Returns how many results were dropped (never matched, or evicted).
   size_t poll();
+  // Whether results wait for a writer to be made or for their reader to match.
+  bool holding() const;
   // Waits for every writer's results to be acknowledged, up to `timeout` in all.
   void flush(std::chrono::milliseconds timeout);
 
@@ -53,7 +55,7 @@ class ClientResultWriters {
   ServiceReplyWriter* find(const std::string& client_id);  // under mutex_; marks it used
 
   transport::DdsNode& node_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::list<std::string> recent_;  // most recently used first
   std::map<std::string, Entry> writers_;
   std::vector<std::string> wanted_;  // clients whose writer poll() makes

@@ -240,7 +240,15 @@ void Daemon::run(const std::atomic<bool>& stop) {
   // tell the clients that the other daemon, the one that keeps the id, stops.
   if (!duplicate_.load()) publishStatus(false);
   // Let the last replies and the final heartbeat reach their readers before the participant goes.
-  results_->poll();  // the last answers (SHUTTING_DOWN, CANCELLED) of clients without a writer yet
+  // The last answers (SHUTTING_DOWN, CANCELLED) of clients whose writer is new or not matched yet
+  // wait for that match: one poll left them held, and a job stopped 0.1 s after it started was
+  // answered by nobody (dds.daemon_end_to_end under ASan: its client ended TIMEOUT). Up to 2 s.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  results_->poll();
+  while (results_->holding() && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    results_->poll();
+  }
   results_->flush(std::chrono::seconds(2));
   status_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
   spdlog::info("momentumd {} stopped: {} jobs done, {} failed", options_.daemon_id, done_.load(), failed_.load());

@@ -57,6 +57,11 @@ class ServiceReplyWriter {
   // Writes the held replies whose reader has matched since; drops those held longer than
   // kWait (their client left). Returns how many were dropped since the last call.
   size_t poll();
+  // Whether replies wait for their reader to match.
+  bool holding() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return !held_.empty();
+  }
 
   static constexpr auto kWait = std::chrono::seconds(5);
   static constexpr size_t kMaxHeld = 256;
@@ -88,7 +93,7 @@ class ServiceReplyWriter {
   transport::DdsNode& node_;
   const bool own_writer_;  // a partition's writer, deleted with this; else the node's for its life
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::vector<Held> held_;
   size_t dropped_ = 0;
 };
