@@ -4,7 +4,7 @@
 # - momentum_planner: the trajectory optimization (nlp/), its Ipopt adapter and the Planner
 #   (planner/), on top of the model.
 add_library(momentum_model
-  src/common/text_proto.cpp src/common/install_paths.cpp src/common/cpu_time.cpp
+  src/common/text_proto.cpp src/common/install_paths.cpp src/common/cpu_time.cpp src/common/memory_policy.cpp
   src/model/model.cpp
   src/model/model_loader.cpp
   src/model/mass_properties.cpp

@@ -1,8 +1,10 @@
 // `momentum`: the command-line tool of the Momentum planner.
 #include "commands.hpp"
 #include "momentum/common/command_line.hpp"
+#include "momentum/common/memory_policy.hpp"
 
 int main(int argc, char** argv) {
+  momentum::keepFreedMemoryForNextSolves();  // plan, demo and bench solve in-process
   CLI::App app(
       "momentum: plans whole-body motions for the CMU ballbot in-process, or sends them to momentumd "
       "over DDS; inspects the model; benchmarks; renders plan reports.",

@@ -1,8 +1,10 @@
 // momentum-controller: the 500 Hz tracking controller with its simulated plant (DART).
 #include "commands.hpp"
 #include "momentum/common/command_line.hpp"
+#include "momentum/common/memory_policy.hpp"
 
 int main(int argc, char** argv) {
+  momentum::keepFreedMemoryForNextSolves();  // replan solves in-process (lock-step)
   CLI::App app(
       "momentum-controller: the 500 Hz tracking controller (PD-PID balance cascade, arm impedance) with "
       "its simulated plant (DART).",
