@@ -1,7 +1,7 @@
-// `momentum bench [--runs N] [--threads 1|2] [--hessian ...] [--ignore-limits] [--linear-solver ...]`: for each paper
-// experiment at N = 40, dt = 0.1, the cold solve, a warm re-solve after moving the goal 5 cm (base_goal: the ball
-// goal), and a warm re-plan along the plan (from its state 0.1 s in, same goals: what a robot re-planning online does),
-// as medians over runs.
+// `momentum bench [--runs N] [--threads 1|2] [--hessian ...] [--ignore-limits] [--discretization ...] [--linear-solver
+// ...]`: for each paper experiment at N = 40, dt = 0.1, the cold solve, a warm re-solve after moving the goal 5 cm
+// (base_goal: the ball goal), and a warm re-plan along the plan (from its state 0.1 s in, same goals: what a robot
+// re-planning online does), as medians over runs.
 // `--sweep`: instead, per experiment, eight successive goal moves of 4–10 cm (runs times), each re-planned warm
 // from the last: iterations and milliseconds of each.
 #include <algorithm>
@@ -80,6 +80,7 @@ struct BenchOptions {
   std::string hessian;
   bool sweep_goals = false;
   bool ignore_limits = false;                // the tasks with actuator_limits: IGNORE_LIMITS, to compare
+  std::string discretization;                // overrides the tasks' (cubic, hermite-simpson, backward-euler)
   std::string linear_solver = "supernodal";  // or mumps, or both (interleaved run by run)
 };
 
@@ -106,6 +107,13 @@ int bench(const BenchOptions& o) {
     if (o.hessian == "limited-memory") base.mutable_solver()->set_hessian(task::SolverOptions::LIMITED_MEMORY);
     if (o.hessian == "gauss-newton") base.mutable_solver()->set_hessian(task::SolverOptions::GAUSS_NEWTON);
     if (o.ignore_limits) base.set_actuator_limits(task::Task::IGNORE_LIMITS);
+    if (o.discretization == "cubic") base.mutable_solver()->set_discretization(task::SolverOptions::CUBIC);
+    if (o.discretization == "hermite-simpson") {
+      base.mutable_solver()->set_discretization(task::SolverOptions::HERMITE_SIMPSON);
+    }
+    if (o.discretization == "backward-euler") {
+      base.mutable_solver()->set_discretization(task::SolverOptions::BACKWARD_EULER);
+    }
     std::vector<Sample> colds(solvers.size()), warms(solvers.size()), alongs(solvers.size());
     for (int r = 0; r < runs; ++r)
       for (std::size_t k = 0; k < solvers.size(); ++k) {
@@ -150,6 +158,8 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--hessian", o->hessian, "overrides the tasks' Hessian")
       ->check(CLI::IsMember({"exact", "gauss-newton", "limited-memory"}));
   cmd->add_flag("--ignore-limits", o->ignore_limits, "plan without the actuator limits, to compare");
+  cmd->add_option("--discretization", o->discretization, "overrides the tasks' discretization")
+      ->check(CLI::IsMember({"cubic", "hermite-simpson", "backward-euler"}));
   cmd->add_option("--linear-solver", o->linear_solver, "the KKT solver; both: side by side, run by run")
       ->check(CLI::IsMember({"supernodal", "mumps", "both"}))
       ->capture_default_str();

@@ -36,6 +36,18 @@ PlanReference::PlanReference(const plan::Plan& plan, int nq, int nu) {
     u_.push_back(knot.actuator_inputs_size() == 0 ? VectorX::Zero(nu)
                                                   : toVector(knot.actuator_inputs(), nu, at + " actuator_inputs"));
   }
+  // Midpoint accelerations on every interval or on none (knot 0 ends none).
+  if (plan.knots_size() > 1 && plan.knots(1).qdd_mid_size() > 0) {
+    for (int k = 1; k < plan.knots_size(); ++k) {
+      qdd_mid_.push_back(toVector(plan.knots(k).qdd_mid(), nq, "knot " + std::to_string(k) + " qdd_mid"));
+    }
+  } else {
+    for (int k = 2; k < plan.knots_size(); ++k) {
+      if (plan.knots(k).qdd_mid_size() > 0) {
+        throw std::invalid_argument("knot " + std::to_string(k) + " has qdd_mid, knot 1 has none");
+      }
+    }
+  }
   for (const auto& pose : plan.knots(plan.knots_size() - 1).end_effectors()) {
     final_ee_.emplace_back(pose.position().x(), pose.position().y(), pose.position().z());
   }
@@ -58,7 +70,11 @@ void PlanReference::sample(double t, VectorX& q, VectorX& qd, VectorX& u) const 
   const size_t k = static_cast<size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
   const double h = times_[k + 1] - times_[k];
   const double s = (t - times_[k]) / h;
-  cubicHermite(s, h, q_[k], qd_[k], q_[k + 1], qd_[k + 1], q, qd);
+  if (qdd_mid_.empty()) {
+    cubicHermite(s, h, q_[k], qd_[k], q_[k + 1], qd_[k + 1], q, qd);
+  } else {
+    quarticHermite(s, h, q_[k], qd_[k], q_[k + 1], qd_[k + 1], qdd_mid_[k], q, qd);
+  }
   u = (1.0 - s) * u_[k] + s * u_[k + 1];
 }
 

@@ -175,6 +175,7 @@ wire::PlanResult_ toWire(const plan::Plan& p) {
     w.q(toVector(k.q()));
     w.qd(toVector(k.qd()));
     w.qdd(toVector(k.qdd()));
+    w.qdd_mid(toVector(k.qdd_mid()));
     w.com(toWire(k.com()));
     w.com_velocity(toWire(k.com_velocity()));
     w.com_acceleration(toWire(k.com_acceleration()));
@@ -245,6 +246,7 @@ plan::Plan fromWire(const wire::PlanResult_& r) {
     fill(w.q(), k->mutable_q());
     fill(w.qd(), k->mutable_qd());
     fill(w.qdd(), k->mutable_qdd());
+    fill(w.qdd_mid(), k->mutable_qdd_mid());
     fromWire(w.com(), k->mutable_com());
     fromWire(w.com_velocity(), k->mutable_com_velocity());
     fromWire(w.com_acceleration(), k->mutable_com_acceleration());

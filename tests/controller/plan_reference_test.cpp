@@ -28,6 +28,42 @@ plan::Plan randomPlan(int knots, std::mt19937& rng) {
   return p;
 }
 
+// The same plan with a Hermite–Simpson plan's midpoint accelerations on every interval.
+plan::Plan withMidpoints(plan::Plan p, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-2.0, 2.0);
+  for (int k = 1; k < p.knots_size(); ++k) {
+    for (int i = 0; i < p.knots(k).q_size(); ++i) p.mutable_knots(k)->add_qdd_mid(unit(rng));
+  }
+  return p;
+}
+
+TEST(PlanReference, AHermiteSimpsonPlansQuarticPassesThroughItsKnotsAndMidpointAccelerations) {
+  const Model& model = test::ballbot();
+  std::mt19937 rng(9);
+  const plan::Plan p = withMidpoints(randomPlan(6, rng), rng);
+  const PlanReference ref(p, model.nq(), model.nu());
+  VectorX q(model.nq()), qd(model.nq()), u(model.nu()), qa(model.nq()), qb(model.nq());
+  for (int k = 0; k < 5; ++k) {
+    ref.sample(p.knots(k).t(), q, qd, u);
+    for (int i = 0; i < model.nq(); ++i) {
+      ASSERT_NEAR(q[i], p.knots(k).q(i), 1e-12);
+      ASSERT_NEAR(qd[i], p.knots(k).qd(i), 1e-12);
+    }
+    // q̈ at the interval's midpoint, from q̇'s central difference, is the plan's midpoint q̈.
+    const double mid = p.knots(k).t() + 0.05, h = 1e-6;
+    ref.sample(mid - h, q, qa, u);
+    ref.sample(mid + h, q, qb, u);
+    for (int i = 0; i < model.nq(); ++i) ASSERT_NEAR((qb[i] - qa[i]) / (2 * h), p.knots(k + 1).qdd_mid(i), 1e-5);
+    ref.sample(mid - h, qa, qd, u);
+    ref.sample(mid + h, qb, qd, u);
+    ref.sample(mid, q, qd, u);
+    ASSERT_LE(test::relativeError((qb - qa) / (2 * h), qd), 1e-6) << "q̇ is q's derivative";
+  }
+  plan::Plan partial = p;
+  partial.mutable_knots(3)->clear_qdd_mid();
+  EXPECT_THROW(PlanReference(partial, model.nq(), model.nu()), std::invalid_argument);
+}
+
 TEST(PlanReference, PassesThroughTheKnots) {
   const Model& model = test::ballbot();
   std::mt19937 rng(5);

@@ -14,9 +14,11 @@
 namespace momentum {
 namespace {
 
-plan::Plan planAt(int refine) {
+plan::Plan planAt(int refine,
+                  task::SolverOptions::Discretization discretization = task::SolverOptions::DISCRETIZATION_DEFAULT) {
   task::Task task;
   readMessage(momentum::configDir() + "/tasks/reach_double.pbtxt", &task);
+  task.mutable_solver()->set_discretization(discretization);
   const double horizon = task.dt() * task.intervals();
   task.set_intervals(task.intervals() * refine);
   task.set_dt(horizon / task.intervals());
@@ -50,6 +52,22 @@ TEST(DiscretizationConvergence, HalvingDtRefinesTheSameMotionUpToTheRestAtTheEnd
   EXPECT_GE(shrink, 3.6) << coarse.statistics().reference_dynamic_consistency() << " N m at dt 0.1, "
                          << fine.statistics().reference_dynamic_consistency() << " at 0.05";
   EXPECT_LE(coarse.statistics().reference_dynamic_consistency(), 2.0);
+}
+
+// Hermite–Simpson: the balance also holds at each midpoint, where q̈ is a variable of its own, so the
+// residual on the plan's quartic (measured at the quarter points too, where nothing is collocated)
+// has three zeros per interval and shrinks as dt³ (÷7.6 in reach_double at this halving, ÷3.7 for
+// the cubic scheme).
+TEST(DiscretizationConvergence, HermiteSimpsonsResidualShrinksFasterThanDtSquared) {
+  const plan::Plan coarse = planAt(1, task::SolverOptions::HERMITE_SIMPSON);
+  const plan::Plan fine = planAt(2, task::SolverOptions::HERMITE_SIMPSON);
+  ASSERT_EQ(coarse.statistics().status(), plan::OK) << coarse.statistics().message();
+  ASSERT_EQ(fine.statistics().status(), plan::OK) << fine.statistics().message();
+  ASSERT_EQ(coarse.knots(1).qdd_mid_size(), coarse.knots(1).qdd_size()) << "the plan carries its midpoints";
+  const double at_coarse = coarse.statistics().reference_dynamic_consistency();
+  const double at_fine = fine.statistics().reference_dynamic_consistency();
+  EXPECT_GE(at_coarse / at_fine, 6.0) << at_coarse << " N m at dt 0.1, " << at_fine << " at 0.05";
+  EXPECT_LE(at_coarse, 0.05);
 }
 
 }  // namespace

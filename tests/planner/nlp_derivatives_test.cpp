@@ -16,9 +16,11 @@ namespace momentum {
 namespace {
 
 struct Fixture {
-  explicit Fixture(const std::string& task_name, HessianMode mode) {
+  explicit Fixture(const std::string& task_name, HessianMode mode,
+                   task::SolverOptions::Discretization discretization = task::SolverOptions::DISCRETIZATION_DEFAULT) {
     task::Task task;
     readMessage(momentum::configDir() + "/tasks/" + task_name + ".pbtxt", &task);
+    task.mutable_solver()->set_discretization(discretization);
     task.set_intervals(3);
     task.set_actuator_limits(task::Task::WITHIN_LIMITS);  // every row, the inverse dynamics' included
     problem = std::get<PlanningProblem>(validateTask(test::ballbot(), task));
@@ -96,8 +98,9 @@ TEST(NlpDerivatives, JacobianAndGradientMatchFiniteDifferences) {
   EXPECT_LE(worst_grad, 1e-5);
 }
 
-void checkHessian(const std::string& task_name, HessianMode mode, bool expect_exact) {
-  Fixture f(task_name, mode);
+void checkHessian(const std::string& task_name, HessianMode mode, bool expect_exact,
+                  task::SolverOptions::Discretization discretization = task::SolverOptions::DISCRETIZATION_DEFAULT) {
+  Fixture f(task_name, mode, discretization);
   const double sigma = 0.7;
   std::vector<int> rows(static_cast<size_t>(f.nnz_h)), cols(static_cast<size_t>(f.nnz_h));
   std::vector<double> values(static_cast<size_t>(f.nnz_h));
@@ -133,6 +136,7 @@ TEST(NlpDerivatives, ExactHessianMatchesFiniteDifferencesOfTheGradient) {
   checkHessian("reach_double", HessianMode::kExact, true);
   checkHessian("base_goal", HessianMode::kExact, true);
   checkHessian("reach_single", HessianMode::kExact, true);
+  checkHessian("reach_double", HessianMode::kExact, true, task::SolverOptions::HERMITE_SIMPSON);
 }
 
 std::vector<double> hessianValues(Fixture& f, double sigma) {

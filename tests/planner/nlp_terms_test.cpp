@@ -22,7 +22,8 @@ constexpr int kKnots = 2;
 constexpr double kStep = 1e-5;
 
 struct Fixture {
-  Fixture() : layout(test::ballbot().nq(), kKnots), eval(test::ballbot(), kKnots, 1, true, true) {
+  explicit Fixture(bool midpoints = false)
+      : layout(test::ballbot().nq(), kKnots, midpoints), eval(test::ballbot(), kKnots, 1, true, true, midpoints) {
     const Model& model = test::ballbot();
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -115,7 +116,7 @@ std::vector<double> lagrangianGradient(Fixture& f, const ConstraintTerm& term, i
 class NlpConstraintTerms : public ::testing::TestWithParam<Discretization> {};
 
 TEST_P(NlpConstraintTerms, EveryConstraintTermsDerivativesMatchFiniteDifferences) {
-  Fixture f;
+  Fixture f(GetParam() == Discretization::kHermiteSimpson);
   const Model& model = test::ballbot();
   const ConstraintSet set(model, f.layout, Formulation{GetParam(), true}, f.eval);
   const PlanningProblem problem = everyTerm(model);
@@ -167,6 +168,9 @@ TEST_P(NlpConstraintTerms, EveryConstraintTermsDerivativesMatchFiniteDifferences
       return term.kinematic() && kin(i) && kin(j);
     };
     if (term.curvatureOmitted()) continue;  // Gauss-Newton on these rows (its Jacobian is checked above)
+    // Rows at a midpoint: their curvature is the Hessian's midpoint blocks, checked with the whole
+    // Hessian (nlp_derivatives_test, Hermite–Simpson).
+    if (term.atMidpoint()) continue;
     for (int j = 0; j < f.layout.size(); ++j) {
       const auto plus = lagrangianGradient(f, term, k, f.moved(j, kStep), lambda);
       const auto minus = lagrangianGradient(f, term, k, f.moved(j, -kStep), lambda);
@@ -198,9 +202,14 @@ TEST_P(NlpConstraintTerms, EveryConstraintTermsDerivativesMatchFiniteDifferences
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(BothDiscretizations, NlpConstraintTerms,
-                         ::testing::Values(Discretization::kCubic, Discretization::kBackwardEuler),
-                         [](const auto& p) { return p.param == Discretization::kCubic ? "cubic" : "backward_euler"; });
+INSTANTIATE_TEST_SUITE_P(EveryDiscretization, NlpConstraintTerms,
+                         ::testing::Values(Discretization::kCubic, Discretization::kBackwardEuler,
+                                           Discretization::kHermiteSimpson),
+                         [](const auto& p) {
+                           return p.param == Discretization::kCubic           ? "cubic"
+                                  : p.param == Discretization::kBackwardEuler ? "backward_euler"
+                                                                              : "hermite_simpson";
+                         });
 
 // A term that couples q̈_0 with F_x at one knot: nothing else in the formulation does, so the
 // Hessian's sparsity has no slot for it.

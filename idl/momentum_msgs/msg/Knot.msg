@@ -14,3 +14,4 @@ Vector3 angular_momentum_rate
 Vector3[] end_effector_positions
 Quaternion[] end_effector_orientations
 float64[] actuator_inputs
+float64[] qdd_mid                     # Hermite–Simpson plans: q̈ at the midpoint of the interval ending here (empty otherwise, and at knot 0)

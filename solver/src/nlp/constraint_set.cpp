@@ -9,6 +9,7 @@
 #include "momentum/nlp/constraints/friction_cone.hpp"
 #include "momentum/nlp/constraints/integration_step.hpp"
 #include "momentum/nlp/constraints/linear_momentum.hpp"
+#include "momentum/nlp/constraints/midpoint_balance.hpp"
 #include "momentum/nlp/constraints/momentum.hpp"
 #include "momentum/nlp/constraints/momentum_rate.hpp"
 #include "momentum/nlp/constraints/self_collision.hpp"
@@ -48,10 +49,26 @@ void addCubicSteps(const VariableLayout& layout, ConstraintTerms& terms) {
       std::vector<StepPart>{{layout.qdd(0), true, 0.5, 1}, {layout.qdd(0), false, 0.5, 1}}));
 }
 
+// Hermite–Simpson: q̈ quadratic over the interval through q̈[k−1], the midpoint's q̈_m[k] and q̈[k], so
+// Simpson's rule is exact: q̇[k] = q̇[k−1] + dt/6 (q̈[k−1] + 4 q̈_m[k] + q̈[k]) and
+// q[k] = q[k−1] + dt q̇[k−1] + dt²/6 (q̈[k−1] + 2 q̈_m[k]).
+void addSimpsonSteps(const VariableLayout& layout, ConstraintTerms& terms) {
+  const int nq = layout.nq();
+  terms.push_back(std::make_unique<IntegrationStepConstraint>(
+      "joint_position_step", layout, layout.q(0), nq,
+      std::vector<StepPart>{
+          {layout.qd(0), true, 1.0, 1}, {layout.qdd(0), true, 1.0 / 6.0, 2}, {layout.qddMid(0), false, 1.0 / 3.0, 2}}));
+  terms.push_back(
+      std::make_unique<IntegrationStepConstraint>("joint_velocity_step", layout, layout.qd(0), nq,
+                                                  std::vector<StepPart>{{layout.qdd(0), true, 1.0 / 6.0, 1},
+                                                                        {layout.qddMid(0), false, 4.0 / 6.0, 1},
+                                                                        {layout.qdd(0), false, 1.0 / 6.0, 1}}));
+}
+
 }  // namespace
 
 ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& layout, const Formulation& formulation) {
-  const bool cubic = formulation.discretization == Discretization::kCubic;
+  const bool cubic = cubicSpline(formulation.discretization);
   ConstraintTerms terms;
   terms.push_back(std::make_unique<ComDynamicsConstraint>(model));         // (9)
   terms.push_back(std::make_unique<CentroidalDynamicsConstraint>(model));  // (10)
@@ -64,7 +81,10 @@ ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& la
   if (formulation.self_collision && !model.collision_pairs.empty()) {
     terms.push_back(std::make_unique<SelfCollisionConstraint>(model));
   }
-  if (cubic) {
+  if (formulation.discretization == Discretization::kHermiteSimpson) {
+    terms.push_back(std::make_unique<MidpointBalanceConstraint>(model));
+    addSimpsonSteps(layout, terms);
+  } else if (cubic) {
     addCubicSteps(layout, terms);
   } else {
     addBackwardEulerSteps(layout, terms);

@@ -33,6 +33,22 @@ KnotKinematics::KnotKinematics(const Model& model)
       momentum_rate(model),
       inverse_dynamics(model) {}
 
+MidpointKinematics::MidpointKinematics(const Model& model)
+    : q(VectorX::Zero(model.nq())),
+      qd(VectorX::Zero(model.nq())),
+      qdd(VectorX::Zero(model.nq())),
+      data(model),
+      momentum_rate(model) {}
+
+MidpointWeights::MidpointWeights(double dt)
+    : q_v0(dt / 2),
+      q_a0(7 * dt * dt / 96),
+      q_am(6 * dt * dt / 96),
+      q_a1(-dt * dt / 96),
+      qd_a0(5 * dt / 24),
+      qd_am(8 * dt / 24),
+      qd_a1(-dt / 24) {}
+
 void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
                             KnotKinematics& out) {
   computeCentroidalDerivatives(model, out.data, q, qd);
@@ -51,9 +67,10 @@ void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>&
 }
 
 KnotEvaluator::KnotEvaluator(const Model& model, int knots, int threads, bool with_momentum_rate,
-                             bool with_inverse_dynamics)
+                             bool with_inverse_dynamics, bool with_midpoints)
     : model_(model),
       knots_(static_cast<size_t>(knots), KnotKinematics(model)),
+      midpoints_(with_midpoints && knots > 1 ? static_cast<size_t>(knots - 1) : 0, MidpointKinematics(model)),
       with_momentum_rate_(with_momentum_rate),
       with_inverse_dynamics_(with_inverse_dynamics) {
   if (threads > 1 && knots > 1) {
@@ -90,6 +107,18 @@ void KnotEvaluator::evaluateRange(int begin, int end) {
       rnea(model_, kk.inverse_dynamics.scratch, q, qd, qdd);
       kk.inverse_dynamics.q = q;
       kk.inverse_dynamics.tau = kk.inverse_dynamics.scratch.tau;
+    }
+    if (k > 0 && !midpoints_.empty() && layout.hasMidpointAccelerations()) {
+      // Knot k's range also evaluates interval k's midpoint, so the two threads share them as the knots.
+      MidpointKinematics& m = midpoints_[static_cast<size_t>(k - 1)];
+      const MidpointWeights w(dt_);
+      const Eigen::Map<const VectorX> q0(x_ + layout.q(k - 1), nq), v0(x_ + layout.qd(k - 1), nq);
+      const Eigen::Map<const VectorX> a0(x_ + layout.qdd(k - 1), nq), am(x_ + layout.qddMid(k), nq);
+      m.q = q0 + w.q_v0 * v0 + w.q_a0 * a0 + w.q_am * am + w.q_a1 * qdd;
+      m.qd = v0 + w.qd_a0 * a0 + w.qd_am * am + w.qd_a1 * qdd;
+      m.qdd = am;
+      computeCentroidalDerivatives(model_, m.data, m.q, m.qd);
+      computeMomentumRate(model_, m.data, m.q, m.qd, m.qdd, m.momentum_rate);
     }
   }
 }

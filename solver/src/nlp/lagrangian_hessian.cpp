@@ -32,7 +32,14 @@ LagrangianHessian::Workspace::Workspace(const Model& model)
       dynamics_plus(static_cast<size_t>(3 * model.nq()), 0.0),
       dynamics_at_x(static_cast<size_t>(3 * model.nq()), 0.0),
       dynamics_hessian(MatrixX::Zero(3 * model.nq(), model.nq())),
-      velocity_hessian(MatrixX::Zero(model.nq(), model.nq())) {}
+      velocity_hessian(MatrixX::Zero(model.nq(), model.nq())),
+      midpoint(model),
+      midpoint_plus(static_cast<size_t>(3 * model.nq()), 0.0),
+      midpoint_at_x(static_cast<size_t>(3 * model.nq()), 0.0),
+      midpoint_hessian(MatrixX::Zero(3 * model.nq(), model.nq())),
+      midpoint_position(MatrixX::Zero(model.nq(), model.nq())),
+      midpoint_velocity(MatrixX::Zero(model.nq(), model.nq())),
+      midpoint_local(MatrixX::Zero(5 * model.nq(), 5 * model.nq())) {}
 
 LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& layout, const ConstraintSet& constraints,
                                      KnotEvaluator& eval)
@@ -42,6 +49,10 @@ LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& l
       row_by_row_rows_ += term->rows();
       row_by_row_max_ = std::max(row_by_row_max_, term->rows());
     }
+  }
+  if (layout.hasMidpointAccelerations() && std::any_of(constraints.terms().begin(), constraints.terms().end(),
+                                                       [](const auto& t) { return t->atMidpoint(); })) {
+    midpoint_entries_ = midpointLocal() * (midpointLocal() + 1) / 2;
   }
   Workspace prototype(model);
   prototype.row_gradients = MatrixX::Zero(3 * model.nq(), row_by_row_rows_);
@@ -59,6 +70,13 @@ LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& l
   }
   // The joint-jerk cost's diagonal (JointJerkCost; its couplings follow the blocks).
   for (int i = 0; i < layout.nq(); ++i) add(qdd + i, qdd + i);
+  if (layout.hasMidpointAccelerations()) {
+    const int mid = layout.qddMid(0);
+    for (int i = 0; i < layout.nq(); ++i) {
+      add(mid + i, mid + i);
+      add(mid + i, qdd + i);
+    }
+  }
   if (constraints.throughAcceleration()) {
     for (int i = 0; i < layout.nq(); ++i) {
       for (int j = 0; j < layout.nq(); ++j) add(qdd + i, q + j);
@@ -99,21 +117,123 @@ void LagrangianHessian::structure(int* rows, int* cols) const {
     }
   }
   const int first = per_knot_ * layout_.knots();
+  const int second = first + (layout_.knots() - 1) * layout_.nq();
   for (int k = 1; k < layout_.knots(); ++k) {
     for (int j = 0; j < layout_.nq(); ++j) {
       rows[first + (k - 1) * layout_.nq() + j] = layout_.qdd(k) + j;
       cols[first + (k - 1) * layout_.nq() + j] = layout_.qdd(k - 1) + j;
+      if (!layout_.hasMidpointAccelerations()) continue;
+      rows[second + (k - 1) * layout_.nq() + j] = layout_.qddMid(k) + j;
+      cols[second + (k - 1) * layout_.nq() + j] = layout_.qdd(k - 1) + j;
     }
+  }
+  int e = first + couplings();
+  for (int k = 1; k < layout_.knots() && midpoint_entries_ > 0; ++k) {
+    for (int r = 0; r < midpointLocal(); ++r) {
+      for (int c = 0; c <= r; ++c, ++e) {
+        rows[e] = std::max(midpointGlobal(k, r), midpointGlobal(k, c));
+        cols[e] = std::min(midpointGlobal(k, r), midpointGlobal(k, c));
+      }
+    }
+  }
+}
+
+int LagrangianHessian::midpointGlobal(int k, int local) const {
+  const int nq = layout_.nq(), j = local % nq;
+  switch (local / nq) {
+    case 0:
+      return layout_.q(k - 1) + j;
+    case 1:
+      return layout_.qd(k - 1) + j;
+    case 2:
+      return layout_.qdd(k - 1) + j;
+    case 3:
+      return layout_.qddMid(k) + j;
+    default:
+      return layout_.qdd(k) + j;
+  }
+}
+
+void LagrangianHessian::midpointBlock(int k, Workspace& work, double* out) const {
+  // The midpoint rows' λ-weighted gradient over the midpoint's (q, q̇, q̈), differenced forward along
+  // q (as the knots' kinematic rows are), the (q̇, q̇) block from the (q̈, q) one, then mapped onto
+  // (q0, q̇0, q̈0, q̈_m, q̈1) through the midpoint's weights (knot_evaluator.hpp): z = T x, T^T H T.
+  const int nq = layout_.nq();
+  constexpr double kStep = 1e-7;
+  const MidpointKinematics& at_x = eval_.midpoint(k);
+  auto gradient = [&](const MidpointKinematics& m, double* grad) {
+    std::fill(grad, grad + 3 * nq, 0.0);
+    for (const auto& term : constraints_.terms()) {
+      if (term->atMidpoint()) term->midpointGradient(m, lambda_ + constraints_.rows().row(term->block(), k), grad);
+    }
+  };
+  gradient(at_x, work.midpoint_at_x.data());
+  MidpointKinematics& m = work.midpoint;
+  m.qd = at_x.qd;
+  m.qdd = at_x.qdd;
+  for (int j = 0; j < nq; ++j) {
+    m.q = at_x.q;
+    m.q[j] += kStep;
+    computeCentroidalDerivatives(model_, m.data, m.q, m.qd);
+    computeMomentumRate(model_, m.data, m.q, m.qd, m.qdd, m.momentum_rate);
+    gradient(m, work.midpoint_plus.data());
+    for (int i = 0; i < 3 * nq; ++i) {
+      const auto iu = static_cast<size_t>(i);
+      work.midpoint_hessian(i, j) = (work.midpoint_plus[iu] - work.midpoint_at_x[iu]) / kStep;
+    }
+  }
+  const MatrixX& h = work.midpoint_hessian;
+  work.midpoint_velocity.setZero();
+  for (const auto& term : constraints_.terms()) {
+    if (!term->atMidpoint()) continue;
+    term->midpointVelocityHessian(at_x, lambda_ + constraints_.rows().row(term->block(), k), h.bottomRows(nq),
+                                  work.midpoint_velocity);
+  }
+  const MidpointWeights w(eval_.intervalLength());
+  // t[z][X]: ∂z/∂X for z = (q_m, q̇_m, q̈_m), X = (q0, q̇0, q̈0, q̈_m, q̈1), each a multiple of the identity.
+  const double t[3][5] = {
+      {1.0, w.q_v0, w.q_a0, w.q_am, w.q_a1}, {0.0, 1.0, w.qd_a0, w.qd_am, w.qd_a1}, {0, 0, 0, 1, 0}};
+  MatrixX& local = work.midpoint_local;
+  local.setZero();
+  auto add = [&](int z, int zw, const auto& block) {  // H_m's (z, zw) block, and its transpose
+    for (int a = 0; a < 5; ++a) {
+      for (int b = 0; b < 5; ++b) {
+        const double coefficient = t[z][a] * t[zw][b];
+        if (coefficient != 0.0) local.block(a * nq, b * nq, nq, nq) += coefficient * block;
+      }
+    }
+  };
+  work.midpoint_position = h.topRows(nq);
+  work.midpoint_position += h.topRows(nq).transpose();
+  work.midpoint_position *= 0.5;
+  add(0, 0, work.midpoint_position);
+  add(1, 0, h.middleRows(nq, nq));
+  add(0, 1, h.middleRows(nq, nq).transpose());
+  add(2, 0, h.bottomRows(nq));
+  add(0, 2, h.bottomRows(nq).transpose());
+  add(1, 1, work.midpoint_velocity);
+  int e = 0;
+  for (int r = 0; r < midpointLocal(); ++r) {
+    for (int c = 0; c <= r; ++c) out[e++] = local(r, c);
   }
 }
 
 void LagrangianHessian::addJerk(const JointJerkCost& jerk, double sigma, double* values) const {
   double* coupling = values + per_knot_ * layout_.knots();
-  std::fill(coupling, coupling + couplings(), jerk.active() ? sigma * jerk.coupling() : 0.0);
+  const int steps = (layout_.knots() - 1) * layout_.nq();
+  std::fill(coupling, coupling + steps, jerk.active() ? sigma * jerk.coupling() : 0.0);
+  const bool mid = layout_.hasMidpointAccelerations();
+  if (mid) std::fill(coupling + steps, coupling + 2 * steps, jerk.active() ? sigma * jerk.midpointWithStart() : 0.0);
   if (!jerk.active()) return;
   const int qdd = layout_.qdd(0) - layout_.knot(0);
+  const int qdd_mid = layout_.qddMid(0) - layout_.knot(0);
   for (int k = 0; k < layout_.knots(); ++k) {
-    for (int j = 0; j < layout_.nq(); ++j) values[k * per_knot_ + slot(qdd + j, qdd + j)] += sigma * jerk.diagonal(k);
+    for (int j = 0; j < layout_.nq(); ++j) {
+      values[k * per_knot_ + slot(qdd + j, qdd + j)] += sigma * jerk.diagonal(k);
+      if (!mid || k == 0) continue;
+      values[k * per_knot_ + slot(qdd_mid + j, qdd_mid + j)] += sigma * jerk.midpointDiagonal();
+      values[k * per_knot_ + slot(qdd_mid + j, qdd + j)] += sigma * jerk.midpointWithEnd();
+    }
   }
 }
 
@@ -131,6 +251,10 @@ bool LagrangianHessian::values(const double* x, double sigma, const double* lamb
   mode_ = mode;
   values_ = values;
   for (auto& work : work_) work.outside = 0;
+  if (midpoint_entries_ > 0) {
+    double* midpoints = values + per_knot_ * layout_.knots() + couplings();
+    std::fill(midpoints, midpoints + (layout_.knots() - 1) * midpoint_entries_, 0.0);
+  }
   eval_.parallelFor([](void* self, int begin, int end,
                        int thread) { static_cast<LagrangianHessian*>(self)->blocks(begin, end, thread); },
                     this);
@@ -156,6 +280,9 @@ void LagrangianHessian::blocks(int begin, int end, int thread) {
     cost_->addGaussNewton(x_, eval_, k, sigma_, !exact, costData(work), add_local);
     if (lambda_ == nullptr) continue;
     if (exact) addKinematicHessian(k, work, block);
+    if (exact && k > 0 && midpoint_entries_ > 0) {
+      midpointBlock(k, work, values_ + per_knot_ * layout_.knots() + couplings() + (k - 1) * midpoint_entries_);
+    }
     const TermContext c{model_, layout_, x_, eval_};
     for (const auto& term : constraints_.terms()) {
       if (term->perInterval()) continue;

@@ -15,9 +15,9 @@ double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallb
 
 TrajectoryProblem::TrajectoryProblem(const Model& model, int intervals, const Formulation& formulation, int threads)
     : model_(model),
-      layout_(model.nq(), intervals + 1),
-      evaluator_(model, intervals + 1, threads, formulation.discretization == Discretization::kCubic,
-                 formulation.actuator_limits),
+      layout_(model.nq(), intervals + 1, formulation.discretization == Discretization::kHermiteSimpson),
+      evaluator_(model, intervals + 1, threads, cubicSpline(formulation.discretization), formulation.actuator_limits,
+                 formulation.discretization == Discretization::kHermiteSimpson),
       constraints_(model, layout_, formulation, evaluator_),
       hessian_(model, layout_, constraints_, evaluator_),
       cost_(layout_),
@@ -29,6 +29,7 @@ TrajectoryProblem::TrajectoryProblem(const Model& model, int intervals, const Fo
 
 void TrajectoryProblem::setProblem(const PlanningProblem& problem) {
   problem_ = problem;
+  evaluator_.setIntervalLength(problem.dt);
   cost_.setTerms(makeCostTerms(model_, layout_, problem), problem.dt, problem.terminal_weight,
                  problem.joint_jerk_weight);
   cost_data_ = cost_.createData();
@@ -57,6 +58,12 @@ void TrajectoryProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_
       x_u[layout_.qdd(k) + j] = finiteOr(lim.qdd_max[j], kIpoptInfinity);
     }
     x_l[layout_.force(k) + 2] = 0.0;  // unilateral contact
+    if (!layout_.hasMidpointAccelerations()) continue;
+    for (int j = 0; j < nq; ++j) {
+      // Knot 0 ends no interval: its midpoint acceleration is no variable.
+      x_l[layout_.qddMid(k) + j] = k == 0 ? 0.0 : finiteOr(-lim.qdd_max[j], -kIpoptInfinity);
+      x_u[layout_.qddMid(k) + j] = k == 0 ? 0.0 : finiteOr(lim.qdd_max[j], kIpoptInfinity);
+    }
   }
   // (21) initial state, including the COM velocity it implies.
   Data data(model_);
@@ -72,7 +79,7 @@ void TrajectoryProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_
     for (int j = 0; j < nq; ++j) x_l[layout_.qdd(0) + j] = x_u[layout_.qdd(0) + j] = problem_.qdd0[j];
   }
   const int last = layout_.knots() - 1;
-  if (constraints_.discretization() == Discretization::kCubic) {
+  if (cubicSpline(constraints_.discretization())) {
     // At rest: with h = A(q) q̇ and ḣ = A q̈ + Ȧ q̇ tied at every knot, h[N] = ḣ[N] = 0 follow (bounding
     // them as well would leave their rows with no free variable), and so does ṙ[0].
     for (int j = 0; j < nq; ++j) {

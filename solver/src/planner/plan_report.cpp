@@ -14,6 +14,23 @@ namespace {
 
 Eigen::Map<const VectorX> segment(const double* x, int start, int n) { return {x + start, n}; }
 
+// The plan's curve on interval k (knots k − 1, k) at s in [0, 1], as the controller draws it: the
+// cubic Hermite of (q, q̇), or with the Hermite–Simpson scheme's midpoint acceleration the quartic.
+void planCurve(const VariableLayout& layout, const double* x, double dt, int k, double s, VectorX& q, VectorX& qd,
+               VectorX& qdd) {
+  const int nq = layout.nq();
+  const auto q0 = segment(x, layout.q(k - 1), nq), qd0 = segment(x, layout.qd(k - 1), nq);
+  const auto q1 = segment(x, layout.q(k), nq), qd1 = segment(x, layout.qd(k), nq);
+  if (layout.hasMidpointAccelerations()) {
+    const auto mid = segment(x, layout.qddMid(k), nq);
+    quarticHermite(s, dt, q0, qd0, q1, qd1, mid, q, qd);
+    quarticHermiteAcceleration(s, dt, q0, qd0, q1, qd1, mid, qdd);
+    return;
+  }
+  cubicHermite(s, dt, q0, qd0, q1, qd1, q, qd);
+  cubicHermiteAcceleration(s, dt, q0, qd0, q1, qd1, qdd);
+}
+
 double orientationError(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) { return a.angularDistance(b); }
 
 }  // namespace
@@ -24,7 +41,7 @@ void fillCollisionCheck(const Model& model, const VariableLayout& layout, const 
   if (model.collision_pairs.empty()) return;
   Data data(model);
   const int nq = model.nq();
-  VectorX q(nq), qd(nq);
+  VectorX q(nq), qd(nq), qdd(nq);
   ClosestPair closest;
   double when = 0.0;
   auto at = [&](double t) {
@@ -39,8 +56,7 @@ void fillCollisionCheck(const Model& model, const VariableLayout& layout, const 
     q = segment(x, layout.q(k), nq);
     at(k * dt);
     if (k + 1 == layout.knots()) break;
-    cubicHermite(0.5, dt, segment(x, layout.q(k), nq), segment(x, layout.qd(k), nq), segment(x, layout.q(k + 1), nq),
-                 segment(x, layout.qd(k + 1), nq), q, qd);
+    planCurve(layout, x, dt, k + 1, 0.5, q, qd, qdd);
     at((k + 0.5) * dt);
   }
   if (closest.pair < 0) return;  // no finite distance (an iterate with NaN)
@@ -93,11 +109,8 @@ double referenceDynamicConsistency(const Model& model, const VariableLayout& lay
   VectorX q(nq), qd(nq), qdd(nq);
   double worst = 0.0;
   for (int k = 1; k < layout.knots(); ++k) {
-    const auto q0 = segment(x, layout.q(k - 1), nq), qd0 = segment(x, layout.qd(k - 1), nq);
-    const auto q1 = segment(x, layout.q(k), nq), qd1 = segment(x, layout.qd(k), nq);
-    for (const double s : {0.0, 0.5, 1.0}) {
-      cubicHermite(s, dt, q0, qd0, q1, qd1, q, qd);
-      cubicHermiteAcceleration(s, dt, q0, qd0, q1, qd1, qdd);
+    for (const double s : kBalanceSamples) {
+      planCurve(layout, x, dt, k, s, q, qd, qdd);
       worst = std::max(worst, balanceResidualAboutContact(model, data, q, qd, qdd).cwiseAbs().maxCoeff());
     }
   }
@@ -127,6 +140,9 @@ void fillPlan(const Model& model, const PlanningProblem& problem, const Variable
       knot->add_q(q[j]);
       knot->add_qd(qd[j]);
       knot->add_qdd(qdd[j]);
+    }
+    if (layout.hasMidpointAccelerations() && k > 0) {
+      for (int j = 0; j < nq; ++j) knot->add_qdd_mid(x[layout.qddMid(k) + j]);
     }
     toProto(Eigen::Map<const Vector3>(x + layout.com(k)), knot->mutable_com());
     toProto(Eigen::Map<const Vector3>(x + layout.comVelocity(k)), knot->mutable_com_velocity());

@@ -221,9 +221,10 @@ PlanningProblem build(const Model& model, const task::Task& given) {
   p.linear_solver = s.linear_solver() == task::SolverOptions::LINEAR_SOLVER_DEFAULT ? TaskDefaults::linear_solver
                     : s.linear_solver() == task::SolverOptions::MUMPS               ? LinearSolver::kMumps
                                                                                     : LinearSolver::kSupernodal;
-  p.formulation.discretization = s.discretization() == task::SolverOptions::BACKWARD_EULER
-                                     ? Discretization::kBackwardEuler
-                                     : Discretization::kCubic;
+  p.formulation.discretization =
+      s.discretization() == task::SolverOptions::BACKWARD_EULER    ? Discretization::kBackwardEuler
+      : s.discretization() == task::SolverOptions::HERMITE_SIMPSON ? Discretization::kHermiteSimpson
+                                                                   : Discretization::kCubic;
   p.formulation.actuator_limits = task.actuator_limits() == task::Task::ACTUATOR_LIMITS_DEFAULT
                                       ? TaskDefaults::actuator_limits
                                       : task.actuator_limits() == task::Task::WITHIN_LIMITS;

@@ -1,6 +1,8 @@
 #pragma once
 // A plan as a reference trajectory in time: q and q̇ by cubic Hermite interpolation between knots
-// (so q̇ is the derivative of q), the planned actuator inputs linearly. Before the first knot the
+// (so q̇ is the derivative of q), or with the Hermite–Simpson scheme's midpoint accelerations
+// (Knot.qdd_mid) the quartic through them (algorithms/cubic_hermite.hpp): the plan's own curve
+// either way. The planned actuator inputs linearly. Before the first knot the
 // first is held; after the last, the last pose at rest. Sampling allocates nothing.
 #include <vector>
 
@@ -28,6 +30,7 @@ class PlanReference {
  private:
   std::vector<double> times_;
   std::vector<VectorX> q_, qd_, u_;
+  std::vector<VectorX> qdd_mid_;  // per interval, from knot 1's on; empty for a cubic plan
   std::vector<Vector3> final_ee_;
   std::vector<std::string> ee_names_;
 };

@@ -24,4 +24,25 @@ void cubicHermiteAcceleration(double s, double h, const Q0& q0, const Qd0& qd0, 
   qdd = (a00 / (h * h)) * q0 + (a10 / h) * qd0 + (a01 / (h * h)) * q1 + (a11 / h) * qd1;
 }
 
+// The Hermite–Simpson scheme's curve: the quartic through the same (q, q̇) at both ends with q̈ =
+// qdd_mid at the midpoint, the cubic Hermite plus c s²(1 − s)², c = h (q̇1 − q̇0) − h² q̈_mid (s²(1 − s)²
+// and its slope vanish at both ends, its second derivative is −1 at s = ½). The plan's q̈ is quadratic
+// over the interval, so its q is this quartic: the planner's checks and the controller draw it.
+template <class Q0, class Qd0, class Q1, class Qd1, class Qm, class Q, class Qd>
+void quarticHermite(double s, double h, const Q0& q0, const Qd0& qd0, const Q1& q1, const Qd1& qd1, const Qm& qdd_mid,
+                    Q& q, Qd& qd) {
+  cubicHermite(s, h, q0, qd0, q1, qd1, q, qd);
+  const double bubble = s * s * (1 - s) * (1 - s), slope = 2 * s - 6 * s * s + 4 * s * s * s;
+  q += bubble * (h * (qd1 - qd0) - (h * h) * qdd_mid);
+  qd += slope * ((qd1 - qd0) - h * qdd_mid);
+}
+
+template <class Q0, class Qd0, class Q1, class Qd1, class Qm, class Qdd>
+void quarticHermiteAcceleration(double s, double h, const Q0& q0, const Qd0& qd0, const Q1& q1, const Qd1& qd1,
+                                const Qm& qdd_mid, Qdd& qdd) {
+  cubicHermiteAcceleration(s, h, q0, qd0, q1, qd1, qdd);
+  const double curvature = 2 - 12 * s + 12 * s * s;
+  qdd += curvature * ((qd1 - qd0) / h - qdd_mid);
+}
+
 }  // namespace momentum

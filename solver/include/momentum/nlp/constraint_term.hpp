@@ -74,6 +74,15 @@ class ConstraintTerm {
   virtual bool sweptRowByRow() const { return false; }
   virtual bool rowMovesWith(int /*row*/, int /*coordinate*/) const { return true; }
 
+  // Rows at an interval's midpoint (KnotEvaluator::midpoint), through its (q, q̇, q̈) alone: the
+  // exact Hessian differences their λ-weighted gradient over those along q (midpointGradient) and
+  // takes the (q̇, q̇) block from the (q̈, q) block (midpointVelocityHessian), then maps both onto the
+  // knots' variables the midpoint is made of.
+  virtual bool atMidpoint() const { return false; }
+  virtual void midpointGradient(const MidpointKinematics&, const double* /*lambda*/, double* /*grad*/) const {}
+  virtual void midpointVelocityHessian(const MidpointKinematics&, const double* /*lambda*/,
+                                       const Eigen::Ref<const MatrixX>& /*h_aq*/, MatrixX& /*h_vv*/) const {}
+
   const RowBlock& block() const { return block_; }
   void setBlock(const RowBlock& block) { block_ = block; }
 

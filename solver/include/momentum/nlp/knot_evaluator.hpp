@@ -26,6 +26,24 @@ struct KnotKinematics {
   InverseDynamicsDerivatives inverse_dynamics;  // at (q, q̇, q̈), when the evaluator computes it
 };
 
+// The centroidal quantities at an interval's midpoint on the cubic spline through its two knots,
+// for the rows collocated there (MidpointBalanceConstraint).
+struct MidpointKinematics {
+  explicit MidpointKinematics(const Model& model);
+  VectorX q, qd, qdd;  // on the spline at t_{k−1} + dt / 2
+  Data data;           // COM, Jcom, A(q), Ȧ q̇ at (q, q̇)
+  MomentumRate momentum_rate;
+};
+
+// The state at an interval's midpoint in the Hermite–Simpson scheme (q̈ quadratic through a0, its
+// midpoint's am and a1; algorithms/cubic_hermite.hpp), from its start (q0, v0):
+// q = q0 + v0 dt/2 + dt² (7 a0 + 6 am − a1)/96, q̇ = v0 + dt (5 a0 + 8 am − a1)/24, q̈ = am.
+struct MidpointWeights {
+  explicit MidpointWeights(double dt);
+  // ∂q_m/∂(v0, a0, am, a1) and ∂q̇_m/∂(a0, am, a1); ∂q_m/∂q0 = ∂q̇_m/∂v0 = ∂q̈_m/∂am = 1.
+  double q_v0, q_a0, q_am, q_a1, qd_a0, qd_am, qd_a1;
+};
+
 // Centroidal quantities with their derivatives and every end effector's pose and Jacobians at (q, q̇).
 void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
                             KnotKinematics& out);
@@ -36,8 +54,10 @@ void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>&
 class KnotEvaluator {
  public:
   // with_momentum_rate: each knot's kinematics include the momentum rate at its (q, q̇, q̈);
-  // with_inverse_dynamics: and the inverse dynamics with its derivatives.
-  KnotEvaluator(const Model& model, int knots, int threads, bool with_momentum_rate, bool with_inverse_dynamics);
+  // with_inverse_dynamics: and the inverse dynamics with its derivatives; with_midpoints: each
+  // interval's midpoint kinematics as well (setIntervalLength gives their dt).
+  KnotEvaluator(const Model& model, int knots, int threads, bool with_momentum_rate, bool with_inverse_dynamics,
+                bool with_midpoints = false);
   ~KnotEvaluator();
   KnotEvaluator(const KnotEvaluator&) = delete;
   KnotEvaluator& operator=(const KnotEvaluator&) = delete;
@@ -48,6 +68,10 @@ class KnotEvaluator {
   // (evaluate computes the torques themselves).
   void evaluateDerivatives(const VariableLayout& layout, const double* x);
   const KnotKinematics& knot(int k) const { return knots_[static_cast<size_t>(k)]; }
+  // Interval k = 1..N's midpoint, between knots k − 1 and k (with_midpoints only).
+  const MidpointKinematics& midpoint(int k) const { return midpoints_[static_cast<size_t>(k - 1)]; }
+  void setIntervalLength(double dt) { dt_ = dt; }
+  double intervalLength() const { return dt_; }
 
   // Runs task(context, begin, end, thread) over the knots, split between the worker (thread 1)
   // and the caller (thread 0); without a worker the caller runs all of them as thread 0.
@@ -69,6 +93,8 @@ class KnotEvaluator {
 
   const Model& model_;
   std::vector<KnotKinematics> knots_;
+  std::vector<MidpointKinematics> midpoints_;
+  double dt_ = 0.1;
   bool with_momentum_rate_, with_inverse_dynamics_;
   bool derivatives_current_ = false;
   const VariableLayout* layout_ = nullptr;

@@ -21,7 +21,7 @@ class LagrangianHessian {
   LagrangianHessian(const Model& model, const VariableLayout& layout, const ConstraintSet& constraints,
                     KnotEvaluator& eval);
 
-  int nonZeros() const { return per_knot_ * layout_.knots() + couplings(); }
+  int nonZeros() const { return per_knot_ * layout_.knots() + couplings() + (layout_.knots() - 1) * midpoint_entries_; }
   // Entries in each knot's block (knot k's are [k · blockSize(), (k + 1) · blockSize())).
   int blockSize() const { return per_knot_; }
   void structure(int* rows, int* cols) const;
@@ -37,8 +37,14 @@ class LagrangianHessian {
 
  private:
   // The jerk cost's entries between neighbouring knots, after the knots' blocks.
-  int couplings() const { return (layout_.knots() - 1) * layout_.nq(); }
+  // q̈[k] with q̈[k−1], and with midpoint accelerations q̈_m[k] with q̈[k−1] as well.
+  int couplings() const { return (layout_.knots() - 1) * layout_.nq() * (layout_.hasMidpointAccelerations() ? 2 : 1); }
   void addJerk(const JointJerkCost& jerk, double sigma, double* values) const;
+  // The rows at interval midpoints (ConstraintTerm::atMidpoint): per interval k a dense lower
+  // triangle over the variables the midpoint is made of, (q, q̇, q̈) of knot k − 1 and (q̈_m, q̈) of
+  // knot k (local order), after the couplings. Duplicates of the knots' entries sum (Ipopt's rule).
+  int midpointLocal() const { return 5 * layout_.nq(); }
+  int midpointGlobal(int k, int local) const;
 
   struct Workspace {
     explicit Workspace(const Model& model);
@@ -58,6 +64,11 @@ class LagrangianHessian {
     MatrixX row_gradients;  // 3 nq × such rows
     std::vector<double> row_lambda;
     std::vector<double> baseline;
+    // The midpoint rows' sweep: kinematics at q_m + h e_j, gradients, the (q, q̇, q̈) × q columns,
+    // the (q̇, q̇) block and the curvature over the interval's variables.
+    MidpointKinematics midpoint;
+    std::vector<double> midpoint_plus, midpoint_at_x;
+    MatrixX midpoint_hessian, midpoint_position, midpoint_velocity, midpoint_local;
     CostSum::Data cost, predictor;  // the two costs' term data
     int outside = 0;                // entries refused in this eval_h
   };
@@ -73,6 +84,7 @@ class LagrangianHessian {
   void dynamicsGradient(int k, const Eigen::Ref<const VectorX>& q, const Data& kinematics, Workspace& work,
                         double* grad) const;
   void addKinematicHessian(int k, Workspace& work, double* block) const;
+  void midpointBlock(int k, Workspace& work, double* out) const;
   CostSum::Data& costData(Workspace& work) const { return predictor_ ? work.predictor : work.cost; }
 
   const Model& model_;
@@ -82,6 +94,7 @@ class LagrangianHessian {
   std::vector<int> slot_;         // local (i, j), i >= j → slot within a knot's block, or −1
   std::vector<int> rows_, cols_;  // local, per slot
   int per_knot_ = 0;
+  int midpoint_entries_ = 0;     // per interval
   int row_by_row_rows_ = 0;      // rows of the terms swept row by row, per knot
   int row_by_row_max_ = 0;       // the most rows of one such term
   std::vector<Workspace> work_;  // one per thread

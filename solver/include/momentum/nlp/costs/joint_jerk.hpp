@@ -23,9 +23,19 @@ class JointJerkCost {
   void addGradient(const double* x, double* grad) const;
   // Its Hessian (constant): diagonal(k) on each q̈ of knot k, coupling() between q̈_j[k] and q̈_j[k−1].
   double diagonal(int k) const;
-  double coupling() const { return -2.0 * weight_ / dt_; }
+  double coupling() const { return 2.0 * weight_ / dt_ * gram(0, 2); }
+  // With midpoint accelerations (q̈ quadratic over each interval, through q̈[k−1], the midpoint's
+  // q̈_m[k] and q̈[k]): q⃛ is linear and the integral is w/dt uᵀ G u, u = (q̈[k−1], q̈_m[k], q̈[k]),
+  // G_ij = ∫₀¹ L_i' L_j' over the quadratic's Lagrange basis on 0, ½, 1. Entries: q̈_m[k] on its
+  // diagonal, with q̈[k] (one knot's block) and with q̈[k−1] (across knots).
+  double midpointDiagonal() const { return 2.0 * weight_ / dt_ * gram(1, 1); }
+  double midpointWithEnd() const { return 2.0 * weight_ / dt_ * gram(1, 2); }
+  double midpointWithStart() const { return 2.0 * weight_ / dt_ * gram(0, 1); }
 
  private:
+  // G over (start, midpoint, end); without midpoint accelerations the middle is unused and G is
+  // that of q̈ linear, [1 −1; −1 1] on (start, end).
+  double gram(int i, int j) const;
   const VariableLayout* layout_;  // a pointer: a CostSum assigns a new term on each task
   double weight_;
   double dt_;
