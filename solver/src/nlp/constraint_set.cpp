@@ -68,7 +68,7 @@ void addSimpsonSteps(const VariableLayout& layout, ConstraintTerms& terms) {
 }  // namespace
 
 ConstraintTerms makeConstraintTerms(const Model& model, const VariableLayout& layout, const Formulation& formulation) {
-  const bool cubic = cubicSpline(formulation.discretization);
+  const bool cubic = fullModelMomentumAtKnots(formulation.discretization);
   ConstraintTerms terms;
   terms.push_back(std::make_unique<ComDynamicsConstraint>(model));         // (9)
   terms.push_back(std::make_unique<CentroidalDynamicsConstraint>(model));  // (10)

@@ -16,7 +16,7 @@ double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallb
 TrajectoryProblem::TrajectoryProblem(const Model& model, int intervals, const Formulation& formulation, int threads)
     : model_(model),
       layout_(model.nq(), intervals + 1, formulation.discretization == Discretization::kHermiteSimpson),
-      evaluator_(model, intervals + 1, threads, cubicSpline(formulation.discretization), formulation.actuator_limits,
+      evaluator_(model, intervals + 1, threads, fullModelMomentumAtKnots(formulation.discretization), formulation.actuator_limits,
                  formulation.discretization == Discretization::kHermiteSimpson),
       constraints_(model, layout_, formulation, evaluator_),
       hessian_(model, layout_, constraints_, evaluator_),
@@ -79,7 +79,7 @@ void TrajectoryProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_
     for (int j = 0; j < nq; ++j) x_l[layout_.qdd(0) + j] = x_u[layout_.qdd(0) + j] = problem_.qdd0[j];
   }
   const int last = layout_.knots() - 1;
-  if (cubicSpline(constraints_.discretization())) {
+  if (fullModelMomentumAtKnots(constraints_.discretization())) {
     // At rest: with h = A(q) q̇ and ḣ = A q̈ + Ȧ q̇ tied at every knot, h[N] = ḣ[N] = 0 follow (bounding
     // them as well would leave their rows with no free variable), and so does ṙ[0].
     for (int j = 0; j < nq; ++j) {

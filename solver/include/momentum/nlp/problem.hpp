@@ -27,12 +27,15 @@ enum class HessianMode { kExact, kGaussNewton, kLimitedMemory };
 // knots (q̈ linear over each interval, q̇ by the trapezoid, q by the cubic's Taylor step), which is
 // the curve the controller's Hermite interpolation of (q, q̇) draws; the momentum and its rate are
 // the full model's A(q) q̇ and A(q) q̈ + Ȧ q̇ at every knot. kBackwardEuler: the paper's (12)-(15),
-// with the momentum stepped by its own rate variables. kHermiteSimpson: the cubic spline, with the
-// balance collocated at each interval's midpoint as well (Hermite–Simpson's collocation points).
+// with the momentum stepped by its own rate variables. kHermiteSimpson: q̈ quadratic over each
+// interval through both knots' q̈ and a midpoint q̈ of its own (Simpson steps), the knots' rows as
+// kCubic's and the balance collocated at every midpoint as well; q is the quartic through both
+// knots' (q, q̇) and the midpoint's q̈, which the controller draws.
 enum class Discretization { kCubic, kBackwardEuler, kHermiteSimpson };
 
-// The schemes whose q is the cubic spline the controller draws (every one but the paper's).
-inline bool cubicSpline(Discretization d) { return d != Discretization::kBackwardEuler; }
+// The schemes whose h and ḣ are the full model's A(q) q̇ and A q̈ + Ȧ q̇ at every knot and which end
+// at rest with q̇ = q̈ = 0 (every one but the paper's).
+inline bool fullModelMomentumAtKnots(Discretization d) { return d != Discretization::kBackwardEuler; }
 
 // The linear solver of Ipopt's KKT systems. kSupernodal: ours (solver/src/linear_solver/), a
 // supernodal LDLᵀ ordered for the KKT's stage structure, thread-safe, the default; kMumps: Debian's
