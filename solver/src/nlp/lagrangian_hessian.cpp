@@ -195,7 +195,7 @@ void LagrangianHessian::midpointBlock(int k, Workspace& work, double* out) const
       {1.0, w.q_v0, w.q_a0, w.q_am, w.q_a1}, {0.0, 1.0, w.qd_a0, w.qd_am, w.qd_a1}, {0, 0, 0, 1, 0}};
   MatrixX& local = work.midpoint_local;
   local.setZero();
-  auto add = [&](int z, int zw, const auto& block) {  // H_m's (z, zw) block, and its transpose
+  auto add = [&](int z, int zw, const auto& block) {  // H_m's (z, zw) block, through T on both sides
     for (int a = 0; a < 5; ++a) {
       for (int b = 0; b < 5; ++b) {
         const double coefficient = t[z][a] * t[zw][b];
