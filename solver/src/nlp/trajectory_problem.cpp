@@ -16,8 +16,8 @@ double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallb
 TrajectoryProblem::TrajectoryProblem(const Model& model, int intervals, const Formulation& formulation, int threads)
     : model_(model),
       layout_(model.nq(), intervals + 1, formulation.discretization == Discretization::kHermiteSimpson),
-      evaluator_(model, intervals + 1, threads, fullModelMomentumAtKnots(formulation.discretization), formulation.actuator_limits,
-                 formulation.discretization == Discretization::kHermiteSimpson),
+      evaluator_(model, intervals + 1, threads, fullModelMomentumAtKnots(formulation.discretization),
+                 formulation.actuator_limits, formulation.discretization == Discretization::kHermiteSimpson),
       constraints_(model, layout_, formulation, evaluator_),
       hessian_(model, layout_, constraints_, evaluator_),
       cost_(layout_),

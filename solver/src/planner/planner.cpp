@@ -226,7 +226,8 @@ Ipopt::ApplicationReturnStatus Planner::solve(Solver& solver, const PlanningProb
   // nearly dependent: without a constant regularization of the constraint block base_goal stalled
   // at 1e-2 infeasibility (200+ iterations, converging or not with the pivot tolerance and the
   // momentum rate's difference step); with it 44-51 iterations. The paper's scheme does not need it.
-  options->SetStringValue("perturb_always_cd", fullModelMomentumAtKnots(problem.formulation.discretization) ? "yes" : "no");
+  options->SetStringValue("perturb_always_cd",
+                          fullModelMomentumAtKnots(problem.formulation.discretization) ? "yes" : "no");
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   try {
     // Re-optimizing the same TNLP keeps Ipopt's problem structure (Ipopt 3.11 still redoes MUMPS's
