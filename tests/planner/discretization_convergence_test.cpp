@@ -6,6 +6,7 @@
 // and the residual shrank ÷3.5 (tests/bench/reference_convergence prints the whole picture).
 #include <gtest/gtest.h>
 
+#include "momentum/algorithms/cubic_hermite.hpp"
 #include "momentum/common/install_paths.hpp"
 #include "momentum/common/text_proto.hpp"
 #include "momentum/planner/planner.hpp"
@@ -54,7 +55,25 @@ TEST(DiscretizationConvergence, HalvingDtRefinesTheSameMotionUpToTheRestAtTheEnd
   EXPECT_LE(coarse.statistics().reference_dynamic_consistency(), 2.0);
 }
 
-// Hermite–Simpson: the balance also holds at each midpoint, where q̈ is a variable of its own, so the
+// The quartic the plan hands the controller, through knots k − 1 and k's (q, q̇) and knot k's
+// qdd_mid: its q̈ at both ends, largest difference from the knots' own q̈.
+double quarticEndAccelerationMismatch(const plan::Plan& plan) {
+  const int nq = plan.knots(0).q_size();
+  auto at = [&](const google::protobuf::RepeatedField<double>& v) { return Eigen::Map<const VectorX>(v.data(), nq); };
+  double worst = 0.0;
+  VectorX qdd(nq);
+  for (int k = 1; k < plan.knots_size(); ++k) {
+    const auto& a = plan.knots(k - 1);
+    const auto& b = plan.knots(k);
+    for (double s : {0.0, 1.0}) {
+      quarticHermiteAcceleration(s, plan.dt(), at(a.q()), at(a.qd()), at(b.q()), at(b.qd()), at(b.qdd_mid()), qdd);
+      worst = std::max(worst, (qdd - at((s == 0.0 ? a : b).qdd())).cwiseAbs().maxCoeff());
+    }
+  }
+  return worst;
+}
+
+// Hermite–Simpson: the balance also holds at each midpoint, on the plan's quartic, so the
 // residual on the plan's quartic (measured at the quarter points too, where nothing is collocated)
 // has three zeros per interval and shrinks as dt³ (÷7.6 in reach_double at this halving, ÷3.7 for
 // the cubic scheme).
@@ -64,6 +83,8 @@ TEST(DiscretizationConvergence, HermiteSimpsonsResidualShrinksFasterThanDtSquare
   ASSERT_EQ(coarse.statistics().status(), plan::OK) << coarse.statistics().message();
   ASSERT_EQ(fine.statistics().status(), plan::OK) << fine.statistics().message();
   ASSERT_EQ(coarse.knots(1).qdd_mid_size(), coarse.knots(1).qdd_size()) << "the plan carries its midpoints";
+  // Its midpoints and its knots' q̈ are one C² curve: the quartic the controller draws ends on them.
+  EXPECT_LE(quarticEndAccelerationMismatch(coarse), 1e-6);
   const double at_coarse = coarse.statistics().reference_dynamic_consistency();
   const double at_fine = fine.statistics().reference_dynamic_consistency();
   EXPECT_GE(at_coarse / at_fine, 6.0) << at_coarse << " N m at dt 0.1, " << at_fine << " at 0.05";

@@ -49,20 +49,18 @@ void addCubicSteps(const VariableLayout& layout, ConstraintTerms& terms) {
       std::vector<StepPart>{{layout.qdd(0), true, 0.5, 1}, {layout.qdd(0), false, 0.5, 1}}));
 }
 
-// Hermite–Simpson: q̈ quadratic over the interval through q̈[k−1], the midpoint's q̈_m[k] and q̈[k], so
-// Simpson's rule is exact: q̇[k] = q̇[k−1] + dt/6 (q̈[k−1] + 4 q̈_m[k] + q̈[k]) and
-// q[k] = q[k−1] + dt q̇[k−1] + dt²/6 (q̈[k−1] + 2 q̈_m[k]).
+// Hermite–Simpson: q̈ quadratic over the interval through q̈[k−1], the midpoint's q̈_m and q̈[k], so
+// Simpson's rule is exact: q̇[k] = q̇[k−1] + dt/6 (q̈[k−1] + 4 q̈_m + q̈[k]) and
+// q[k] = q[k−1] + dt q̇[k−1] + dt²/6 (q̈[k−1] + 2 q̈_m). The first defines q̈_m (MidpointWeights);
+// with it the second reads q[k] = q[k−1] + dt/2 (q̇[k−1] + q̇[k]) + dt²/12 (q̈[k−1] − q̈[k]).
 void addSimpsonSteps(const VariableLayout& layout, ConstraintTerms& terms) {
   const int nq = layout.nq();
-  terms.push_back(std::make_unique<IntegrationStepConstraint>(
-      "joint_position_step", layout, layout.q(0), nq,
-      std::vector<StepPart>{
-          {layout.qd(0), true, 1.0, 1}, {layout.qdd(0), true, 1.0 / 6.0, 2}, {layout.qddMid(0), false, 1.0 / 3.0, 2}}));
   terms.push_back(
-      std::make_unique<IntegrationStepConstraint>("joint_velocity_step", layout, layout.qd(0), nq,
-                                                  std::vector<StepPart>{{layout.qdd(0), true, 1.0 / 6.0, 1},
-                                                                        {layout.qddMid(0), false, 4.0 / 6.0, 1},
-                                                                        {layout.qdd(0), false, 1.0 / 6.0, 1}}));
+      std::make_unique<IntegrationStepConstraint>("joint_position_step", layout, layout.q(0), nq,
+                                                  std::vector<StepPart>{{layout.qd(0), true, 0.5, 1},
+                                                                        {layout.qd(0), false, 0.5, 1},
+                                                                        {layout.qdd(0), true, 1.0 / 12.0, 2},
+                                                                        {layout.qdd(0), false, -1.0 / 12.0, 2}}));
 }
 
 }  // namespace

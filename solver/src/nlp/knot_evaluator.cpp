@@ -41,13 +41,26 @@ MidpointKinematics::MidpointKinematics(const Model& model)
       momentum_rate(model) {}
 
 MidpointWeights::MidpointWeights(double dt)
-    : q_v0(dt / 2),
-      q_a0(7 * dt * dt / 96),
-      q_am(6 * dt * dt / 96),
-      q_a1(-dt * dt / 96),
-      qd_a0(5 * dt / 24),
-      qd_am(8 * dt / 24),
-      qd_a1(-dt / 24) {}
+    : t{{1.0, 39 * dt / 96, 11 * dt * dt / 192, 9 * dt / 96, -5 * dt * dt / 192},
+        {0.0, 0.5, dt / 8, 0.5, -dt / 8},
+        {0.0, -1.5 / dt, -0.25, 1.5 / dt, -0.25}} {}
+
+void midpointState(const VariableLayout& layout, const double* x, int k, const MidpointWeights& w, VectorX& q,
+                   VectorX& qd, VectorX& qdd) {
+  const int nq = layout.nq();
+  const Eigen::Map<const VectorX> in[MidpointWeights::kInputs] = {{x + layout.q(k - 1), nq},
+                                                                  {x + layout.qd(k - 1), nq},
+                                                                  {x + layout.qdd(k - 1), nq},
+                                                                  {x + layout.qd(k), nq},
+                                                                  {x + layout.qdd(k), nq}};
+  VectorX* out[MidpointWeights::kOutputs] = {&q, &qd, &qdd};
+  for (int z = 0; z < MidpointWeights::kOutputs; ++z) {
+    out[z]->setZero();
+    for (int i = 0; i < MidpointWeights::kInputs; ++i) {
+      if (w.t[z][i] != 0.0) *out[z] += w.t[z][i] * in[i];
+    }
+  }
+}
 
 void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,
                             KnotKinematics& out) {
@@ -108,15 +121,10 @@ void KnotEvaluator::evaluateRange(int begin, int end) {
       kk.inverse_dynamics.q = q;
       kk.inverse_dynamics.tau = kk.inverse_dynamics.scratch.tau;
     }
-    if (k > 0 && !midpoints_.empty() && layout.hasMidpointAccelerations()) {
+    if (k > 0 && !midpoints_.empty()) {
       // Knot k's range also evaluates interval k's midpoint, so the two threads share them as the knots.
       MidpointKinematics& m = midpoints_[static_cast<size_t>(k - 1)];
-      const MidpointWeights w(dt_);
-      const Eigen::Map<const VectorX> q0(x_ + layout.q(k - 1), nq), v0(x_ + layout.qd(k - 1), nq);
-      const Eigen::Map<const VectorX> a0(x_ + layout.qdd(k - 1), nq), am(x_ + layout.qddMid(k), nq);
-      m.q = q0 + w.q_v0 * v0 + w.q_a0 * a0 + w.q_am * am + w.q_a1 * qdd;
-      m.qd = v0 + w.qd_a0 * a0 + w.qd_am * am + w.qd_a1 * qdd;
-      m.qdd = am;
+      midpointState(layout, x_, k, MidpointWeights(dt_), m.q, m.qd, m.qdd);
       computeCentroidalDerivatives(model_, m.data, m.q, m.qd);
       computeMomentumRate(model_, m.data, m.q, m.qd, m.qdd, m.momentum_rate);
     }

@@ -39,7 +39,7 @@ LagrangianHessian::Workspace::Workspace(const Model& model)
       midpoint_hessian(MatrixX::Zero(3 * model.nq(), model.nq())),
       midpoint_position(MatrixX::Zero(model.nq(), model.nq())),
       midpoint_velocity(MatrixX::Zero(model.nq(), model.nq())),
-      midpoint_local(MatrixX::Zero(5 * model.nq(), 5 * model.nq())) {}
+      midpoint_local(MatrixX::Zero(MidpointWeights::kInputs * model.nq(), MidpointWeights::kInputs * model.nq())) {}
 
 LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& layout, const ConstraintSet& constraints,
                                      KnotEvaluator& eval)
@@ -50,8 +50,8 @@ LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& l
       row_by_row_max_ = std::max(row_by_row_max_, term->rows());
     }
   }
-  if (layout.hasMidpointAccelerations() && std::any_of(constraints.terms().begin(), constraints.terms().end(),
-                                                       [](const auto& t) { return t->atMidpoint(); })) {
+  if (layout.quarticIntervals() && std::any_of(constraints.terms().begin(), constraints.terms().end(),
+                                               [](const auto& t) { return t->atMidpoint(); })) {
     midpoint_entries_ = midpointLocal() * (midpointLocal() + 1) / 2;
   }
   Workspace prototype(model);
@@ -68,14 +68,12 @@ LagrangianHessian::LagrangianHessian(const Model& model, const VariableLayout& l
     for (int j = 0; j <= i; ++j) add(q + i, q + j);
     for (int j = 0; j < layout.nq(); ++j) add(qd + i, q + j);
   }
-  // The joint-jerk cost's diagonal (JointJerkCost; its couplings follow the blocks).
-  for (int i = 0; i < layout.nq(); ++i) add(qdd + i, qdd + i);
-  if (layout.hasMidpointAccelerations()) {
-    const int mid = layout.qddMid(0);
-    for (int i = 0; i < layout.nq(); ++i) {
-      add(mid + i, mid + i);
-      add(mid + i, qdd + i);
-    }
+  // The joint-jerk cost's entries within a knot (JointJerkCost; those across knots follow the blocks).
+  for (int i = 0; i < layout.nq(); ++i) {
+    add(qdd + i, qdd + i);
+    if (!layout.quarticIntervals()) continue;
+    add(qd + i, qd + i);
+    add(qdd + i, qd + i);
   }
   if (constraints.throughAcceleration()) {
     for (int i = 0; i < layout.nq(); ++i) {
@@ -117,14 +115,14 @@ void LagrangianHessian::structure(int* rows, int* cols) const {
     }
   }
   const int first = per_knot_ * layout_.knots();
-  const int second = first + (layout_.knots() - 1) * layout_.nq();
-  for (int k = 1; k < layout_.knots(); ++k) {
-    for (int j = 0; j < layout_.nq(); ++j) {
-      rows[first + (k - 1) * layout_.nq() + j] = layout_.qdd(k) + j;
-      cols[first + (k - 1) * layout_.nq() + j] = layout_.qdd(k - 1) + j;
-      if (!layout_.hasMidpointAccelerations()) continue;
-      rows[second + (k - 1) * layout_.nq() + j] = layout_.qddMid(k) + j;
-      cols[second + (k - 1) * layout_.nq() + j] = layout_.qdd(k - 1) + j;
+  const int steps = (layout_.knots() - 1) * layout_.nq();
+  for (int g = 0; g < couplingGroups(); ++g) {
+    for (int k = 1; k < layout_.knots(); ++k) {
+      for (int j = 0; j < layout_.nq(); ++j) {
+        const int e = first + g * steps + (k - 1) * layout_.nq() + j;
+        rows[e] = couplingInput(kCouplings[g].row, k) + j;
+        cols[e] = couplingInput(kCouplings[g].col, k) + j;
+      }
     }
   }
   int e = first + couplings();
@@ -148,7 +146,7 @@ int LagrangianHessian::midpointGlobal(int k, int local) const {
     case 2:
       return layout_.qdd(k - 1) + j;
     case 3:
-      return layout_.qddMid(k) + j;
+      return layout_.qd(k) + j;
     default:
       return layout_.qdd(k) + j;
   }
@@ -157,7 +155,7 @@ int LagrangianHessian::midpointGlobal(int k, int local) const {
 void LagrangianHessian::midpointBlock(int k, Workspace& work, double* out) const {
   // The midpoint rows' λ-weighted gradient over the midpoint's (q, q̇, q̈), differenced forward along
   // q (as the knots' kinematic rows are), the (q̇, q̇) block from the (q̈, q) one, then mapped onto
-  // (q0, q̇0, q̈0, q̈_m, q̈1) through the midpoint's weights (knot_evaluator.hpp): z = T x, T^T H T.
+  // (q0, q̇0, q̈0, q̇1, q̈1) through the midpoint's weights (knot_evaluator.hpp): z = T x, T^T H T.
   const int nq = layout_.nq();
   constexpr double kStep = 1e-7;
   const MidpointKinematics& at_x = eval_.midpoint(k);
@@ -190,14 +188,12 @@ void LagrangianHessian::midpointBlock(int k, Workspace& work, double* out) const
                                   work.midpoint_velocity);
   }
   const MidpointWeights w(eval_.intervalLength());
-  // t[z][X]: ∂z/∂X for z = (q_m, q̇_m, q̈_m), X = (q0, q̇0, q̈0, q̈_m, q̈1), each a multiple of the identity.
-  const double t[3][5] = {
-      {1.0, w.q_v0, w.q_a0, w.q_am, w.q_a1}, {0.0, 1.0, w.qd_a0, w.qd_am, w.qd_a1}, {0, 0, 0, 1, 0}};
+  const auto& t = w.t;  // ∂z/∂X, z = (q_m, q̇_m, q̈_m), X = (q0, q̇0, q̈0, q̇1, q̈1)
   MatrixX& local = work.midpoint_local;
   local.setZero();
   auto add = [&](int z, int zw, const auto& block) {  // H_m's (z, zw) block, through T on both sides
-    for (int a = 0; a < 5; ++a) {
-      for (int b = 0; b < 5; ++b) {
+    for (int a = 0; a < MidpointWeights::kInputs; ++a) {
+      for (int b = 0; b < MidpointWeights::kInputs; ++b) {
         const double coefficient = t[z][a] * t[zw][b];
         if (coefficient != 0.0) local.block(a * nq, b * nq, nq, nq) += coefficient * block;
       }
@@ -218,21 +214,46 @@ void LagrangianHessian::midpointBlock(int k, Workspace& work, double* out) const
   }
 }
 
+int LagrangianHessian::couplingInput(int input, int k) const {
+  switch (input) {
+    case JointJerkCost::kQd0:
+      return layout_.qd(k - 1);
+    case JointJerkCost::kQdd0:
+      return layout_.qdd(k - 1);
+    case JointJerkCost::kQd1:
+      return layout_.qd(k);
+    default:
+      return layout_.qdd(k);
+  }
+}
+
 void LagrangianHessian::addJerk(const JointJerkCost& jerk, double sigma, double* values) const {
   double* coupling = values + per_knot_ * layout_.knots();
   const int steps = (layout_.knots() - 1) * layout_.nq();
-  std::fill(coupling, coupling + steps, jerk.active() ? sigma * jerk.coupling() : 0.0);
-  const bool mid = layout_.hasMidpointAccelerations();
-  if (mid) std::fill(coupling + steps, coupling + 2 * steps, jerk.active() ? sigma * jerk.midpointWithStart() : 0.0);
+  for (int g = 0; g < couplingGroups(); ++g) {
+    const double v = jerk.active() ? sigma * jerk.hessian(kCouplings[g].row, kCouplings[g].col) : 0.0;
+    std::fill(coupling + g * steps, coupling + (g + 1) * steps, v);
+  }
   if (!jerk.active()) return;
-  const int qdd = layout_.qdd(0) - layout_.knot(0);
-  const int qdd_mid = layout_.qddMid(0) - layout_.knot(0);
+  // Within each knot: its q̈ (and with quartic intervals q̇) as the end of interval k and the start
+  // of interval k + 1 (one of them at the horizon's ends).
+  const int qd = layout_.qd(0) - layout_.knot(0), qdd = layout_.qdd(0) - layout_.knot(0);
+  const bool velocities = jerk.throughVelocities();
+  using J = JointJerkCost;
   for (int k = 0; k < layout_.knots(); ++k) {
+    const bool ends = k > 0, starts = k + 1 < layout_.knots();
+    auto both = [&](int end_a, int end_b, int start_a, int start_b) {
+      return sigma * ((ends ? jerk.hessian(end_a, end_b) : 0.0) + (starts ? jerk.hessian(start_a, start_b) : 0.0));
+    };
+    const double aa = both(J::kQdd1, J::kQdd1, J::kQdd0, J::kQdd0);
+    const double vv = velocities ? both(J::kQd1, J::kQd1, J::kQd0, J::kQd0) : 0.0;
+    const double av = velocities ? both(J::kQdd1, J::kQd1, J::kQdd0, J::kQd0) : 0.0;
+    double* block = values + k * per_knot_;
     for (int j = 0; j < layout_.nq(); ++j) {
-      values[k * per_knot_ + slot(qdd + j, qdd + j)] += sigma * jerk.diagonal(k);
-      if (!mid || k == 0) continue;
-      values[k * per_knot_ + slot(qdd_mid + j, qdd_mid + j)] += sigma * jerk.midpointDiagonal();
-      values[k * per_knot_ + slot(qdd_mid + j, qdd + j)] += sigma * jerk.midpointWithEnd();
+      block[slot(qdd + j, qdd + j)] += aa;
+      if (!velocities) continue;
+      block[slot(qd + j, qd + j)] += vv;
+      block[slot(qdd + j, qd + j)] += av;
     }
   }
 }

@@ -58,12 +58,6 @@ void TrajectoryProblem::bounds(double* x_l, double* x_u, double* g_l, double* g_
       x_u[layout_.qdd(k) + j] = finiteOr(lim.qdd_max[j], kIpoptInfinity);
     }
     x_l[layout_.force(k) + 2] = 0.0;  // unilateral contact
-    if (!layout_.hasMidpointAccelerations()) continue;
-    for (int j = 0; j < nq; ++j) {
-      // Knot 0 ends no interval: its midpoint acceleration is no variable.
-      x_l[layout_.qddMid(k) + j] = k == 0 ? 0.0 : finiteOr(-lim.qdd_max[j], -kIpoptInfinity);
-      x_u[layout_.qddMid(k) + j] = k == 0 ? 0.0 : finiteOr(lim.qdd_max[j], kIpoptInfinity);
-    }
   }
   // (21) initial state, including the COM velocity it implies.
   Data data(model_);

@@ -8,6 +8,7 @@
 #include "momentum/algorithms/dynamics.hpp"
 #include "momentum/algorithms/kinematics.hpp"
 #include "momentum/common/geometry_proto.hpp"
+#include "momentum/nlp/knot_evaluator.hpp"
 
 namespace momentum {
 namespace {
@@ -21,8 +22,9 @@ void planCurve(const VariableLayout& layout, const double* x, double dt, int k, 
   const int nq = layout.nq();
   const auto q0 = segment(x, layout.q(k - 1), nq), qd0 = segment(x, layout.qd(k - 1), nq);
   const auto q1 = segment(x, layout.q(k), nq), qd1 = segment(x, layout.qd(k), nq);
-  if (layout.hasMidpointAccelerations()) {
-    const auto mid = segment(x, layout.qddMid(k), nq);
+  if (layout.quarticIntervals()) {
+    VectorX mid_q(nq), mid_qd(nq), mid(nq);
+    midpointState(layout, x, k, MidpointWeights(dt), mid_q, mid_qd, mid);
     quarticHermite(s, dt, q0, qd0, q1, qd1, mid, q, qd);
     quarticHermiteAcceleration(s, dt, q0, qd0, q1, qd1, mid, qdd);
     return;
@@ -130,6 +132,7 @@ void fillPlan(const Model& model, const PlanningProblem& problem, const Variable
 
   Data data(model);
   MatrixX s(nq, model.nu());
+  VectorX mid_q(nq), mid_qd(nq), mid_qdd(nq);
   double worst_ratio = 0.0;
   int worst_input = 0, worst_knot = 0;
   for (int k = 0; k < layout.knots(); ++k) {
@@ -141,8 +144,9 @@ void fillPlan(const Model& model, const PlanningProblem& problem, const Variable
       knot->add_qd(qd[j]);
       knot->add_qdd(qdd[j]);
     }
-    if (layout.hasMidpointAccelerations() && k > 0) {
-      for (int j = 0; j < nq; ++j) knot->add_qdd_mid(x[layout.qddMid(k) + j]);
+    if (layout.quarticIntervals() && k > 0) {
+      midpointState(layout, x, k, MidpointWeights(problem.dt), mid_q, mid_qd, mid_qdd);
+      for (int j = 0; j < nq; ++j) knot->add_qdd_mid(mid_qdd[j]);
     }
     toProto(Eigen::Map<const Vector3>(x + layout.com(k)), knot->mutable_com());
     toProto(Eigen::Map<const Vector3>(x + layout.comVelocity(k)), knot->mutable_com_velocity());

@@ -26,23 +26,34 @@ struct KnotKinematics {
   InverseDynamicsDerivatives inverse_dynamics;  // at (q, q̇, q̈), when the evaluator computes it
 };
 
-// The centroidal quantities at an interval's midpoint on the cubic spline through its two knots,
-// for the rows collocated there (MidpointBalanceConstraint).
+// The centroidal quantities at an interval's midpoint on the plan's curve (the Hermite–Simpson
+// scheme's quartic), for the rows collocated there (MidpointBalanceConstraint).
 struct MidpointKinematics {
   explicit MidpointKinematics(const Model& model);
-  VectorX q, qd, qdd;  // on the spline at t_{k−1} + dt / 2
+  VectorX q, qd, qdd;  // on the curve at t_{k−1} + dt / 2
   Data data;           // COM, Jcom, A(q), Ȧ q̇ at (q, q̇)
   MomentumRate momentum_rate;
 };
 
-// The state at an interval's midpoint in the Hermite–Simpson scheme (q̈ quadratic through a0, its
-// midpoint's am and a1; algorithms/cubic_hermite.hpp), from its start (q0, v0):
-// q = q0 + v0 dt/2 + dt² (7 a0 + 6 am − a1)/96, q̇ = v0 + dt (5 a0 + 8 am − a1)/24, q̈ = am.
+// The state at an interval's midpoint in the Hermite–Simpson scheme, a linear map of the interval's
+// knot variables X = (q0, q̇0, q̈0, q̇1, q̈1). q̈ is quadratic through q̈0, the midpoint's q̈_m and q̈1
+// (algorithms/cubic_hermite.hpp), and Simpson's rule for q̇, q̇1 = q̇0 + dt/6 (q̈0 + 4 q̈_m + q̈1),
+// gives q̈_m = 3 (q̇1 − q̇0) / (2 dt) − (q̈0 + q̈1) / 4: no variable of its own (a variable with that
+// row would add 19 columns and 19 rows a knot to the KKT system for nothing). Then
+//   q_m = q0 + dt (39 q̇0 + 9 q̇1) / 96 + dt² (11 q̈0 − 5 q̈1) / 192,
+//   q̇_m = (q̇0 + q̇1) / 2 + dt (q̈0 − q̈1) / 8,
+// and the step left for q, q1 = q0 + dt (q̇0 + q̇1) / 2 + dt² (q̈0 − q̈1) / 12 (constraint_set.cpp).
 struct MidpointWeights {
+  enum Input { kQ0, kQd0, kQdd0, kQd1, kQdd1, kInputs };
+  enum Output { kQ, kQd, kQdd, kOutputs };
   explicit MidpointWeights(double dt);
-  // ∂q_m/∂(v0, a0, am, a1) and ∂q̇_m/∂(a0, am, a1); ∂q_m/∂q0 = ∂q̇_m/∂v0 = ∂q̈_m/∂am = 1.
-  double q_v0, q_a0, q_am, q_a1, qd_a0, qd_am, qd_a1;
+  // ∂(q_m, q̇_m, q̈_m)/∂X, each a multiple of the identity.
+  double t[kOutputs][kInputs];
 };
+
+// Interval k's midpoint state (knots k − 1 and k) from x.
+void midpointState(const VariableLayout& layout, const double* x, int k, const MidpointWeights& w, VectorX& q,
+                   VectorX& qd, VectorX& qdd);
 
 // Centroidal quantities with their derivatives and every end effector's pose and Jacobians at (q, q̇).
 void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,

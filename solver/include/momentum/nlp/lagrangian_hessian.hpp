@@ -36,14 +36,25 @@ class LagrangianHessian {
   int slot(int i, int j) const { return slot_[static_cast<size_t>(i * layout_.perKnot() + j)]; }
 
  private:
-  // The jerk cost's entries between neighbouring knots, after the knots' blocks.
-  // q̈[k] with q̈[k−1], and with midpoint accelerations q̈_m[k] with q̈[k−1] as well.
-  int couplings() const { return (layout_.knots() - 1) * layout_.nq() * (layout_.hasMidpointAccelerations() ? 2 : 1); }
+  // The jerk cost's entries between neighbouring knots, after the knots' blocks, one group of nq
+  // per interval each: q̈[k] with q̈[k−1], and with quartic intervals q̇[k] with q̇[k−1], q̇[k] with
+  // q̈[k−1] and q̈[k] with q̇[k−1] as well (JointJerkCost's inputs, row of the later knot).
+  struct Coupling {
+    int row, col;
+  };
+  static constexpr Coupling kCouplings[4] = {{JointJerkCost::kQdd1, JointJerkCost::kQdd0},
+                                             {JointJerkCost::kQd1, JointJerkCost::kQd0},
+                                             {JointJerkCost::kQd1, JointJerkCost::kQdd0},
+                                             {JointJerkCost::kQdd1, JointJerkCost::kQd0}};
+  int couplingGroups() const { return layout_.quarticIntervals() ? 4 : 1; }
+  int couplings() const { return (layout_.knots() - 1) * layout_.nq() * couplingGroups(); }
+  int couplingInput(int input, int k) const;  // the variable offset of a JointJerkCost input in interval k
   void addJerk(const JointJerkCost& jerk, double sigma, double* values) const;
   // The rows at interval midpoints (ConstraintTerm::atMidpoint): per interval k a dense lower
-  // triangle over the variables the midpoint is made of, (q, q̇, q̈) of knot k − 1 and (q̈_m, q̈) of
-  // knot k (local order), after the couplings. Duplicates of the knots' entries sum (Ipopt's rule).
-  int midpointLocal() const { return 5 * layout_.nq(); }
+  // triangle over the variables the midpoint is made of, (q, q̇, q̈) of knot k − 1 and (q̇, q̈) of
+  // knot k (local order, MidpointWeights' inputs), after the couplings. Duplicates of the knots'
+  // entries sum (Ipopt's rule).
+  int midpointLocal() const { return MidpointWeights::kInputs * layout_.nq(); }
   int midpointGlobal(int k, int local) const;
 
   struct Workspace {

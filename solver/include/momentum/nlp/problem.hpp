@@ -28,9 +28,10 @@ enum class HessianMode { kExact, kGaussNewton, kLimitedMemory };
 // the curve the controller's Hermite interpolation of (q, q̇) draws; the momentum and its rate are
 // the full model's A(q) q̇ and A(q) q̈ + Ȧ q̇ at every knot. kBackwardEuler: the paper's (12)-(15),
 // with the momentum stepped by its own rate variables. kHermiteSimpson: q̈ quadratic over each
-// interval through both knots' q̈ and a midpoint q̈ of its own (Simpson steps), the knots' rows as
-// kCubic's and the balance collocated at every midpoint as well; q is the quartic through both
-// knots' (q, q̇) and the midpoint's q̈, which the controller draws.
+// interval through both knots' q̈ and a midpoint q̈ (Simpson steps; the midpoint's q̈ follows from
+// the knots' q̇ and q̈, no variable), the knots' rows as kCubic's and the balance collocated at every
+// midpoint as well; q is the quartic through both knots' (q, q̇) and the midpoint's q̈, which the
+// controller draws.
 enum class Discretization { kCubic, kBackwardEuler, kHermiteSimpson };
 
 // The schemes whose h and ḣ are the full model's A(q) q̇ and A q̈ + Ȧ q̇ at every knot and which end

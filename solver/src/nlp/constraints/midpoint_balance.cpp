@@ -72,25 +72,17 @@ void MidpointBalanceConstraint::calcDiff(const TermContext& c, int k, EntrySink 
   const Vector3 lever = leverArm(m);
   const Vector3 f = Vector3(m.momentum_rate.value.head<3>()) - weight_;
   const int nq = c.layout.nq();
-  const int q0 = c.layout.q(k - 1), v0 = c.layout.qd(k - 1), a0 = c.layout.qdd(k - 1), am = c.layout.qddMid(k),
-            a1 = c.layout.qdd(k);
+  const int at[MidpointWeights::kInputs] = {c.layout.q(k - 1), c.layout.qd(k - 1), c.layout.qdd(k - 1), c.layout.qd(k),
+                                            c.layout.qdd(k)};
   for (int j = 0; j < nq; ++j) {
-    // Over the midpoint's (q, q̇, q̈).
+    // Over the midpoint's (q, q̇, q̈), then over the knots' variables through the midpoint's weights.
     const Vector3 dr = leverArmColumn(m, j);
-    const Vector3 gq = alongRate(lever, m.momentum_rate.dq, j) - f.cross(dr);
-    const Vector3 gv = alongRate(lever, m.momentum_rate.dqd, j);
-    const Vector3 ga = alongRate(lever, m.data.centroidal_matrix, j);
-    // Over the knots' variables through the midpoint's weights.
-    const Vector3 at_v0 = w.q_v0 * gq + gv;
-    const Vector3 at_a0 = w.q_a0 * gq + w.qd_a0 * gv;
-    const Vector3 at_am = w.q_am * gq + w.qd_am * gv + ga;
-    const Vector3 at_a1 = w.q_a1 * gq + w.qd_a1 * gv;
-    for (int i = 0; i < 2; ++i) {
-      emit(i, q0 + j, gq[i]);
-      emit(i, v0 + j, at_v0[i]);
-      emit(i, a0 + j, at_a0[i]);
-      emit(i, am + j, at_am[i]);
-      emit(i, a1 + j, at_a1[i]);
+    const Vector3 g[MidpointWeights::kOutputs] = {alongRate(lever, m.momentum_rate.dq, j) - f.cross(dr),
+                                                  alongRate(lever, m.momentum_rate.dqd, j),
+                                                  alongRate(lever, m.data.centroidal_matrix, j)};
+    for (int input = 0; input < MidpointWeights::kInputs; ++input) {
+      const Vector3 d = w.t[0][input] * g[0] + w.t[1][input] * g[1] + w.t[2][input] * g[2];
+      for (int i = 0; i < 2; ++i) emit(i, at[input] + j, d[i]);
     }
   }
 }
