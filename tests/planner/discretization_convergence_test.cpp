@@ -73,6 +73,33 @@ double quarticEndAccelerationMismatch(const plan::Plan& plan) {
   return worst;
 }
 
+// What a ROS 2 consumer draws from the plan's JointTrajectory points (positions, velocities and
+// accelerations, idl/src/ros_trajectories.cpp), as ros2_control's joint trajectory controller does:
+// the quintic through both knots' (q, q̇, q̈). Largest distance from the plan's own curve (the
+// quartic through (q, q̇) and qdd_mid) at the quarter points.
+double quinticDistanceFromPlanCurve(const plan::Plan& plan) {
+  const int nq = plan.knots(0).q_size();
+  auto at = [&](const google::protobuf::RepeatedField<double>& v) { return Eigen::Map<const VectorX>(v.data(), nq); };
+  const double h = plan.dt();
+  double worst = 0.0;
+  VectorX q(nq), qd(nq);
+  for (int k = 1; k < plan.knots_size(); ++k) {
+    const auto& a = plan.knots(k - 1);
+    const auto& b = plan.knots(k);
+    for (double s : {0.25, 0.5, 0.75}) {
+      const double s3 = s * s * s, s4 = s3 * s, s5 = s4 * s;
+      const VectorX quintic = (1 - 10 * s3 + 15 * s4 - 6 * s5) * at(a.q()) + (10 * s3 - 15 * s4 + 6 * s5) * at(b.q()) +
+                              h * (s - 6 * s3 + 8 * s4 - 3 * s5) * at(a.qd()) +
+                              h * (-4 * s3 + 7 * s4 - 3 * s5) * at(b.qd()) +
+                              h * h * (0.5 * s * s - 1.5 * s3 + 1.5 * s4 - 0.5 * s5) * at(a.qdd()) +
+                              h * h * (0.5 * s3 - s4 + 0.5 * s5) * at(b.qdd());
+      quarticHermite(s, h, at(a.q()), at(a.qd()), at(b.q()), at(b.qd()), at(b.qdd_mid()), q, qd);
+      worst = std::max(worst, (quintic - q).cwiseAbs().maxCoeff());
+    }
+  }
+  return worst;
+}
+
 // Hermite–Simpson: the balance also holds at each midpoint, on the plan's quartic, so the
 // residual on the plan's quartic (measured at the quarter points too, where nothing is collocated)
 // has three zeros per interval and shrinks as dt³ (÷7.6 in reach_double at this halving, ÷3.7 for
@@ -85,6 +112,8 @@ TEST(DiscretizationConvergence, HermiteSimpsonsResidualShrinksFasterThanDtSquare
   ASSERT_EQ(coarse.knots(1).qdd_mid_size(), coarse.knots(1).qdd_size()) << "the plan carries its midpoints";
   // Its midpoints and its knots' q̈ are one C² curve: the quartic the controller draws ends on them.
   EXPECT_LE(quarticEndAccelerationMismatch(coarse), 1e-6);
+  // So a consumer of the knots' (q, q̇, q̈) alone that interpolates by quintics draws it too.
+  EXPECT_LE(quinticDistanceFromPlanCurve(coarse), 1e-9);
   const double at_coarse = coarse.statistics().reference_dynamic_consistency();
   const double at_fine = fine.statistics().reference_dynamic_consistency();
   EXPECT_GE(at_coarse / at_fine, 6.0) << at_coarse << " N m at dt 0.1, " << at_fine << " at 0.05";
