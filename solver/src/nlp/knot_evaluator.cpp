@@ -125,7 +125,7 @@ void KnotEvaluator::evaluateRange(int begin, int end) {
       // Knot k's range also evaluates interval k's midpoint, so the two threads share them as the knots.
       MidpointKinematics& m = midpoints_[static_cast<size_t>(k - 1)];
       midpointState(layout, x_, k, MidpointWeights(dt_), m.q, m.qd, m.qdd);
-      computeCentroidalDerivatives(model_, m.data, m.q, m.qd);
+      computeCentroidal(model_, m.data, m.q, m.qd);
       computeMomentumRate(model_, m.data, m.q, m.qd, m.qdd, m.momentum_rate);
     }
   }

@@ -172,7 +172,7 @@ void LagrangianHessian::midpointBlock(int k, Workspace& work, double* out) const
   for (int j = 0; j < nq; ++j) {
     m.q = at_x.q;
     m.q[j] += kStep;
-    computeCentroidalDerivatives(model_, m.data, m.q, m.qd);
+    computeCentroidal(model_, m.data, m.q, m.qd);  // the rate needs no d(A q̇)/dq
     computeMomentumRate(model_, m.data, m.q, m.qd, m.qdd, m.momentum_rate);
     gradient(m, work.midpoint_plus.data());
     for (int i = 0; i < 3 * nq; ++i) {
@@ -189,25 +189,24 @@ void LagrangianHessian::midpointBlock(int k, Workspace& work, double* out) const
   }
   const MidpointWeights w(eval_.intervalLength());
   const auto& t = w.t;  // ∂z/∂X, z = (q_m, q̇_m, q̈_m), X = (q0, q̇0, q̈0, q̇1, q̈1)
-  MatrixX& local = work.midpoint_local;
-  local.setZero();
-  auto add = [&](int z, int zw, const auto& block) {  // H_m's (z, zw) block, through T on both sides
-    for (int a = 0; a < MidpointWeights::kInputs; ++a) {
-      for (int b = 0; b < MidpointWeights::kInputs; ++b) {
-        const double coefficient = t[z][a] * t[zw][b];
-        if (coefficient != 0.0) local.block(a * nq, b * nq, nq, nq) += coefficient * block;
-      }
-    }
-  };
   work.midpoint_position = h.topRows(nq);
   work.midpoint_position += h.topRows(nq).transpose();
   work.midpoint_position *= 0.5;
-  add(0, 0, work.midpoint_position);
-  add(1, 0, h.middleRows(nq, nq));
-  add(0, 1, h.middleRows(nq, nq).transpose());
-  add(2, 0, h.bottomRows(nq));
-  add(0, 2, h.bottomRows(nq).transpose());
-  add(1, 1, work.midpoint_velocity);
+  const MatrixX& position = work.midpoint_position;
+  const auto velocity_position = h.middleRows(nq, nq), acceleration_position = h.bottomRows(nq);
+  const MatrixX& velocity = work.midpoint_velocity;
+  // The lower blocks (a ≥ b) of Tᵀ H_m T, H_m's (z, zw) blocks weighted by t[z][a] t[zw][b]; the
+  // (q̈, q̇) and (q̈, q̈) blocks are zero (the rows are linear in q̈).
+  MatrixX& local = work.midpoint_local;
+  for (int a = 0; a < MidpointWeights::kInputs; ++a) {
+    for (int b = 0; b <= a; ++b) {
+      auto block = local.block(a * nq, b * nq, nq, nq);
+      block.noalias() = (t[0][a] * t[0][b]) * position + (t[1][a] * t[1][b]) * velocity;
+      block.noalias() += (t[1][a] * t[0][b]) * velocity_position + (t[0][a] * t[1][b]) * velocity_position.transpose();
+      block.noalias() +=
+          (t[2][a] * t[0][b]) * acceleration_position + (t[0][a] * t[2][b]) * acceleration_position.transpose();
+    }
+  }
   int e = 0;
   for (int r = 0; r < midpointLocal(); ++r) {
     for (int c = 0; c <= r; ++c) out[e++] = local(r, c);

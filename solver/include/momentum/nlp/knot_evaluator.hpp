@@ -31,7 +31,7 @@ struct KnotKinematics {
 struct MidpointKinematics {
   explicit MidpointKinematics(const Model& model);
   VectorX q, qd, qdd;  // on the curve at t_{k−1} + dt / 2
-  Data data;           // COM, Jcom, A(q), Ȧ q̇ at (q, q̇)
+  Data data;           // COM, Jcom, A(q) at q (computeCentroidal; the rate needs no d(A q̇)/dq)
   MomentumRate momentum_rate;
 };
 
