@@ -1,7 +1,10 @@
 // `momentum bench-daemon [--runs N] [--jobs M] [--domain D] [--profile XML]`: what momentumd adds
 // over an in-process solve, against a running daemon. Overhead = request published → result
 // received, minus the daemon's solve and queue time, over N warm re-plans of reach_single (40 knots,
-// the goal moved ±1 cm each time); then the throughput of M warm re-plans, two per worker in flight.
+// the goal moved ±1 cm each time); then the throughput of M warm re-plans, two per worker in flight,
+// from S independent streams (S clients' re-plan sequences, each its own goal family: one robot's
+// re-plans form a chain, each warm from the one before, so only separate streams can use workers
+// in parallel without starting from each other's plans).
 #include <algorithm>
 #include <deque>
 #include <iomanip>
@@ -21,9 +24,16 @@ namespace {
 
 struct BenchDaemonOptions {
   Connection c;
-  int runs = 20, jobs = 20;
+  int runs = 20, jobs = 20, streams = 1;
   std::string linear_solver = "supernodal";
 };
+
+// Stream s's task: the base task, in a goal family of its own (task name) after the first.
+task::Task streamTask(const task::Task& base, int stream) {
+  task::Task task = base;
+  if (stream > 0) task.set_name(base.name() + "_stream" + std::to_string(stream));
+  return task;
+}
 
 int benchDaemon(const BenchDaemonOptions& o) {
   const Connection& c = o.c;
@@ -39,10 +49,12 @@ int benchDaemon(const BenchDaemonOptions& o) {
   base.mutable_solver()->set_linear_solver(o.linear_solver == "mumps" ? task::SolverOptions::MUMPS
                                                                       : task::SolverOptions::SUPERNODAL);
   {
-    // Warm every worker up (the first solve of a horizon is cold).
+    // Warm every worker up for every stream (the first solve of a horizon or family is cold).
     std::vector<client::Submission> first;
     for (const auto& d : client.daemons()) {
-      for (unsigned w = 0; w < d.workers; ++w) first.push_back(client.submit(base));
+      for (unsigned w = 0; w < d.workers; ++w) {
+        for (int stream = 0; stream < o.streams; ++stream) first.push_back(client.submit(streamTask(base, stream)));
+      }
     }
     for (auto& s : first) client.wait(s, timeout);
   }
@@ -70,7 +82,10 @@ int benchDaemon(const BenchDaemonOptions& o) {
             << "\n";
   std::cout << "overhead_ms median " << quantile(overhead, 0.5) << ", p95 " << quantile(overhead, 0.95) << "\n";
 
-  // Throughput: M jobs kept 2 per worker in flight (running and next in the queue), below the queue limit.
+  // Throughput: M jobs kept 2 per worker in flight (running and next in the queue), below the queue limit,
+  // taken in turn from the streams; stream s is its own family (task name), so a daemon's planner keeps
+  // it warm (planner.hpp) and its workers prefer their own family's jobs (job_board.hpp). Within a
+  // stream the goal steps 2 mm a job, 10 steps and back.
   unsigned workers = 0;
   for (const auto& d : client.daemons()) workers += d.workers;
   const size_t window = std::max(2u, 2 * workers);
@@ -79,8 +94,9 @@ int benchDaemon(const BenchDaemonOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   while (submitted < jobs || !in_flight.empty()) {
     if (submitted < jobs && in_flight.size() < window) {
-      task::Task task = base;
-      shiftGoals(task, 0.002 * (submitted % 10), 0.0, 0.0);
+      const int step = submitted / o.streams;
+      task::Task task = streamTask(base, submitted % o.streams);
+      shiftGoals(task, 0.002 * (step % 10), 0.0, 0.0);
       in_flight.push_back(client.submit(task));
       ++submitted;
       continue;
@@ -89,8 +105,8 @@ int benchDaemon(const BenchDaemonOptions& o) {
     in_flight.pop_front();
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "throughput: " << jobs << " warm re-plans, " << window << " in flight, " << ok << " OK, " << ok / seconds
-            << " plans/s\n";
+  std::cout << "throughput: " << jobs << " warm re-plans from " << o.streams << " stream(s), " << window
+            << " in flight, " << ok << " OK, " << ok / seconds << " plans/s\n";
   return failed == 0 && ok == jobs ? kExitOk : kExitPlanNotOk;
 }
 
@@ -106,11 +122,16 @@ void addBenchDaemonCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs", o->jobs, "warm re-plans for the throughput, two per worker in flight")
       ->check(wholeNumber(1, 100000))
       ->capture_default_str();
+  cmd->add_option("--streams", o->streams,
+                  "independent re-plan streams (goal families) the throughput's jobs come from in turn")
+      ->check(wholeNumber(1, 16))
+      ->capture_default_str();
   cmd->add_option("--linear-solver", o->linear_solver, "the KKT solver of the jobs (MUMPS: one solve at a time)")
       ->check(CLI::IsMember({"supernodal", "mumps"}))
       ->capture_default_str();
   addConnectionOptions(*cmd, o->c);
-  setExamples(*cmd, {"momentum bench-daemon --domain 7", "momentum bench-daemon --domain 7 --linear-solver mumps"});
+  setExamples(*cmd, {"momentum bench-daemon --domain 7", "momentum bench-daemon --domain 7 --streams 2",
+                     "momentum bench-daemon --domain 7 --linear-solver mumps"});
   cmd->callback([o, &exit_code] { exit_code = benchDaemon(*o); });
 }
 

@@ -417,9 +417,13 @@ GoalOutcome Daemon::submit(const Submission& request) {
   const Requester from{request.client_id, request.request_id, request.task.name(), request.to};
   if (!untargeted && request.target_daemon_id != options_.daemon_id) {
     // For another daemon; but if none with that id has been heard, one daemon says so (the request
-    // would go unanswered). Not cached: sent to a daemon that exists, the same id is planned.
+    // would go unanswered). Not cached: sent to a daemon that exists, the same id is planned. Not a
+    // stopping daemon: the clients it hands its jobs back to move them to daemons that may have
+    // started a moment ago, before it heard them (dds.daemon_end_to_end's rolling restart under
+    // ASan: the stopping daemon refused all four moved jobs as "names no daemon heard").
     const std::string key = jobKey(request.client_id, request.request_id);
-    if (!neverHeard(request.target_daemon_id) || !electedFor(key, request.model_hash, kKnowsPeersAfter))
+    if (!board_.accepting() || !neverHeard(request.target_daemon_id) ||
+        !electedFor(key, request.model_hash, kKnowsPeersAfter))
       return GoalOutcome::kIgnored;
     const std::string reason =
         "target_daemon_id '" + logSafe(request.target_daemon_id) + "' names no daemon heard on this domain";
