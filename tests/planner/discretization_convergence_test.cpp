@@ -55,11 +55,13 @@ TEST(DiscretizationConvergence, HalvingDtRefinesTheSameMotionUpToTheRestAtTheEnd
   EXPECT_LE(coarse.statistics().reference_dynamic_consistency(), 2.0);
 }
 
+// A knot's q, q̇, q̈ or qdd_mid as a vector.
+Eigen::Map<const VectorX> at(const google::protobuf::RepeatedField<double>& v) { return {v.data(), v.size()}; }
+
 // The quartic the plan hands the controller, through knots k − 1 and k's (q, q̇) and knot k's
 // qdd_mid: its q̈ at both ends, largest difference from the knots' own q̈.
 double quarticEndAccelerationMismatch(const plan::Plan& plan) {
   const int nq = plan.knots(0).q_size();
-  auto at = [&](const google::protobuf::RepeatedField<double>& v) { return Eigen::Map<const VectorX>(v.data(), nq); };
   double worst = 0.0;
   VectorX qdd(nq);
   for (int k = 1; k < plan.knots_size(); ++k) {
@@ -79,7 +81,6 @@ double quarticEndAccelerationMismatch(const plan::Plan& plan) {
 // quartic through (q, q̇) and qdd_mid) at the quarter points.
 double quinticDistanceFromPlanCurve(const plan::Plan& plan) {
   const int nq = plan.knots(0).q_size();
-  auto at = [&](const google::protobuf::RepeatedField<double>& v) { return Eigen::Map<const VectorX>(v.data(), nq); };
   const double h = plan.dt();
   double worst = 0.0;
   VectorX q(nq), qd(nq);

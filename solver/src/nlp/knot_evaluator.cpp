@@ -45,21 +45,22 @@ MidpointWeights::MidpointWeights(double dt)
         {0.0, 0.5, dt / 8, 0.5, -dt / 8},
         {0.0, -1.5 / dt, -0.25, 1.5 / dt, -0.25}} {}
 
+void midpointOutput(const VariableLayout& layout, const double* x, int k, const MidpointWeights& w, int output,
+                    VectorX& out) {
+  const int nq = layout.nq();
+  const int at[MidpointWeights::kInputs] = {layout.q(k - 1), layout.qd(k - 1), layout.qdd(k - 1), layout.qd(k),
+                                            layout.qdd(k)};
+  out.setZero();
+  for (int i = 0; i < MidpointWeights::kInputs; ++i) {
+    if (w.t[output][i] != 0.0) out += w.t[output][i] * Eigen::Map<const VectorX>(x + at[i], nq);
+  }
+}
+
 void midpointState(const VariableLayout& layout, const double* x, int k, const MidpointWeights& w, VectorX& q,
                    VectorX& qd, VectorX& qdd) {
-  const int nq = layout.nq();
-  const Eigen::Map<const VectorX> in[MidpointWeights::kInputs] = {{x + layout.q(k - 1), nq},
-                                                                  {x + layout.qd(k - 1), nq},
-                                                                  {x + layout.qdd(k - 1), nq},
-                                                                  {x + layout.qd(k), nq},
-                                                                  {x + layout.qdd(k), nq}};
-  VectorX* out[MidpointWeights::kOutputs] = {&q, &qd, &qdd};
-  for (int z = 0; z < MidpointWeights::kOutputs; ++z) {
-    out[z]->setZero();
-    for (int i = 0; i < MidpointWeights::kInputs; ++i) {
-      if (w.t[z][i] != 0.0) *out[z] += w.t[z][i] * in[i];
-    }
-  }
+  midpointOutput(layout, x, k, w, MidpointWeights::kQ, q);
+  midpointOutput(layout, x, k, w, MidpointWeights::kQd, qd);
+  midpointOutput(layout, x, k, w, MidpointWeights::kQdd, qdd);
 }
 
 void evaluateKnotKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, const Eigen::Ref<const VectorX>& qd,

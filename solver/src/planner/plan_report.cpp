@@ -23,8 +23,8 @@ void planCurve(const VariableLayout& layout, const double* x, double dt, int k, 
   const auto q0 = segment(x, layout.q(k - 1), nq), qd0 = segment(x, layout.qd(k - 1), nq);
   const auto q1 = segment(x, layout.q(k), nq), qd1 = segment(x, layout.qd(k), nq);
   if (layout.quarticIntervals()) {
-    VectorX mid_q(nq), mid_qd(nq), mid(nq);
-    midpointState(layout, x, k, MidpointWeights(dt), mid_q, mid_qd, mid);
+    VectorX mid(nq);
+    midpointOutput(layout, x, k, MidpointWeights(dt), MidpointWeights::kQdd, mid);
     quarticHermite(s, dt, q0, qd0, q1, qd1, mid, q, qd);
     quarticHermiteAcceleration(s, dt, q0, qd0, q1, qd1, mid, qdd);
     return;
@@ -132,7 +132,7 @@ void fillPlan(const Model& model, const PlanningProblem& problem, const Variable
 
   Data data(model);
   MatrixX s(nq, model.nu());
-  VectorX mid_q(nq), mid_qd(nq), mid_qdd(nq);
+  VectorX mid_qdd(nq);
   double worst_ratio = 0.0;
   int worst_input = 0, worst_knot = 0;
   for (int k = 0; k < layout.knots(); ++k) {
@@ -145,7 +145,7 @@ void fillPlan(const Model& model, const PlanningProblem& problem, const Variable
       knot->add_qdd(qdd[j]);
     }
     if (layout.quarticIntervals() && k > 0) {
-      midpointState(layout, x, k, MidpointWeights(problem.dt), mid_q, mid_qd, mid_qdd);
+      midpointOutput(layout, x, k, MidpointWeights(problem.dt), MidpointWeights::kQdd, mid_qdd);
       for (int j = 0; j < nq; ++j) knot->add_qdd_mid(mid_qdd[j]);
     }
     toProto(Eigen::Map<const Vector3>(x + layout.com(k)), knot->mutable_com());

@@ -51,7 +51,10 @@ struct MidpointWeights {
   double t[kOutputs][kInputs];
 };
 
-// Interval k's midpoint state (knots k − 1 and k) from x.
+// One of interval k's midpoint quantities (knots k − 1 and k) from x: output is a MidpointWeights::Output.
+void midpointOutput(const VariableLayout& layout, const double* x, int k, const MidpointWeights& w, int output,
+                    VectorX& out);
+// Interval k's midpoint state (q, q̇, q̈) from x.
 void midpointState(const VariableLayout& layout, const double* x, int k, const MidpointWeights& w, VectorX& q,
                    VectorX& qd, VectorX& qdd);
 
